@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.20)
+project(beamdem VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only DEM with cohesive Euler-Bernoulli beam bonds")
+
+set(BEAMDEM_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(BEAMDEM_TOP_LEVEL ON)
+endif()
+
+option(BEAMDEM_BUILD_TESTS "Build the tests" ${BEAMDEM_TOP_LEVEL})
+option(BEAMDEM_BUILD_EXAMPLES "Build the examples" ${BEAMDEM_TOP_LEVEL})
+option(BEAMDEM_BUILD_BENCH "Build the Google Benchmark targets" ${BEAMDEM_TOP_LEVEL})
+option(BEAMDEM_OPENMP "Parallelise bond and particle loops with OpenMP" ON)
+
+if(BEAMDEM_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+add_library(beamdem INTERFACE)
+add_library(beamdem::beamdem ALIAS beamdem)
+target_compile_features(beamdem INTERFACE cxx_std_20)
+target_include_directories(beamdem INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(beamdem INTERFACE Eigen3::Eigen Boost::headers)
+if(BEAMDEM_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(beamdem INTERFACE OpenMP::OpenMP_CXX)
+endif()
+
+install(TARGETS beamdem EXPORT beamdemTargets)
+install(DIRECTORY include/beamdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT beamdemTargets NAMESPACE beamdem::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/beamdem)
+configure_package_config_file(cmake/beamdemConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/beamdemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/beamdem)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/beamdemConfig.cmake ${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/beamdem)
+
+# Warnings and flags for our own targets (not propagated to users).
+add_library(beamdem_dev INTERFACE)
+target_link_libraries(beamdem_dev INTERFACE beamdem::beamdem)
+target_compile_options(beamdem_dev INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized
+  $<$<CONFIG:Release>:-march=native>)
+
+if(BEAMDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BEAMDEM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(BEAMDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

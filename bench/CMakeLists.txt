@@ -1,0 +1,9 @@
+# One Google Benchmark executable per bench/*.cpp (bench/beam_kernel.cpp -> bench_beam_kernel).
+find_package(benchmark REQUIRED)
+file(GLOB beamdem_benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${beamdem_benches})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench_${name} ${src})
+  target_link_libraries(bench_${name} PRIVATE beamdem_dev benchmark::benchmark)
+  target_include_directories(bench_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()

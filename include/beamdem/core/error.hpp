@@ -1,0 +1,59 @@
+// beamdem/core/error.hpp: the one exception type, and checked preconditions whose
+// messages name the offending value and the limit it broke.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace beamdem {
+
+/// Thrown for every violated precondition or detected numerical failure.
+/// what() is a full sentence: "beamdem: <what> = <value> must be <limit>".
+class error : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+
+template <class... Parts>
+[[noreturn]] void fail(Parts&&... parts) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "beamdem: ";
+  (os << ... << std::forward<Parts>(parts));
+  throw error(os.str());
+}
+
+}  // namespace detail
+
+/// `what` = value must be > 0 (and finite).
+template <class T>
+void require_positive(const char* what, T value) {
+  if (!(value > T(0)) || !std::isfinite(static_cast<double>(value)))
+    detail::fail(what, " = ", value, " must be finite and > 0");
+}
+
+/// `what` = value must be finite.
+template <class T>
+void require_finite(const char* what, T value) {
+  if (!std::isfinite(static_cast<double>(value))) detail::fail(what, " = ", value, " must be finite");
+}
+
+/// `what` = value must lie in [lo, hi) (half-open, as for a hole ratio lambda).
+template <class T>
+void require_in_half_open(const char* what, T value, T lo, T hi) {
+  if (!(value >= lo && value < hi)) detail::fail(what, " = ", value, " must lie in [", lo, ", ", hi, ")");
+}
+
+/// Index in [0, n).
+template <class I, class N>
+void require_index(const char* what, I i, N n) {
+  if (i < 0 || static_cast<long long>(i) >= static_cast<long long>(n))
+    detail::fail(what, " = ", i, " is out of range [0, ", n, ")");
+}
+
+}  // namespace beamdem

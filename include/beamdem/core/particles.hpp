@@ -1,0 +1,127 @@
+// beamdem/core/particles.hpp: structure-of-arrays particle storage.
+//
+// Every particle is a sphere of radius R and density rho, also in 2D, where spheres move
+// in the xy plane (a monolayer): mass m = 4/3 pi rho R^3 and inertia I = 2/5 m R^2 in
+// both dimensions, so a 3D run confined to a plane is exactly the 2D run (docs/model.md).
+// Columns are fixed-size Eigen vectors: x.col(i) is a space::vector, and whole-array
+// updates (x += dt * v) vectorise.
+#pragma once
+
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/space.hpp>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+namespace beamdem {
+
+template <Space Sp>
+struct particles {
+  using space_type = Sp;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using angular = typename Sp::angular;
+  using orientation = typename Sp::orientation;
+  static constexpr int D = Sp::dim;
+  static constexpr int A = Sp::angular_dim;
+  static constexpr int O = Sp::orientation_dim;
+
+  template <int Rows>
+  using columns = Eigen::Matrix<S, Rows, Eigen::Dynamic>;
+  using values = Eigen::Array<S, Eigen::Dynamic, 1>;
+
+  columns<D> x;  ///< position (m)
+  columns<D> v;  ///< velocity (m/s)
+  columns<D> f;  ///< force (N), rebuilt every step
+  columns<O> q;  ///< orientation coefficients (2D angle in rad; 3D quaternion x, y, z, w)
+  columns<A> w;  ///< angular velocity (rad/s), world frame
+  columns<A> t;  ///< torque (N m), world frame, rebuilt every step
+  values radius;       ///< R (m)
+  values mass;         ///< m (kg)
+  values inv_mass;     ///< 1/m, or 0 for a particle whose motion is prescribed
+  values inertia;      ///< I (kg m^2), sphere: 2/5 m R^2
+  values inv_inertia;  ///< 1/I, or 0 for a particle whose rotation is prescribed
+  std::vector<std::int32_t> group;  ///< group id (0 = free bulk); driven groups use ids > 0
+
+  index size() const { return static_cast<index>(radius.size()); }
+
+  /// Sets the count to n; new particles must then be defined with set(). Use this to
+  /// build large packings (add() re-allocates every column each call).
+  void resize(index n) {
+    if (n < 0) detail::fail("particle count n = ", n, " must be >= 0");
+    x.conservativeResize(Eigen::NoChange, n);
+    v.conservativeResize(Eigen::NoChange, n);
+    f.conservativeResize(Eigen::NoChange, n);
+    q.conservativeResize(Eigen::NoChange, n);
+    w.conservativeResize(Eigen::NoChange, n);
+    t.conservativeResize(Eigen::NoChange, n);
+    radius.conservativeResize(n);
+    mass.conservativeResize(n);
+    inv_mass.conservativeResize(n);
+    inertia.conservativeResize(n);
+    inv_inertia.conservativeResize(n);
+    group.resize(static_cast<std::size_t>(n));
+  }
+
+  /// Defines particle i as a sphere at `pos`, at rest, unrotated.
+  void set(index i, const vector& pos, S R, S rho, std::int32_t group_id = 0) {
+    require_index("particle index i", i, size());
+    for (int d = 0; d < D; ++d) require_finite("particle position coordinate", pos(d));
+    require_positive("particle radius R", R);
+    require_positive("particle density rho", rho);
+    x.col(i) = pos;
+    v.col(i).setZero();
+    f.col(i).setZero();
+    q.col(i) = to_coeffs(identity());
+    w.col(i).setZero();
+    t.col(i).setZero();
+    const S m = S(4) / S(3) * std::numbers::pi_v<S> * rho * R * R * R;
+    radius(i) = R;
+    mass(i) = m;
+    inv_mass(i) = S(1) / m;
+    inertia(i) = S(2) / S(5) * m * R * R;
+    inv_inertia(i) = S(1) / inertia(i);
+    group[static_cast<std::size_t>(i)] = group_id;
+  }
+
+  /// Appends a sphere (see set()); returns its index. O(N) per call: for small systems.
+  index add(const vector& pos, S R, S rho, std::int32_t group_id = 0) {
+    const index i = size();
+    resize(i + 1);
+    try {
+      set(i, pos, R, rho, group_id);
+    } catch (...) {
+      resize(i);
+      throw;
+    }
+    return i;
+  }
+
+  orientation orientation_of(index i) const { return from_coeffs<Sp>(q.col(i)); }
+  void set_orientation(index i, const orientation& o) { q.col(i) = to_coeffs(o); }
+
+  /// Prescribed motion: the integrator moves the particle at its velocity but forces
+  /// and torques no longer change that velocity.
+  void prescribe(index i) {
+    inv_mass(i) = S(0);
+    inv_inertia(i) = S(0);
+  }
+  bool is_prescribed(index i) const { return inv_mass(i) == S(0); }
+
+  void clear_loads() {
+    f.setZero();
+    t.setZero();
+  }
+
+  static orientation identity() {
+    if constexpr (D == 2)
+      return orientation(S(0));
+    else
+      return orientation::Identity();
+  }
+
+};
+
+}  // namespace beamdem

@@ -1,0 +1,73 @@
+# Tests mirror include/: tests/laws/cohesive_beam.cpp tests include/beamdem/laws/cohesive_beam.hpp.
+# Every .cpp below tests/ (except consumer/ and failtest/) becomes one Catch2 executable,
+# so adding a test is adding a file.
+find_package(Catch2 2.13 REQUIRED)
+
+option(BEAMDEM_FPE_TRAPS "Trap floating-point invalid/overflow/divide-by-zero in tests" OFF)
+
+add_library(beamdem_catch_main OBJECT main.cpp)
+target_link_libraries(beamdem_catch_main PUBLIC beamdem_dev Catch2::Catch2)
+if(BEAMDEM_FPE_TRAPS)
+  target_compile_definitions(beamdem_catch_main PRIVATE BEAMDEM_FPE_TRAPS=1)
+endif()
+
+file(GLOB_RECURSE beamdem_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest)/")
+list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+foreach(src ${beamdem_test_sources})
+  file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
+  string(REGEX REPLACE "\\.cpp$" "" name ${rel})
+  string(REPLACE "/" "_" name ${name})
+  add_executable(test_${name} ${src} $<TARGET_OBJECTS:beamdem_catch_main>)
+  target_link_libraries(test_${name} PRIVATE beamdem_dev Catch2::Catch2)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND test_${name})
+endforeach()
+
+# Every public header compiles on its own: one generated translation unit per header.
+file(GLOB_RECURSE beamdem_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/beamdem/*.hpp)
+set(header_tus "")
+foreach(h ${beamdem_headers})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/include ${h})
+  string(REGEX REPLACE "[/.]" "_" id ${rel})
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/headers/${id}.cpp)
+  file(CONFIGURE OUTPUT ${tu} CONTENT "#include <${rel}>\n#include <${rel}>  // include guard works\n")
+  list(APPEND header_tus ${tu})
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/headers/main.cpp CONTENT "int main() { return 0; }\n")
+add_executable(test_headers_standalone ${header_tus} ${CMAKE_CURRENT_BINARY_DIR}/headers/main.cpp)
+target_link_libraries(test_headers_standalone PRIVATE beamdem_dev)
+add_test(NAME headers_standalone COMMAND test_headers_standalone)
+
+# Misuse must fail to compile, with our message: each failtest/*.cpp is built by ctest
+# and the test passes only if the build fails and prints the expected static_assert text
+# (the first line "// expect: <text>" of the file).
+file(GLOB beamdem_failtests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/failtest/*.cpp)
+foreach(src ${beamdem_failtests})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(failtest_${name} EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(failtest_${name} PRIVATE beamdem::beamdem)
+  file(STRINGS ${src} expect_line REGEX "^// expect: " LIMIT_COUNT 1)
+  string(REGEX REPLACE "^// expect: " "" expect "${expect_line}")
+  add_test(NAME failtest_${name}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target failtest_${name})
+  set_tests_properties(failtest_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
+endforeach()
+
+# The installed package works for a consumer: install into a scratch prefix, then
+# configure, build and run tests/consumer against it with find_package(beamdem CONFIG).
+set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix)
+add_test(NAME consumer_install
+         COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
+add_test(NAME consumer_build
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -B ${CMAKE_CURRENT_BINARY_DIR}/consumer-build
+                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release
+                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+add_test(NAME consumer_compile
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
+add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer-build/consumer)
+set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP consumer_installed)
+set_tests_properties(consumer_build PROPERTIES FIXTURES_REQUIRED consumer_installed FIXTURES_SETUP consumer_configured)
+set_tests_properties(consumer_compile PROPERTIES FIXTURES_REQUIRED consumer_configured FIXTURES_SETUP consumer_built)
+set_tests_properties(consumer_run PROPERTIES FIXTURES_REQUIRED consumer_built)

@@ -1,0 +1,25 @@
+// Shared helpers for the tests: type lists and a size scale for sanitizer builds.
+#pragma once
+
+#include <cstdlib>
+#include <cstring>
+
+namespace beamdem::test {
+
+/// 1 in optimised builds; smaller under the sanitizer preset (BEAMDEM_TEST_SCALE=sanitizer)
+/// so the slow instrumented build still runs every test, on fewer particles or steps.
+inline double scale() {
+  const char* s = std::getenv("BEAMDEM_TEST_SCALE");
+  return (s && std::strcmp(s, "sanitizer") == 0) ? 0.05 : 1.0;
+}
+
+/// Relative tolerance of a scalar type for "exact to round-off" assertions.
+template <class S>
+constexpr double tight() {
+  return sizeof(S) == 4 ? 1e-3 : 1e-8;
+}
+
+}  // namespace beamdem::test
+
+// (D, S) for Catch2 TEMPLATE_TEST_CASE_SIG
+#define BEAMDEM_ALL_SPACES ((int D, typename S), D, S), (2, float), (2, double), (3, float), (3, double)
