@@ -2,7 +2,10 @@
 // messages name the offending value and the limit it broke.
 #pragma once
 
+#include <charconv>
 #include <cmath>
+#include <string_view>
+#include <type_traits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -19,12 +22,24 @@ public:
 
 namespace detail {
 
+/// Writes a value; floating-point values in their shortest round-trip form (0.7, not
+/// 0.69999999999999996), so messages show the number the user typed.
+template <class T>
+void write_part(std::ostringstream& os, const T& v) {
+  if constexpr (std::is_floating_point_v<std::decay_t<T>>) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    os << std::string_view(buf, static_cast<std::size_t>(r.ptr - buf));
+  } else {
+    os << v;
+  }
+}
+
 template <class... Parts>
 [[noreturn]] void fail(Parts&&... parts) {
   std::ostringstream os;
-  os.precision(17);
   os << "beamdem: ";
-  (os << ... << std::forward<Parts>(parts));
+  (write_part(os, parts), ...);
   throw error(os.str());
 }
 

@@ -86,6 +86,18 @@ struct particles {
     group[static_cast<std::size_t>(i)] = group_id;
   }
 
+  /// Overrides mass m (kg) and inertia I (kg m^2) of particle i (a lumped or scaled mass).
+  void set_mass(index i, S m, S I) {
+    require_index("particle index i", i, size());
+    require_positive("particle mass m (kg)", m);
+    require_positive("particle inertia I (kg m^2)", I);
+    const bool prescribed = is_prescribed(i);
+    mass(i) = m;
+    inertia(i) = I;
+    inv_mass(i) = prescribed ? S(0) : S(1) / m;
+    inv_inertia(i) = prescribed ? S(0) : S(1) / I;
+  }
+
   /// Appends a sphere (see set()); returns its index. O(N) per call: for small systems.
   index add(const vector& pos, S R, S rho, std::int32_t group_id = 0) {
     const index i = size();

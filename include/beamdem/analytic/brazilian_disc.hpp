@@ -1,0 +1,415 @@
+// beamdem/analytic/brazilian_disc.hpp: closed-form stress in a disc under diametral
+// compression (the Brazilian / diametral compression test), and its average over a halo.
+//
+// Geometry and loading (docs/analytic.md has the equations):
+//   disc of radius R [m] and thickness h [m], centre at the origin, plane stress;
+//   two equal and opposite loads of resultant F [N] pushing along the x axis at x = +-R,
+//   i.e. THE LOADING AXIS IS x (the platens move along x, as in the paper, Figure 3a).
+// At the centre, with the stress unit p = F / (pi R h) [Pa]:
+//   sigma_xx = -3 p (compression along the loading axis), sigma_yy = +p (splitting tension).
+//
+// Two loadings:
+//   - point loads: two Flamant half-plane solutions plus an isotropic tension p
+//     (the paper's eq. 7, "Hertz solution"), closed form;
+//   - uniform radial pressure q over two contact arcs |theta| <= alpha and
+//     |theta - pi| <= alpha (Hondros 1959), with the exact resultant F = 2 q R h sin(alpha);
+//     the Michell series of Hondros is summed here in closed form with complex logarithms.
+//
+// halo_average() integrates any plane stress field over the intersection of a halo disc
+// (centre c, radius R_h) with the body (disc of radius R minus a concentric hole of radius
+// a >= 0), by nested adaptive Gauss-Kronrod quadrature in polar coordinates about c. It is
+// the "analytic solution seen through the same halo" reference used to separate the
+// halo's smoothing bias from the discreteness error of a DEM stress estimate.
+#pragma once
+
+#include <beamdem/core/error.hpp>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <concepts>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace beamdem::analytic {
+
+/// In-plane stress tensor [Pa] (or normalised, dimensionless, when so documented).
+template <std::floating_point S>
+struct plane_stress {
+  S xx{0};
+  S yy{0};
+  S xy{0};
+
+  /// Symmetric 2x2 matrix [[xx, xy], [xy, yy]].
+  Eigen::Matrix<S, 2, 2> matrix() const {
+    Eigen::Matrix<S, 2, 2> m;
+    m << xx, xy, xy, yy;
+    return m;
+  }
+  /// Normal stress on the facet of unit normal (cos t, sin t): sigma_rr for t = theta.
+  S normal(S t) const {
+    const S c = std::cos(t), s = std::sin(t);
+    return xx * c * c + yy * s * s + S(2) * xy * s * c;
+  }
+  /// Normal stress on the facet of normal (-sin t, cos t): the hoop stress sigma_tt for t = theta.
+  S hoop(S t) const {
+    const S c = std::cos(t), s = std::sin(t);
+    return xx * s * s + yy * c * c - S(2) * xy * s * c;
+  }
+  /// Shear stress sigma_rt on the facets of the polar frame at angle t.
+  S shear(S t) const {
+    const S c = std::cos(t), s = std::sin(t);
+    return (yy - xx) * s * c + xy * (c * c - s * s);
+  }
+  /// Largest absolute component.
+  S max_abs() const { return std::max({std::abs(xx), std::abs(yy), std::abs(xy)}); }
+
+  plane_stress& operator+=(const plane_stress& o) {
+    xx += o.xx, yy += o.yy, xy += o.xy;
+    return *this;
+  }
+  friend plane_stress operator+(plane_stress a, const plane_stress& b) { return a += b; }
+  friend plane_stress operator-(const plane_stress& a, const plane_stress& b) {
+    return {a.xx - b.xx, a.yy - b.yy, a.xy - b.xy};
+  }
+  friend plane_stress operator*(S k, const plane_stress& a) { return {k * a.xx, k * a.yy, k * a.xy}; }
+  friend plane_stress operator*(const plane_stress& a, S k) { return k * a; }
+};
+
+/// Cartesian tensor from polar components (rr, tt, rt) at polar angle theta [rad].
+template <std::floating_point S>
+plane_stress<S> from_polar(S rr, S tt, S rt, S theta) {
+  const S c = std::cos(theta), s = std::sin(theta);
+  return {rr * c * c + tt * s * s - S(2) * rt * s * c, rr * s * s + tt * c * c + S(2) * rt * s * c,
+          (rr - tt) * s * c + rt * (c * c - s * s)};
+}
+
+namespace detail {
+
+/// Checked geometry and load of the disc test, shared by the disc and ring solutions.
+template <class S>
+void check_disc_load(const char* who, S R, S h, S F) {
+  if (!(R > S(0)) || !std::isfinite(static_cast<double>(R)))
+    beamdem::detail::fail(who, ": disc radius R = ", R, " must be finite and > 0");
+  if (!(h > S(0)) || !std::isfinite(static_cast<double>(h)))
+    beamdem::detail::fail(who, ": thickness h = ", h, " must be finite and > 0");
+  if (!std::isfinite(static_cast<double>(F))) beamdem::detail::fail(who, ": load F = ", F, " must be finite");
+}
+
+/// Points a few ulps outside the rim (quadrature nodes, rounding) are accepted.
+template <class S>
+S rim_slack() {
+  return S(64) * std::numeric_limits<S>::epsilon();
+}
+
+template <class S>
+void check_inside_disc(const char* who, S R, S x, S y) {
+  const S r = std::hypot(x, y);
+  if (!(r <= R * (S(1) + rim_slack<S>())))
+    beamdem::detail::fail(who, ": point (", x, ", ", y, ") at r = ", r, " lies outside the disc of radius R = ", R);
+}
+
+/// Flamant + Flamant + isotropic tension, normalised (R = 1, p = F/(pi R h) = 1), at (x, y)
+/// with x^2 + y^2 <= 1. Loads at (+-1, 0) pushing towards the centre.
+template <class S>
+plane_stress<S> point_load_normalised(S x, S y) {
+  // Load at (1, 0) pushing along -x: d1 = (x - 1, y), n.d1 = 1 - x;
+  // Flamant: sigma = -(2 F / (pi h)) (n.d) d (x) d / |d|^4, and 2F/(pi h) = 2 p R = 2.
+  const S u1 = S(1) - x, u2 = S(1) + x;
+  const S b1 = u1 * u1 + y * y, b2 = u2 * u2 + y * y;  // beta_1^2, beta_2^2
+  const S k1 = S(2) * u1 / (b1 * b1), k2 = S(2) * u2 / (b2 * b2);
+  plane_stress<S> s;
+  s.xx = -k1 * u1 * u1 - k2 * u2 * u2 + S(1);
+  s.yy = -k1 * y * y - k2 * y * y + S(1);
+  s.xy = k1 * u1 * y - k2 * u2 * y;  // d1x d1y = -(1-x) y, d2x d2y = (1+x) y
+  return s;
+}
+
+/// Hondros arc load, normalised by q (R = 1, pressure q = 1), polar components at (rho, theta).
+/// Michell series of the disc with sigma_rr(1, theta) = -f(theta), f = 1 on the two arcs,
+/// summed with T1 = sum_k sin(2k alpha) rho^(2k-2) e^(2ik theta) and T2 = sum_k sin(2k alpha) w^k / k.
+template <class S>
+plane_stress<S> arc_load_per_pressure(S alpha, S x, S y) {
+  using c = std::complex<S>;
+  const S pi = std::numbers::pi_v<S>;
+  const S rho2 = x * x + y * y;
+  const S theta = std::atan2(y, x);
+  const c u = std::polar(S(1), S(2) * theta);  // e^(2 i theta)
+  const c w = rho2 * u;
+  const c ep = std::polar(S(1), S(2) * alpha), em = std::conj(ep);
+  const c two_i(0, 2);
+  const c t1 = u * (ep / (S(1) - w * ep) - em / (S(1) - w * em)) / two_i;
+  const c t2 = (-std::log(S(1) - w * ep) + std::log(S(1) - w * em)) / two_i;
+  const S iso = -S(2) * alpha / pi, k = S(2) / pi, g = S(1) - rho2;
+  const S rr = iso - k * (g * t1.real() + t2.real());
+  const S tt = iso + k * (g * t1.real() - t2.real());
+  const S rt = k * g * t1.imag();
+  return from_polar(rr, tt, rt, theta);
+}
+
+// ---------------------------------------------------------------------------------------
+// Adaptive Gauss-Kronrod (7, 15) quadrature for scalar or plane_stress values.
+
+inline constexpr std::array<double, 8> gk15_x = {
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.0};
+inline constexpr std::array<double, 8> gk15_w = {
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+inline constexpr std::array<double, 4> g7_w = {0.129484966168869693270611432679082,
+                                               0.279705391489276667901467771423780,
+                                               0.381830050505118944950369775488975,
+                                               0.417959183673469387755102040816327};
+
+template <class V>
+auto magnitude(const V& v) {
+  if constexpr (std::floating_point<V>)
+    return std::abs(v);
+  else
+    return v.max_abs();
+}
+
+/// Integral of f over [a, b] to absolute accuracy ~abs_tol, bisecting where the embedded
+/// Gauss estimate disagrees; `depth` caps the bisection (integrable end singularities).
+template <class S, class V, class F>
+V integrate_gk(const F& f, S a, S b, S abs_tol, int depth = 40) {
+  const S m = S(0.5) * (a + b), hl = S(0.5) * (b - a);
+  V kron = V{}, gauss = V{};
+  for (int i = 0; i < 8; ++i) {
+    const S xi = static_cast<S>(gk15_x[static_cast<std::size_t>(i)]) * hl;
+    const S wk = static_cast<S>(gk15_w[static_cast<std::size_t>(i)]);
+    if (i == 7) {
+      const V v = f(m);
+      kron += wk * v;
+      gauss += static_cast<S>(g7_w[3]) * v;
+    } else {
+      const V v = f(m - xi) + f(m + xi);
+      kron += wk * v;
+      if (i % 2 == 1) gauss += static_cast<S>(g7_w[static_cast<std::size_t>(i / 2)]) * v;
+    }
+  }
+  kron = hl * kron;
+  gauss = hl * gauss;
+  const S err = static_cast<S>(magnitude(kron - gauss));
+  if (depth <= 0 || err <= abs_tol || !(std::abs(hl) > std::abs(m) * std::numeric_limits<S>::epsilon() * S(16)))
+    return kron;
+  return integrate_gk<S, V>(f, a, m, S(0.5) * abs_tol, depth - 1) +
+         integrate_gk<S, V>(f, m, b, S(0.5) * abs_tol, depth - 1);
+}
+
+/// Angles phi (in (-pi, pi]) where the circle (c, r1) meets the circle (0, r2).
+template <class S>
+void circle_crossings(S cx, S cy, S r1, S r2, std::vector<S>& out) {
+  const S d = std::hypot(cx, cy);
+  if (!(d > S(0)) || !(r2 > S(0))) return;
+  // |c + r1 e|^2 = r2^2  <=>  c.e = (r2^2 - d^2 - r1^2) / (2 r1) = d cos(phi - phi_c)
+  const S m = (r2 * r2 - d * d - r1 * r1) / (S(2) * r1 * d);
+  if (m < S(-1) || m > S(1)) return;
+  const S phc = std::atan2(cy, cx), da = std::acos(m);
+  out.push_back(phc + da);
+  out.push_back(phc - da);
+}
+
+/// Running integral of (sigma / stress_scale, 1) over part of a halo: both dimensionless
+/// per unit area, so one max-norm serves the error estimate.
+template <class S>
+struct halo_sum {
+  plane_stress<S> s;
+  S area{0};
+  halo_sum& operator+=(const halo_sum& o) { return s += o.s, area += o.area, *this; }
+  friend halo_sum operator+(halo_sum x, const halo_sum& y) { return x += y; }
+  friend halo_sum operator-(const halo_sum& x, const halo_sum& y) { return {x.s - y.s, x.area - y.area}; }
+  friend halo_sum operator*(S k, const halo_sum& x) { return {k * x.s, k * x.area}; }
+  S max_abs() const { return std::max(s.max_abs(), std::abs(area)); }
+};
+
+}  // namespace detail
+
+/// Body of the reference problems: disc of radius R [m] minus a concentric hole of radius
+/// a [m] (a = 0: no hole).
+template <std::floating_point S>
+struct disc_body {
+  S R;
+  S a = S(0);
+};
+
+/// Mean stress over a clipped halo and the area it was taken over.
+template <std::floating_point S>
+struct halo_mean {
+  plane_stress<S> stress;  ///< (1 / area) * integral of sigma over the clipped halo [field units]
+  S area;                  ///< area of (halo disc) /\ (body) [m^2]
+};
+
+/// Average of `field(x, y) -> plane_stress<S>` over the intersection of the halo disc
+/// (centre (cx, cy), radius R_h) with `body`. Quadrature: polar about the centre, angles
+/// split where the halo circle meets the rim or the hole, at the hole's tangent directions
+/// and at the load points (+-R, 0); adaptive Gauss-Kronrod in angle and in radius.
+/// `stress_scale` [field units] sets the absolute accuracy: rel_tol * stress_scale on the mean.
+/// The 1/r singularity of a point load on the rim is integrable and handled (less tightly).
+template <std::floating_point S, class Field>
+halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R_h, S stress_scale,
+                          S rel_tol = S(1e-10)) {
+  const char* who = "analytic::halo_average";
+  if (!(body.R > S(0)) || !std::isfinite(static_cast<double>(body.R)))
+    beamdem::detail::fail(who, ": body radius R = ", body.R, " must be finite and > 0");
+  if (!(body.a >= S(0) && body.a < body.R))
+    beamdem::detail::fail(who, ": hole radius a = ", body.a, " must lie in [0, R = ", body.R, ")");
+  if (!(R_h > S(0)) || !std::isfinite(static_cast<double>(R_h)))
+    beamdem::detail::fail(who, ": halo radius R_h = ", R_h, " must be finite and > 0");
+  if (!(stress_scale > S(0)) || !std::isfinite(static_cast<double>(stress_scale)))
+    beamdem::detail::fail(who, ": stress_scale = ", stress_scale, " must be finite and > 0");
+  if (!(rel_tol > S(0)) || !(rel_tol < S(1)))
+    beamdem::detail::fail(who, ": rel_tol = ", rel_tol, " must lie in (0, 1)");
+  const S dc = std::hypot(cx, cy);
+  if (!(dc <= body.R)) beamdem::detail::fail(who, ": halo centre at r = ", dc, " lies outside the body radius R = ", body.R);
+
+  const S pi = std::numbers::pi_v<S>;
+  const S R = body.R, a = body.a;
+  // Admissible radial intervals along the ray of direction phi.
+  auto intervals = [&](S phi, std::array<S, 4>& iv) -> int {
+    const S ex = std::cos(phi), ey = std::sin(phi);
+    const S ce = cx * ex + cy * ey;
+    const S disc_out = std::max(S(0), ce * ce + R * R - dc * dc);
+    const S r_out = std::max(S(0), -ce + std::sqrt(disc_out));
+    const S top = std::min(R_h, r_out);
+    if (a > S(0)) {
+      const S d = ce * ce - (dc * dc - a * a);
+      if (d > S(0)) {
+        const S sq = std::sqrt(d);
+        const S r1 = std::max(S(0), -ce - sq), r2 = -ce + sq;
+        if (r2 > S(0) && r1 < top) {
+          int n = 0;
+          if (r1 > S(0)) iv[n++] = S(0), iv[n++] = r1;
+          if (r2 < top) iv[n++] = r2, iv[n++] = top;
+          return n / 2;
+        }
+      }
+    }
+    iv[0] = S(0), iv[1] = top;
+    return 1;
+  };
+  const S area_scale = pi * std::min(R_h, R) * std::min(R_h, R);
+  const S tol = rel_tol * area_scale;  // on the integral of sigma / stress_scale [m^2]
+  using acc = detail::halo_sum<S>;  // integrates sigma / stress_scale and 1
+  auto ray = [&](S phi) -> acc {
+    std::array<S, 4> iv{};
+    const int n = intervals(phi, iv);
+    const S ex = std::cos(phi), ey = std::sin(phi);
+    acc total;
+    for (int k = 0; k < n; ++k) {
+      const S lo = iv[static_cast<std::size_t>(2 * k)], hi = iv[static_cast<std::size_t>(2 * k + 1)];
+      if (!(hi > lo)) continue;
+      auto g = [&](S rho) -> acc {
+        return {(rho / stress_scale) * field(cx + rho * ex, cy + rho * ey), rho};
+      };
+      total += detail::integrate_gk<S, acc>(g, lo, hi, S(0.05) * tol / (S(2) * pi), 30);
+    }
+    return total;
+  };
+
+  std::vector<S> cuts;
+  detail::circle_crossings(cx, cy, R_h, R, cuts);
+  if (a > S(0)) {
+    detail::circle_crossings(cx, cy, R_h, a, cuts);
+    if (dc > a) {  // tangent directions to the hole
+      const S phc = std::atan2(-cy, -cx), da = std::asin(a / dc);
+      cuts.push_back(phc + da);
+      cuts.push_back(phc - da);
+    }
+  }
+  for (const S xl : {R, -R}) {  // load points: the inner integrand diverges (log) on that ray
+    const S lx = xl - cx, ly = -cy;
+    if (std::hypot(lx, ly) > S(0)) cuts.push_back(std::atan2(ly, lx));
+  }
+  // Map to [phi0, phi0 + 2 pi) and sort.
+  const S phi0 = -pi;
+  for (S& c : cuts) {
+    c = std::fmod(c - phi0, S(2) * pi);
+    if (c < S(0)) c += S(2) * pi;
+    c += phi0;
+  }
+  cuts.push_back(phi0);
+  cuts.push_back(phi0 + S(2) * pi);
+  std::sort(cuts.begin(), cuts.end());
+  acc total;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    if (cuts[i + 1] > cuts[i]) total += detail::integrate_gk<S, acc>(ray, cuts[i], cuts[i + 1], S(0.5) * tol, 30);
+  if (!(total.area > S(0))) beamdem::detail::fail(who, ": the clipped halo has zero area");
+  return {(stress_scale / total.area) * total.s, total.area};
+}
+
+/// The diametral compression test of a full disc. `alpha` = 0: point loads (Flamant
+/// superposition, paper eq. 7); 0 < alpha < pi/2: Hondros uniform radial pressure over the
+/// two arcs |theta| <= alpha, |theta - pi| <= alpha, with resultant F = 2 q R h sin(alpha).
+template <std::floating_point S>
+class brazilian_disc {
+public:
+  /// R [m] radius, h [m] thickness, F [N] diametral load (F > 0 compresses), alpha [rad].
+  brazilian_disc(S R, S h, S F, S alpha = S(0)) : R_(R), h_(h), F_(F), alpha_(alpha) {
+    detail::check_disc_load("analytic::brazilian_disc", R, h, F);
+    if (alpha != S(0) && !(alpha > S(0) && alpha < std::numbers::pi_v<S> / S(2)))
+      beamdem::detail::fail("analytic::brazilian_disc: contact half-angle alpha = ", alpha,
+                            " rad must be 0 (point loads) or lie in (0, pi/2)");
+  }
+
+  S R() const { return R_; }
+  S h() const { return h_; }
+  S F() const { return F_; }
+  S alpha() const { return alpha_; }
+  /// The stress unit p = F / (pi R h) [Pa]: sigma* = sigma / p.
+  S stress_unit() const { return F_ / (std::numbers::pi_v<S> * R_ * h_); }
+  /// Uniform contact pressure q = F / (2 R h sin alpha) [Pa] (alpha > 0).
+  S contact_pressure() const { return F_ / (S(2) * R_ * h_ * std::sin(alpha_)); }
+
+  /// Normalised stress sigma* = sigma pi R h / F at (x, y) [m], |(x, y)| <= R.
+  plane_stress<S> normalised_stress(S x, S y) const {
+    require_finite("analytic::brazilian_disc: x", x);
+    require_finite("analytic::brazilian_disc: y", y);
+    detail::check_inside_disc("analytic::brazilian_disc", R_, x, y);
+    const S xs = x / R_, ys = y / R_;
+    if (alpha_ == S(0)) {
+      if (ys == S(0) && std::abs(xs) == S(1))
+        beamdem::detail::fail("analytic::brazilian_disc: point (", x, ", ", y,
+                              ") is a load point, where the point-load stress is singular");
+      return detail::point_load_normalised(xs, ys);
+    }
+    // sigma = q sigma_per_q, q / p = pi / (2 sin alpha)
+    return (std::numbers::pi_v<S> / (S(2) * std::sin(alpha_))) * detail::arc_load_per_pressure(alpha_, xs, ys);
+  }
+  /// Stress [Pa] at (x, y) [m].
+  plane_stress<S> stress(S x, S y) const { return stress_unit() * normalised_stress(x, y); }
+  plane_stress<S> operator()(S x, S y) const { return stress(x, y); }
+
+  /// Mean stress [Pa] over the halo (centre (cx, cy), radius R_h [m]) clipped to the disc.
+  halo_mean<S> halo(S cx, S cy, S R_h, S rel_tol = S(1e-10)) const {
+    const S p = std::abs(stress_unit());
+    return halo_average(*this, disc_body<S>{R_, S(0)}, cx, cy, R_h, p > S(0) ? p : S(1), rel_tol);
+  }
+
+private:
+  S R_, h_, F_, alpha_;
+};
+
+/// Stress [Pa] at (x, y) [m] of the point-load disc (paper eq. 7 plus sigma_xy).
+template <std::floating_point S>
+plane_stress<S> hondros_point_load(S R, S h, S F, S x, S y) {
+  return brazilian_disc<S>(R, h, F).stress(x, y);
+}
+
+/// Stress [Pa] at (x, y) [m] of the Hondros disc: pressure over arcs of half-angle alpha [rad].
+template <std::floating_point S>
+plane_stress<S> hondros_arc_load(S R, S h, S F, S alpha, S x, S y) {
+  if (!(alpha > S(0) && alpha < std::numbers::pi_v<S> / S(2)))
+    beamdem::detail::fail("analytic::hondros_arc_load: contact half-angle alpha = ", alpha,
+                          " rad must lie in (0, pi/2)");
+  return brazilian_disc<S>(R, h, F, alpha).stress(x, y);
+}
+
+}  // namespace beamdem::analytic

@@ -1,0 +1,16 @@
+// beamdem/beamdem.hpp: umbrella header (everything but the optional I/O and packing).
+#pragma once
+
+#include <beamdem/core/bonds.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+#include <beamdem/effects/bond_forces.hpp>
+#include <beamdem/effects/damping.hpp>
+#include <beamdem/effects/driven_groups.hpp>
+#include <beamdem/effects/external_loads.hpp>
+#include <beamdem/effects/gravity.hpp>
+#include <beamdem/integrate/relax.hpp>
+#include <beamdem/integrate/velocity_verlet.hpp>
+#include <beamdem/laws/cohesive_beam.hpp>
+#include <beamdem/scene/scene.hpp>

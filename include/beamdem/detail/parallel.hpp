@@ -1,0 +1,79 @@
+// beamdem/detail/parallel.hpp: OpenMP loops and reductions whose results do not depend
+// on the number of threads (DESIGN.md, "Performance shape").
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace beamdem::detail {
+
+/// Number of items summed sequentially per chunk in ordered reductions: fixed, so the
+/// rounding of a sum is the same for any thread count.
+inline constexpr std::int64_t reduction_chunk = 2048;
+
+/// body(k) for k in [0, n), statically scheduled over the threads.
+template <class Body>
+inline void parallel_for(std::int64_t n, Body&& body) {
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < n; ++k) body(k);
+#else
+  for (std::int64_t k = 0; k < n; ++k) body(k);
+#endif
+}
+
+/// Sum of term(k) for k in [0, n): chunks of reduction_chunk items are summed in order,
+/// in parallel, then the chunk sums in order; bit-identical for any thread count.
+template <class T, class Term>
+inline T ordered_sum(std::int64_t n, T zero, Term&& term) {
+  const std::int64_t chunks = (n + reduction_chunk - 1) / reduction_chunk;
+  std::vector<T> partial(static_cast<std::size_t>(chunks), zero);
+  parallel_for(chunks, [&](std::int64_t c) {
+    T acc = zero;
+    const std::int64_t end = std::min(n, (c + 1) * reduction_chunk);
+    for (std::int64_t k = c * reduction_chunk; k < end; ++k) acc += term(k);
+    partial[static_cast<std::size_t>(c)] = acc;
+  });
+  T total = zero;
+  for (const T& v : partial) total += v;
+  return total;
+}
+
+/// Maximum of term(k) (order-independent, hence deterministic).
+template <class T, class Term>
+inline T parallel_max(std::int64_t n, T lowest, Term&& term) {
+  T best = lowest;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) reduction(max : best)
+#endif
+  for (std::int64_t k = 0; k < n; ++k) best = std::max(best, term(k));
+  return best;
+}
+
+/// True if pred(k) holds for some k; pred is evaluated for every k (it may have effects).
+template <class Pred>
+inline bool parallel_any(std::int64_t n, Pred&& pred) {
+  bool any = false;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) reduction(|| : any)
+#endif
+  for (std::int64_t k = 0; k < n; ++k) {
+    const bool hit = pred(k);
+    any = any || hit;
+  }
+  return any;
+}
+
+inline int max_threads() {
+#if defined(_OPENMP)
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+}  // namespace beamdem::detail

@@ -1,0 +1,154 @@
+// beamdem/effects/bond_forces.hpp: the bonds of one law as a scene effect.
+//
+// accumulate() runs two loops: over bonds (each bond's loads into bonds::load, nothing
+// scattered) and over particles (each sums its bonds' loads in CSR order). No atomics,
+// and the same sums in the same order for any thread count: results are bit-identical
+// for 1 and 2 threads. If the scene also names rayleigh_damping, the stiffness-
+// proportional part beta K v is added in the bond loop (docs/model.md, "Damping").
+#pragma once
+
+#include <beamdem/core/bonds.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/detail/parallel.hpp>
+#include <beamdem/laws/cohesive_beam.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace beamdem {
+
+template <Space Sp>
+struct rayleigh_damping;
+
+template <class Law>
+struct bond_forces {
+  using space_type = typename Law::space_type;
+  using Sp = space_type;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using angular = typename Sp::angular;
+
+  Law law;
+  bonds<Sp, Law> b;
+
+  explicit bond_forces(Law l) : law(std::move(l)) {}
+  bond_forces(Law l, bonds<Sp, Law> bb) : law(std::move(l)), b(std::move(bb)) {}
+
+  /// Bonds every pair in the particles' current configuration (the stress-free state).
+  void connect(const particles<Sp>& p, const std::vector<bond_pair>& pairs) { b.add_all(law, p, pairs); }
+
+  template <class Scene>
+  void prepare(Scene& s) {
+    if (!b.adjacency_valid(s.p.size())) b.build_adjacency(s.p.size());
+  }
+
+  template <class Scene>
+  void accumulate(Scene& s) {
+    constexpr bool damped = Scene::template has<rayleigh_damping<Sp>>;
+    S beta = S(0);
+    if constexpr (damped) beta = s.template get<rayleigh_damping<Sp>>().beta;
+    compute_bond_loads<damped>(s.p, beta);
+    gather(s.p);
+  }
+
+  /// Loop 1: loads of every bond (broken bonds carry none).
+  template <bool Damped>
+  void compute_bond_loads(const particles<Sp>& p, S beta = S(0)) {
+    const auto& x = p.x;
+    const auto& q = p.q;
+    detail::parallel_for(b.size(), [&](std::int64_t k) {
+      const auto& st = b.state[static_cast<std::size_t>(k)];
+      auto& out = b.load[static_cast<std::size_t>(k)];
+      if (st.broken) {
+        out = bond_load<Sp>{};
+        return;
+      }
+      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const auto d = Law::deform(st, x.col(i), x.col(j), q.col(i), q.col(j));
+      out = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+      if constexpr (Damped) {
+        const end_rates<Sp> r{p.v.col(i), p.v.col(j), p.w.col(i), p.w.col(j)};
+        const bond_load<Sp> dl = Law::damping(st, d.n, d.L, r, beta);
+        out.f += dl.f;
+        out.mi += dl.mi;
+        out.mj += dl.mj;
+      }
+    });
+  }
+
+  /// Loop 2: every particle adds its bonds' loads, in CSR (bond) order.
+  void gather(particles<Sp>& p) const {
+    detail::parallel_for(p.size(), [&](std::int64_t pi) {
+      vector f = vector::Zero();
+      angular t = angular::Zero();
+      for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+        const index code = b.entry[static_cast<std::size_t>(e)];
+        const bond_load<Sp>& l = b.load[static_cast<std::size_t>(code >> 1)];
+        if (code & 1) {
+          f += l.f;
+          t += l.mj;
+        } else {
+          f -= l.f;
+          t += l.mi;
+        }
+      }
+      p.f.col(pi) += f;
+      p.t.col(pi) += t;
+    });
+  }
+
+  /// Strain energy of the unbroken bonds (J).
+  template <class Scene>
+  S energy(const Scene& s) const {
+    const auto& p = s.p;
+    return detail::ordered_sum<S>(b.size(), S(0), [&](std::int64_t k) {
+      const auto& st = b.state[static_cast<std::size_t>(k)];
+      if (st.broken) return S(0);
+      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      return Law::energy(st, p.x.col(i), p.x.col(j), p.q.col(i), p.q.col(j));
+    });
+  }
+
+  /// Critical step estimate 2 / omega_max, omega_max^2 bounded per particle by the row
+  /// sums of the mass-scaled bond stiffness M^-1/2 K M^-1/2 in each bond's own frame
+  /// (Gershgorin), translational and rotational rows (docs/model.md, "Time step").
+  template <class Scene>
+  S stable_dt(const Scene& s) const {
+    const auto& p = s.p;
+    if (!b.adjacency_valid(p.size())) detail::fail("bond_forces: adjacency not built (call scene.prepare())");
+    const S w2 = detail::parallel_max<S>(p.size(), S(0), [&](std::int64_t pi) {
+      S trans = S(0), rot = S(0);
+      const S mp = p.mass(pi), Ip = p.inertia(pi);
+      for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+        const index code = b.entry[static_cast<std::size_t>(e)];
+        const auto& st = b.state[static_cast<std::size_t>(code >> 1)];
+        if (st.broken) continue;
+        const index o = b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1];
+        const S mo = p.mass(o), Io = p.inertia(o);
+        const beam_stiffness<S> k = Law::stiffness(st);
+        const S mm = S(1) / mp + S(1) / std::sqrt(mp * mo), II = S(1) / Ip + S(1) / std::sqrt(Ip * Io);
+        const S axial = k.axial * mm;
+        const S shear = k.shear * mm + k.coupling * (S(1) / std::sqrt(mp * Ip) + S(1) / std::sqrt(mp * Io));
+        const S bend = k.rot_self / Ip + k.rot_other / std::sqrt(Ip * Io) +
+                       k.coupling * (S(1) / std::sqrt(Ip * mp) + S(1) / std::sqrt(Ip * mo));
+        const S twist = k.twist * II;
+        trans += std::max(axial, shear);
+        rot += std::max(bend, twist);
+      }
+      return std::max(trans, rot);
+    });
+    return w2 > S(0) ? S(2) / std::sqrt(w2) : std::numeric_limits<S>::infinity();
+  }
+
+  /// Largest angular frequency of the estimate (rad/s), used by damping to turn ratios
+  /// into coefficients.
+  template <class Scene>
+  S omega_max(const Scene& s) const {
+    return S(2) / stable_dt(s);
+  }
+};
+
+}  // namespace beamdem

@@ -1,0 +1,131 @@
+// beamdem/integrate/relax.hpp: quasi-static relaxation by FIRE (fast inertial relaxation
+// engine, Bitzek et al. 2006), the quasi-static path for elastic fields.
+//
+// Velocity Verlet steps with the velocity mixed towards the force direction while the
+// power P = sum f.v + t.w is positive, the step growing up to dt_max; on P <= 0 the
+// velocities are zeroed and the step halved. Translational and rotational velocities are
+// mixed separately (their units differ). Converged when the residual
+//   r = sqrt(sum_free |f_i|^2 + |t_i / R_i|^2)
+// drops below tolerance * force_scale (force_scale in N: the applied load, say).
+#pragma once
+
+#include <beamdem/core/error.hpp>
+#include <beamdem/detail/parallel.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace beamdem {
+
+template <class S>
+struct relax_options {
+  S force_scale = S(1);   ///< N: the residual is compared with tolerance * force_scale
+  S tolerance = S(1e-8);  ///< relative residual at convergence
+  std::int64_t max_steps = 1000000;
+  S dt_fraction = S(0.5);      ///< initial step as a fraction of the critical step
+  S dt_max_fraction = S(0.9);  ///< largest step as a fraction of the critical step
+  bool throw_if_not_converged = true;
+};
+
+template <class S>
+struct relax_result {
+  std::int64_t steps = 0;
+  S residual = S(0);  ///< final relative residual r / force_scale
+  bool converged = false;
+};
+
+/// Residual force norm of the free particles (N), deterministic.
+template <class Scene>
+typename Scene::S residual_force(const Scene& s) {
+  using S = typename Scene::S;
+  const auto& p = s.p;
+  return std::sqrt(detail::ordered_sum<S>(p.size(), S(0), [&](std::int64_t i) {
+    if (p.inv_mass(i) == S(0)) return S(0);
+    return p.f.col(i).squaredNorm() + p.t.col(i).squaredNorm() / (p.radius(i) * p.radius(i));
+  }));
+}
+
+template <class Scene>
+relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Scene::S>& o = {}) {
+  using S = typename Scene::S;
+  require_positive("relax: force_scale (N)", o.force_scale);
+  require_positive("relax: tolerance", o.tolerance);
+  constexpr S f_inc = S(1.1), f_dec = S(0.5), alpha0 = S(0.1), f_alpha = S(0.99);
+  constexpr int n_min = 5;
+  auto& p = s.p;
+  s.prepare();
+  const S dt_crit = s.critical_dt();
+  if (!std::isfinite(dt_crit)) detail::fail("relax: the scene has no stiffness (critical step is infinite)");
+  const S dt_max = o.dt_max_fraction * dt_crit;
+  S dt = o.dt_fraction * dt_crit, alpha = alpha0;
+  int n_pos = 0;
+  p.v.setZero();
+  p.w.setZero();
+  s.compute_forces();
+  relax_result<S> r;
+  for (; r.steps < o.max_steps; ++r.steps) {
+    r.residual = residual_force(s) / o.force_scale;
+    if (!std::isfinite(r.residual))
+      detail::fail("relax: non-finite residual at step ", r.steps, " (dt = ", dt, " s, dt_crit = ", dt_crit, " s)");
+    if (r.residual <= o.tolerance) {
+      r.converged = true;
+      break;
+    }
+    // FIRE mixing with the forces at the current state
+    const S P = detail::ordered_sum<S>(p.size(), S(0), [&](std::int64_t i) {
+      return p.inv_mass(i) == S(0) ? S(0) : p.f.col(i).dot(p.v.col(i)) + p.t.col(i).dot(p.w.col(i));
+    });
+    if (P > S(0)) {
+      const auto norms = [&](auto&& a, auto&& b) {
+        return std::sqrt(detail::ordered_sum<S>(p.size(), S(0), [&](std::int64_t i) {
+          return p.inv_mass(i) == S(0) ? S(0) : S(a(i)) * S(b(i));
+        }));
+      };
+      const S vn = norms([&](auto i) { return p.v.col(i).norm(); }, [&](auto i) { return p.v.col(i).norm(); });
+      const S fn = norms([&](auto i) { return p.f.col(i).norm(); }, [&](auto i) { return p.f.col(i).norm(); });
+      const S wn = norms([&](auto i) { return p.w.col(i).norm(); }, [&](auto i) { return p.w.col(i).norm(); });
+      const S tn = norms([&](auto i) { return p.t.col(i).norm(); }, [&](auto i) { return p.t.col(i).norm(); });
+      const S cv = fn > S(0) ? alpha * vn / fn : S(0), cw = tn > S(0) ? alpha * wn / tn : S(0);
+      detail::parallel_for(p.size(), [&](std::int64_t i) {
+        if (p.inv_mass(i) == S(0)) return;
+        p.v.col(i) = (S(1) - alpha) * p.v.col(i) + cv * p.f.col(i);
+        p.w.col(i) = (S(1) - alpha) * p.w.col(i) + cw * p.t.col(i);
+      });
+      if (++n_pos > n_min) {
+        dt = std::min(dt * f_inc, dt_max);
+        alpha *= f_alpha;
+      }
+    } else {
+      dt *= f_dec;
+      alpha = alpha0;
+      n_pos = 0;
+      detail::parallel_for(p.size(), [&](std::int64_t i) {
+        if (p.inv_mass(i) == S(0)) return;
+        p.v.col(i).setZero();
+        p.w.col(i).setZero();
+      });
+    }
+    // semi-implicit Euler step (the MD part of FIRE)
+    detail::parallel_for(p.size(), [&](std::int64_t i) {
+      p.v.col(i) += (dt * p.inv_mass(i)) * p.f.col(i);
+      p.w.col(i) += (dt * p.inv_inertia(i)) * p.t.col(i);
+      p.x.col(i) += dt * p.v.col(i);
+      if constexpr (Scene::D == 2)
+        p.q(0, i) = wrap_angle(p.q(0, i) + p.w(0, i) * dt);
+      else {
+        const Eigen::Quaternion<S> q(p.q(3, i), p.q(0, i), p.q(1, i), p.q(2, i));
+        p.q.col(i) = advance(q, typename Scene::space_type::angular(p.w.col(i)), dt).coeffs();
+      }
+    });
+    s.compute_forces();
+  }
+  p.v.setZero();
+  p.w.setZero();
+  if (!r.converged && o.throw_if_not_converged)
+    detail::fail("relax: no equilibrium after max_steps = ", o.max_steps, " steps: relative residual ", r.residual,
+                 " is above the tolerance ", o.tolerance, " (force_scale ", o.force_scale, " N)");
+  return r;
+}
+
+}  // namespace beamdem

@@ -1,0 +1,276 @@
+// beamdem/laws/cohesive_beam.hpp: the Euler-Bernoulli cohesive beam between two particle
+// centres, with exact (co-rotational) large-rotation kinematics. docs/model.md, "Beam
+// bond", states the equations below in the same symbols.
+//
+// Parameters (symbols of docs/model.md):
+//   E_mu   local Young's modulus of the beam material (Pa)
+//   r_mu   dimensionless beam radius, a = r_mu (R_i + R_j) / 2
+//   nu_mu  beam Poisson ratio, only for the torsion modulus G_mu = E_mu / (2 (1 + nu_mu))
+//   S = pi a^2, I = pi a^4 / 4, J = 2 I, L0 = rest length (centre distance at creation)
+// Stiffnesses stored per bond: k_n = E S / L0, k_b = E I / L0, k_t = G J / L0.
+//
+// Kinematics (3D). Each end carries a material frame F_i = q_i r_i whose first axis
+// d_i = F_i e_x was the bond direction n0 at creation (r_i = q_i0^-1 Q0 is stored in the
+// body frame). With n = (x_j - x_i)/L the current chord:
+//   theta_i = angle(n -> d_i) * axis   (rotation vector carrying n onto d_i, |theta| < pi)
+//   phi     = twist between the frames' second axes after both are transported onto the
+//             plane normal to n by the minimal rotation d -> n
+//   delta   = L - L0
+// Loads on the particles (moments and the force on j; the force on i is -f):
+//   m_i = -k_b (4 theta_i + 2 theta_j) + k_t phi n
+//   m_j = -k_b (2 theta_i + 4 theta_j) - k_t phi n
+//   f   = -k_n delta n + n x (m_i + m_j) / L
+// so that m_i + m_j + (x_j - x_i) x f = 0 exactly (no net moment), and under small
+// perturbations the 12 x 12 Euler-Bernoulli stiffness (E S/L, G J/L, 4EI/L, 2EI/L,
+// 6EI/L^2, 12EI/L^3) is recovered. Strain energy
+//   U = k_n delta^2 / 2 + k_t phi^2 / 2 + k_b (2 |theta_i|^2 + 2 |theta_j|^2 + 2 theta_i . theta_j).
+// 2D is the same law restricted to the plane: theta_i = wrap(alpha_i + phi_i - beta)
+// with alpha_i the stored body-frame bond angle, phi_i the particle angle and beta the
+// chord angle; no torsion.
+#pragma once
+
+#include <beamdem/core/bonds.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+namespace beamdem {
+
+namespace detail {
+
+/// atan2(s, c) / s for the sine s and cosine c of an angle in (-pi, pi): the factor that
+/// turns a sine-weighted axis into a rotation vector. A short series of asin(s)/s for the
+/// common small angles (accurate to 1e-16 for s^2 < 2.5e-3, c > 0) avoids atan2 in the
+/// hot loop; the general branch handles any angle up to (not including) pi.
+template <class S>
+inline S angle_over_sine(S s, S c) {
+  const S s2 = s * s;
+  if (c > S(0) && s2 < S(2.5e-3))
+    return S(1) + s2 * (S(1) / S(6) + s2 * (S(3) / S(40) + s2 * (S(5) / S(112) + s2 * (S(35) / S(1152)))));
+  return std::atan2(s, c) / s;
+}
+
+/// x wrapped into (-pi, pi] for |x| < 3 pi (sums of wrapped angles), without remainder().
+template <class S>
+inline S fold_angle(S x) {
+  constexpr S pi = std::numbers::pi_v<S>;
+  if (x > pi) x -= S(2) * pi;
+  if (x > pi) x -= S(2) * pi;
+  if (x <= -pi) x += S(2) * pi;
+  if (x <= -pi) x += S(2) * pi;
+  return x;
+}
+
+}  // namespace detail
+
+/// Per-bond reference state of the cohesive beam (rest length, stiffnesses, reference
+/// directions in each particle's body frame, broken flag).
+template <Space Sp>
+struct cohesive_beam_state;
+
+template <std::floating_point S>
+struct cohesive_beam_state<space<2, S>> {
+  S L0, k_n, k_b;
+  S alpha_i, alpha_j;  ///< bond direction in the body frames of i and j (rad)
+  S a;                 ///< beam radius (m), for failure criteria and stress output
+  std::uint8_t broken = 0;
+};
+
+template <std::floating_point S>
+struct cohesive_beam_state<space<3, S>> {
+  S L0, k_n, k_b, k_t;
+  Eigen::Quaternion<S> r_i, r_j;  ///< reference frames in the body frames of i and j
+  S a;
+  std::uint8_t broken = 0;
+};
+
+/// Velocities of the two ends, for stiffness-proportional (Rayleigh) damping.
+template <Space Sp>
+struct end_rates {
+  typename Sp::vector vi, vj;
+  typename Sp::angular wi, wj;
+};
+
+/// Linearised stiffness coefficients of one bond (for the critical time step).
+template <class S>
+struct beam_stiffness {
+  S axial;      ///< E S / L
+  S shear;      ///< 12 E I / L^3
+  S coupling;   ///< 6 E I / L^2
+  S rot_self;   ///< 4 E I / L
+  S rot_other;  ///< 2 E I / L
+  S twist;      ///< G J / L (0 in 2D)
+};
+
+template <Space Sp>
+class cohesive_beam {
+public:
+  using space_type = Sp;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using angular = typename Sp::angular;
+  using orientation = typename Sp::orientation;
+  using state = cohesive_beam_state<Sp>;
+  static constexpr int D = Sp::dim;
+
+  /// E_mu (Pa) > 0, r_mu > 0, nu_mu in (-1, 0.5]; default nu_mu = 0.3 (docs/model.md).
+  explicit cohesive_beam(S E_mu, S r_mu, S nu_mu = S(0.3)) : E_mu_(E_mu), r_mu_(r_mu), nu_mu_(nu_mu) {
+    require_positive("cohesive_beam: E_mu (Pa)", E_mu);
+    require_positive("cohesive_beam: r_mu", r_mu);
+    if (!(nu_mu > S(-1) && nu_mu <= S(0.5)))
+      detail::fail("cohesive_beam: nu_mu = ", nu_mu, " must lie in (-1, 0.5]");
+  }
+
+  S E_mu() const { return E_mu_; }
+  S r_mu() const { return r_mu_; }
+  S nu_mu() const { return nu_mu_; }
+  S G_mu() const { return E_mu_ / (S(2) * (S(1) + nu_mu_)); }
+
+  /// Reference state of the bond (i, j) in the particles' current configuration.
+  state make_state(const particles<Sp>& p, index i, index j) const {
+    const vector dx = p.x.col(j) - p.x.col(i);
+    const S L0 = dx.norm();
+    if (!(L0 > S(0)) || !std::isfinite(L0))
+      detail::fail("cohesive_beam: rest length L0 = ", L0, " of bond (", i, ", ", j, ") must be finite and > 0");
+    const S a = r_mu_ * (p.radius(i) + p.radius(j)) / S(2);
+    constexpr S pi = std::numbers::pi_v<S>;
+    const S area = pi * a * a, I = pi * a * a * a * a / S(4);
+    state s{};
+    s.L0 = L0;
+    s.k_n = E_mu_ * area / L0;
+    s.k_b = E_mu_ * I / L0;
+    s.a = a;
+    if constexpr (D == 2) {
+      const S beta0 = std::atan2(dx.y(), dx.x());
+      s.alpha_i = wrap_angle(beta0 - p.q(0, i));
+      s.alpha_j = wrap_angle(beta0 - p.q(0, j));
+    } else {
+      s.k_t = G_mu() * S(2) * I / L0;
+      // Q0 maps e_x onto the bond direction; its other axes are any orthonormal pair.
+      const Eigen::Quaternion<S> Q0 = Eigen::Quaternion<S>::FromTwoVectors(vector::UnitX(), dx / L0);
+      s.r_i = p.orientation_of(i).conjugate() * Q0;
+      s.r_j = p.orientation_of(j).conjugate() * Q0;
+    }
+    return s;
+  }
+
+  static beam_stiffness<S> stiffness(const state& s) {
+    const S L = s.L0;
+    beam_stiffness<S> k{s.k_n, S(12) * s.k_b / (L * L), S(6) * s.k_b / L, S(4) * s.k_b, S(2) * s.k_b, S(0)};
+    if constexpr (D == 3) k.twist = s.k_t;
+    return k;
+  }
+
+  /// Generalised deformations of one bond: delta = L - L0, end rotations theta_i,
+  /// theta_j relative to the chord, twist phi (0 in 2D), chord n and length L.
+  struct deformation {
+    vector n;
+    S L, delta;
+    angular theta_i, theta_j;
+    S phi;
+  };
+
+  static deformation deform(const state& s, const vector& xi, const vector& xj, const auto& qi, const auto& qj) {
+    deformation d;
+    const vector dx = xj - xi;
+    d.L = dx.norm();
+    d.n = dx / d.L;
+    d.delta = d.L - s.L0;
+    if constexpr (D == 2) {
+      const S beta = std::atan2(dx.y(), dx.x());
+      d.theta_i(0) = detail::fold_angle(detail::fold_angle(qi(0) + s.alpha_i) - beta);
+      d.theta_j(0) = detail::fold_angle(detail::fold_angle(qj(0) + s.alpha_j) - beta);
+      d.phi = S(0);
+    } else {
+      const Eigen::Quaternion<S> Fi = Eigen::Quaternion<S>(qi(3), qi(0), qi(1), qi(2)) * s.r_i;
+      const Eigen::Quaternion<S> Fj = Eigen::Quaternion<S>(qj(3), qj(0), qj(1), qj(2)) * s.r_j;
+      const Eigen::Matrix<S, 3, 3> Ri = Fi.toRotationMatrix(), Rj = Fj.toRotationMatrix();
+      const vector di = Ri.col(0), dj = Rj.col(0), ei = Ri.col(1), ej = Rj.col(1);
+      const vector n = d.n;
+      // bending: rotation vector carrying n onto d
+      const vector ki = n.cross(di), kj = n.cross(dj);
+      const S ci = n.dot(di), cj = n.dot(dj);
+      d.theta_i = detail::angle_over_sine(ki.norm(), ci) * ki;
+      d.theta_j = detail::angle_over_sine(kj.norm(), cj) * kj;
+      // twist: transport e_i, e_j onto the plane normal to n by the minimal rotation d -> n,
+      // R w = c w + k' x w + k' (k' . w) / (1 + c) with k' = d x n = -k
+      const vector ti = ci * ei - ki.cross(ei) + ki * (ki.dot(ei) / (S(1) + ci));
+      const vector tj = cj * ej - kj.cross(ej) + kj * (kj.dot(ej) / (S(1) + cj));
+      const S sphi = n.dot(ti.cross(tj)), cphi = ti.dot(tj);
+      d.phi = detail::angle_over_sine(sphi, cphi) * sphi;
+    }
+    return d;
+  }
+
+  /// Loads from generalised deformations (or, for damping, their rates), in the world
+  /// frame. Exact moment balance by construction.
+  static bond_load<Sp> loads(const state& s, const vector& n, S L, S delta, const angular& theta_i,
+                             const angular& theta_j, S phi) {
+    bond_load<Sp> out;
+    out.mi = -s.k_b * (S(4) * theta_i + S(2) * theta_j);
+    out.mj = -s.k_b * (S(2) * theta_i + S(4) * theta_j);
+    if constexpr (D == 3) {
+      out.mi += s.k_t * phi * n;
+      out.mj -= s.k_t * phi * n;
+    }
+    const angular msum = out.mi + out.mj;
+    if constexpr (D == 2)
+      out.f = -s.k_n * delta * n - (msum(0) / L) * perp(n);
+    else
+      out.f = -s.k_n * delta * n + n.cross(msum) / L;
+    return out;
+  }
+
+  /// Elastic loads of one bond at the current configuration.
+  static bond_load<Sp> evaluate(const state& s, const vector& xi, const vector& xj, const auto& qi, const auto& qj) {
+    const deformation d = deform(s, xi, xj, qi, qj);
+    return loads(s, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+  }
+
+  /// Stiffness-proportional damping loads beta K v: the linearised beam stiffness applied
+  /// to the deformation rates (delta', theta_i', theta_j', phi') of the current velocities.
+  static bond_load<Sp> damping(const state& s, const vector& n, S L, const end_rates<Sp>& r, S beta) {
+    const vector dv = r.vj - r.vi;
+    const S ddelta = n.dot(dv);
+    const angular chord_rate = cross(n, dv) / L;  // rate of rotation of the chord
+    angular thi, thj;
+    S dphi = S(0);
+    if constexpr (D == 2) {
+      thi = r.wi - chord_rate;
+      thj = r.wj - chord_rate;
+    } else {
+      // bending rates: components of (w - chord rate) normal to n; twist rate: along n
+      const vector ai = r.wi - chord_rate, aj = r.wj - chord_rate;
+      thi = ai - n * n.dot(ai);
+      thj = aj - n * n.dot(aj);
+      dphi = n.dot(r.wj - r.wi);
+    }
+    return loads(s, n, L, beta * ddelta, beta * thi, beta * thj, beta * dphi);
+  }
+
+  /// Strain energy of one bond (J).
+  static S energy(const state& s, const vector& xi, const vector& xj, const auto& qi, const auto& qj) {
+    const deformation d = deform(s, xi, xj, qi, qj);
+    S U = s.k_n * d.delta * d.delta / S(2) +
+          s.k_b * (S(2) * d.theta_i.squaredNorm() + S(2) * d.theta_j.squaredNorm() + S(2) * d.theta_i.dot(d.theta_j));
+    if constexpr (D == 3) U += torsion_stiffness(s) * d.phi * d.phi / S(2);
+    return U;
+  }
+
+  /// Torsion asked of a 2D beam is a misuse caught at compile time.
+  template <int Dim = D>
+  static S torsion_stiffness(const state& s) {
+    static_assert(Dim == 3, "beamdem::cohesive_beam: torsion needs D == 3 (a 2D beam has no twist)");
+    if constexpr (Dim == 3) return s.k_t;
+    else return S(0);
+  }
+
+private:
+  S E_mu_, r_mu_, nu_mu_;
+};
+
+}  // namespace beamdem

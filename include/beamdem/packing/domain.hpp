@@ -1,0 +1,356 @@
+// beamdem/packing/domain.hpp: the bodies particles are packed into.
+//
+//   box<Sp>        axis-aligned box [lo, hi]
+//   cylinder<Sp>   3D: tablet of radius R, height h, axis z, centred at the origin, with an
+//                  optional central hole of radius a = lambda R; 2D: disc (alias disc<S>)
+//   prism<Sp, P>   3D: any Boost.Geometry polygon P (with holes) extruded over z in
+//                  [-h/2, h/2] (shaped tablets); 2D: the polygon itself
+//
+// A Domain is a type with these members (x a point, R a radius, all in m):
+//   volume()              volume (3D) or area (2D) of the body
+//   distance(x)           clearance: signed distance to the boundary, > 0 inside. Exact
+//                         inside the body, 1-Lipschitz everywhere (a point moved by s
+//                         changes it by at most s), which the packer relies on.
+//   wall(x)               {distance, normal}: the clearance and its gradient (unit, points
+//                         into the body), i.e. the direction a wall pushes a particle
+//   contains(x, R)        the sphere lies fully in the body: distance(x) >= R
+//   bounds()              axis-aligned bounding box {lo, hi}
+//   segment_inside(a, b)  for a, b in the body: the straight segment stays in the body
+//                         (does not cross a hole or a re-entrant notch); bonds use it
+#pragma once
+
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/space.hpp>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace beamdem {
+
+template <Space Sp>
+struct aabb {
+  typename Sp::vector lo, hi;
+};
+
+template <Space Sp>
+struct wall_point {
+  typename Sp::scalar distance;  ///< clearance (m), > 0 inside
+  typename Sp::vector normal;    ///< unit gradient of the clearance, into the body
+};
+
+/// The contract is written out in the file comment.
+template <class T>
+concept Domain = requires(const T& d, const typename T::space_type::vector& x, typename T::space_type::scalar R) {
+  requires Space<typename T::space_type>;
+  { d.volume() } -> std::convertible_to<typename T::space_type::scalar>;
+  { d.distance(x) } -> std::convertible_to<typename T::space_type::scalar>;
+  { d.wall(x) } -> std::same_as<wall_point<typename T::space_type>>;
+  { d.contains(x, R) } -> std::same_as<bool>;
+  { d.bounds() } -> std::same_as<aabb<typename T::space_type>>;
+  { d.segment_inside(x, x) } -> std::same_as<bool>;
+};
+
+namespace detail {
+
+/// Distance from point p to segment [a, b] in the plane, and the closest point.
+template <class S>
+S segment_distance(S px, S py, S ax, S ay, S bx, S by, S& cx, S& cy) {
+  const S ex = bx - ax, ey = by - ay;
+  const S l2 = ex * ex + ey * ey;
+  S t = l2 > S(0) ? ((px - ax) * ex + (py - ay) * ey) / l2 : S(0);
+  t = std::clamp(t, S(0), S(1));
+  cx = ax + t * ex;
+  cy = ay + t * ey;
+  return std::hypot(px - cx, py - cy);
+}
+
+/// Segments [p, q] and [a, b] cross (share a point other than by collinear touching).
+template <class S>
+bool segments_cross(S px, S py, S qx, S qy, S ax, S ay, S bx, S by) {
+  auto orient = [](S ux, S uy, S vx, S vy, S wx, S wy) { return (vx - ux) * (wy - uy) - (vy - uy) * (wx - ux); };
+  const S d1 = orient(ax, ay, bx, by, px, py), d2 = orient(ax, ay, bx, by, qx, qy);
+  const S d3 = orient(px, py, qx, qy, ax, ay), d4 = orient(px, py, qx, qy, bx, by);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+/// Squared distance from the origin to segment [a, b] in the plane.
+template <class S>
+S origin_segment_distance2(S ax, S ay, S bx, S by) {
+  S cx, cy;
+  segment_distance(S(0), S(0), ax, ay, bx, by, cx, cy);
+  return cx * cx + cy * cy;
+}
+
+}  // namespace detail
+
+// ------------------------------------------------------------------------------ box
+
+template <Space Sp>
+class box {
+public:
+  using space_type = Sp;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  static constexpr int D = Sp::dim;
+
+  box(const vector& lo, const vector& hi) : lo_(lo), hi_(hi) {
+    for (int d = 0; d < D; ++d)
+      if (!(hi(d) > lo(d)) || !std::isfinite(double(lo(d))) || !std::isfinite(double(hi(d))))
+        detail::fail("box: upper corner coordinate ", d, " = ", hi(d), " must be finite and > lower corner ", lo(d));
+  }
+
+  S volume() const { return (hi_ - lo_).prod(); }
+  S distance(const vector& x) const { return wall(x).distance; }
+  wall_point<Sp> wall(const vector& x) const {
+    wall_point<Sp> w{std::numeric_limits<S>::max(), vector::Zero()};
+    int best = 0;
+    S sign = S(1);
+    for (int d = 0; d < D; ++d) {
+      const S a = x(d) - lo_(d), b = hi_(d) - x(d);
+      if (a < w.distance) w.distance = a, best = d, sign = S(1);
+      if (b < w.distance) w.distance = b, best = d, sign = S(-1);
+    }
+    w.normal(best) = sign;
+    return w;
+  }
+  bool contains(const vector& x, S R) const { return distance(x) >= R; }
+  aabb<Sp> bounds() const { return {lo_, hi_}; }
+  bool segment_inside(const vector&, const vector&) const { return true; }  // convex
+
+private:
+  vector lo_, hi_;
+};
+
+// ------------------------------------------------------------------------- cylinder
+
+/// 3D: tablet x^2 + y^2 <= R^2, |z| <= h/2, minus the hole x^2 + y^2 < a^2 (a = lambda R).
+/// 2D: the disc (annulus) of the same radii.
+template <Space Sp>
+class cylinder {
+public:
+  using space_type = Sp;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  static constexpr int D = Sp::dim;
+
+  /// 3D tablet: radius R, height h, hole ratio lambda in [0, 1).
+  cylinder(S R, S h, S lambda = S(0))
+    requires(D == 3)
+      : R_(R), h_(h), lambda_(lambda) {
+    require_positive("cylinder height h", h);
+    check();
+  }
+  /// 2D disc: radius R, hole ratio lambda in [0, 1).
+  explicit cylinder(S R, S lambda = S(0))
+    requires(D == 2)
+      : R_(R), h_(S(1)), lambda_(lambda) {
+    check();
+  }
+
+  S radius() const { return R_; }
+  S height() const { return h_; }  ///< 1 in 2D
+  S lambda() const { return lambda_; }
+  S hole_radius() const { return a_; }
+
+  S volume() const {
+    const S area = std::numbers::pi_v<S> * (R_ * R_ - a_ * a_);
+    return D == 3 ? area * h_ : area;
+  }
+  S distance(const vector& x) const {
+    const S r = std::hypot(x(0), x(1));
+    S d = R_ - r;
+    if (a_ > S(0)) d = std::min(d, r - a_);
+    if constexpr (D == 3) d = std::min({d, x(2) + h_ / 2, h_ / 2 - x(2)});
+    return d;
+  }
+  wall_point<Sp> wall(const vector& x) const {
+    const S r = std::hypot(x(0), x(1));
+    vector e = vector::Zero();  // radial unit vector
+    if (r > S(0)) {
+      e(0) = x(0) / r;
+      e(1) = x(1) / r;
+    } else {
+      e(0) = S(1);
+    }
+    wall_point<Sp> w{R_ - r, -e};
+    if (a_ > S(0) && r - a_ < w.distance) w = {r - a_, e};
+    if constexpr (D == 3) {
+      if (x(2) + h_ / 2 < w.distance) w = {x(2) + h_ / 2, vector(S(0), S(0), S(1))};
+      if (h_ / 2 - x(2) < w.distance) w = {h_ / 2 - x(2), vector(S(0), S(0), S(-1))};
+    }
+    return w;
+  }
+  bool contains(const vector& x, S R) const { return distance(x) >= R; }
+  aabb<Sp> bounds() const {
+    vector lo, hi;
+    lo(0) = lo(1) = -R_;
+    hi(0) = hi(1) = R_;
+    if constexpr (D == 3) lo(2) = -h_ / 2, hi(2) = h_ / 2;
+    return {lo, hi};
+  }
+  /// The body minus the hole is convex outside the hole: only the hole can cut a segment.
+  bool segment_inside(const vector& a, const vector& b) const {
+    if (a_ == S(0)) return true;
+    return detail::origin_segment_distance2(a(0), a(1), b(0), b(1)) >= a_ * a_;
+  }
+
+private:
+  void check() {
+    require_positive("cylinder radius R", R_);
+    require_in_half_open("hole ratio lambda = a / R", lambda_, S(0), S(1));
+    a_ = lambda_ * R_;
+  }
+  S R_, h_, lambda_, a_ = S(0);
+};
+
+template <std::floating_point S>
+using disc = cylinder<space<2, S>>;
+
+// ---------------------------------------------------------------------------- prism
+
+/// Boost.Geometry polygon (clockwise outer ring, counter-clockwise holes, closed: the
+/// Boost default; the orientation is not relied upon) in the xy plane, in m.
+template <class S = double>
+using polygon = boost::geometry::model::polygon<boost::geometry::model::d2::point_xy<S>>;
+
+/// 3D: the polygon extruded over |z| <= h/2. 2D: the polygon.
+/// Cost: distance() is O(number of polygon edges); the packer calls it only for
+/// particles near a wall.
+template <Space Sp, class Polygon = polygon<double>>
+class prism {
+public:
+  using space_type = Sp;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  static constexpr int D = Sp::dim;
+
+  prism(const Polygon& poly, S h)
+    requires(D == 3)
+      : h_(h) {
+    require_positive("prism height h", h);
+    init(poly);
+  }
+  explicit prism(const Polygon& poly)
+    requires(D == 2)
+      : h_(S(1)) {
+    init(poly);
+  }
+
+  S height() const { return h_; }
+  S area() const { return area_; }
+  S volume() const { return D == 3 ? area_ * h_ : area_; }
+  S distance(const vector& x) const { return wall(x).distance; }
+  wall_point<Sp> wall(const vector& x) const {
+    const S px = x(0), py = x(1);
+    S best = std::numeric_limits<S>::max(), bx = 0, by = 0;
+    std::size_t bk = 0;
+    for (std::size_t k = 0; k < ax_.size(); ++k) {
+      S cx, cy;
+      const S dk = detail::segment_distance(px, py, ax_[k], ay_[k], bx_[k], by_[k], cx, cy);
+      if (dk < best) best = dk, bx = cx, by = cy, bk = k;
+    }
+    const bool in = inside_xy(px, py);
+    vector n = vector::Zero();
+    if (best > S(0)) {
+      n(0) = (px - bx) / best;
+      n(1) = (py - by) / best;
+      if (!in) n = -n;
+    } else {  // on the edge: its normal, pointing to the inside side
+      const S ex = bx_[bk] - ax_[bk], ey = by_[bk] - ay_[bk], l = std::hypot(ex, ey);
+      n(0) = -ey / l;
+      n(1) = ex / l;
+      if (!inside_xy(px + n(0) * l * S(1e-6), py + n(1) * l * S(1e-6))) n = -n;
+    }
+    wall_point<Sp> w{in ? best : -best, n};
+    if constexpr (D == 3) {
+      if (x(2) + h_ / 2 < w.distance) w = {x(2) + h_ / 2, vector(S(0), S(0), S(1))};
+      if (h_ / 2 - x(2) < w.distance) w = {h_ / 2 - x(2), vector(S(0), S(0), S(-1))};
+    }
+    return w;
+  }
+  bool contains(const vector& x, S R) const { return distance(x) >= R; }
+  aabb<Sp> bounds() const { return {lo_, hi_}; }
+  bool segment_inside(const vector& a, const vector& b) const {
+    for (std::size_t k = 0; k < ax_.size(); ++k)
+      if (detail::segments_cross(a(0), a(1), b(0), b(1), ax_[k], ay_[k], bx_[k], by_[k])) return false;
+    return inside_xy((a(0) + b(0)) / 2, (a(1) + b(1)) / 2);
+  }
+
+private:
+  // Even-odd crossing number over every ring: inside the outer ring and outside the holes.
+  bool inside_xy(S px, S py) const {
+    bool in = false;
+    for (std::size_t k = 0; k < ax_.size(); ++k) {
+      const S ay = ay_[k], by = by_[k];
+      if ((ay > py) != (by > py)) {
+        const S xc = ax_[k] + (py - ay) / (by - ay) * (bx_[k] - ax_[k]);
+        if (px < xc) in = !in;
+      }
+    }
+    return in;
+  }
+  template <class Ring>
+  S add_ring(const Ring& ring) {
+    namespace bg = boost::geometry;
+    std::vector<std::pair<S, S>> pts;
+    for (const auto& p : ring) pts.emplace_back(S(bg::get<0>(p)), S(bg::get<1>(p)));
+    if (pts.size() >= 2 && pts.front() == pts.back()) pts.pop_back();  // closed ring
+    if (pts.size() < 3) detail::fail("prism: a polygon ring has ", pts.size(), " distinct points; it needs >= 3");
+    S twice_area = 0;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const auto& p = pts[k];
+      const auto& q = pts[(k + 1) % pts.size()];
+      ax_.push_back(p.first), ay_.push_back(p.second), bx_.push_back(q.first), by_.push_back(q.second);
+      twice_area += p.first * q.second - q.first * p.second;
+    }
+    return std::abs(twice_area) / 2;
+  }
+  void init(const Polygon& poly) {
+    namespace bg = boost::geometry;
+    std::string why;
+    if (!bg::is_valid(poly, why)) {
+      Polygon fixed = poly;
+      bg::correct(fixed);
+      if (!bg::is_valid(fixed, why)) detail::fail("prism: the polygon is not valid (Boost.Geometry: ", why, ")");
+    }
+    area_ = add_ring(bg::exterior_ring(poly));
+    const std::size_t outer = ax_.size();
+    for (const auto& hole : bg::interior_rings(poly)) area_ -= add_ring(hole);
+    require_positive("prism polygon area", area_);
+    lo_ = vector::Zero(), hi_ = vector::Zero();
+    lo_(0) = *std::min_element(ax_.begin(), ax_.begin() + outer);
+    hi_(0) = *std::max_element(ax_.begin(), ax_.begin() + outer);
+    lo_(1) = *std::min_element(ay_.begin(), ay_.begin() + outer);
+    hi_(1) = *std::max_element(ay_.begin(), ay_.begin() + outer);
+    if constexpr (D == 3) lo_(2) = -h_ / 2, hi_(2) = h_ / 2;
+  }
+
+  S h_, area_ = 0;
+  std::vector<S> ax_, ay_, bx_, by_;  ///< every ring edge [a, b]
+  vector lo_, hi_;
+};
+
+/// Appends a closed regular n-gon inscribed in the circle (cx, cy, r) to a ring, for
+/// polygons with round parts: append_circle(p.outer(), 0., 0., R, 256, true) for a
+/// clockwise outer ring, append_circle(p.inners().emplace_back(), ..., false) for a hole.
+template <class Ring, class S>
+void append_circle(Ring& ring, S cx, S cy, S r, int n, bool clockwise) {
+  using P = typename Ring::value_type;
+  const std::size_t first = ring.size();
+  for (int k = 0; k < n; ++k) {
+    const S t = S(2) * std::numbers::pi_v<S> * S(clockwise ? n - k : k) / S(n);
+    ring.push_back(P(cx + r * std::cos(t), cy + r * std::sin(t)));
+  }
+  ring.push_back(ring[first]);  // closed, as Boost.Geometry's default polygon expects
+}
+
+}  // namespace beamdem

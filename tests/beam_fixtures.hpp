@@ -1,0 +1,66 @@
+// Test fixtures: small bonded systems built without the packer.
+#pragma once
+
+#include <beamdem/beamdem.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+namespace beamdem::test {
+
+/// Closed-form Euler-Bernoulli section properties of a beam of radius a.
+struct section {
+  double a, S, I, J;
+  explicit section(double a_) : a(a_), S(std::numbers::pi * a_ * a_), I(std::numbers::pi * std::pow(a_, 4) / 4), J(2 * I) {}
+};
+
+template <class Sp>
+typename Sp::vector vec(double x, double y, double z = 0) {
+  typename Sp::vector v;
+  v(0) = static_cast<typename Sp::scalar>(x);
+  v(1) = static_cast<typename Sp::scalar>(y);
+  if constexpr (Sp::dim == 3) v(2) = static_cast<typename Sp::scalar>(z);
+  return v;
+}
+
+/// Orientation turned by `angle` about z (2D) or about `axis` (3D).
+template <class Sp>
+typename Sp::orientation turned(double angle, Eigen::Vector3d axis = Eigen::Vector3d::UnitZ()) {
+  using S = typename Sp::scalar;
+  if constexpr (Sp::dim == 2)
+    return typename Sp::orientation(static_cast<S>(angle));
+  else
+    return typename Sp::orientation(Eigen::AngleAxis<S>(static_cast<S>(angle), axis.normalized().cast<S>()));
+}
+
+/// A jittered cubic (square) lattice of polydisperse spheres, nx x ny (x nz) sites of
+/// spacing h, bonded to neighbours closer than 1.5 h. Deterministic from the seed.
+template <class Sp>
+struct lattice_cluster {
+  particles<Sp> p;
+  std::vector<bond_pair> pairs;
+
+  lattice_cluster(int nx, int ny, int nz, double h, double rho, unsigned seed, double jitter = 0.1) {
+    std::mt19937_64 gen(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int nzz = Sp::dim == 3 ? nz : 1;
+    p.resize(nx * ny * nzz);
+    index k = 0;
+    for (int iz = 0; iz < nzz; ++iz)
+      for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix, ++k) {
+          const double R = h * (0.4 + 0.08 * u(gen));
+          auto x = vec<Sp>(h * (ix + jitter * u(gen)), h * (iy + jitter * u(gen)),
+                           Sp::dim == 3 ? h * (iz + jitter * u(gen)) : 0.0);
+          p.set(k, x, static_cast<typename Sp::scalar>(R), static_cast<typename Sp::scalar>(rho));
+        }
+    const double cut = 1.5 * h;
+    for (index i = 0; i < p.size(); ++i)
+      for (index j = i + 1; j < p.size(); ++j)
+        if ((p.x.col(j) - p.x.col(i)).template cast<double>().norm() < cut) pairs.push_back({i, j});
+  }
+};
+
+}  // namespace beamdem::test
