@@ -32,6 +32,7 @@
 #include <concepts>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace beamdem::analytic {
@@ -176,10 +177,9 @@ auto magnitude(const V& v) {
     return v.max_abs();
 }
 
-/// Integral of f over [a, b] to absolute accuracy ~abs_tol, bisecting where the embedded
-/// Gauss estimate disagrees; `depth` caps the bisection (integrable end singularities).
+/// One Gauss-Kronrod (7, 15) panel on [a, b]: the Kronrod value and |Kronrod - Gauss|.
 template <class S, class V, class F>
-V integrate_gk(const F& f, S a, S b, S abs_tol, int depth = 40) {
+std::pair<V, S> gk15_panel(const F& f, S a, S b) {
   const S m = S(0.5) * (a + b), hl = S(0.5) * (b - a);
   V kron = V{}, gauss = V{};
   for (int i = 0; i < 8; ++i) {
@@ -197,11 +197,48 @@ V integrate_gk(const F& f, S a, S b, S abs_tol, int depth = 40) {
   }
   kron = hl * kron;
   gauss = hl * gauss;
-  const S err = static_cast<S>(magnitude(kron - gauss));
-  if (depth <= 0 || err <= abs_tol || !(std::abs(hl) > std::abs(m) * std::numeric_limits<S>::epsilon() * S(16)))
-    return kron;
-  return integrate_gk<S, V>(f, a, m, S(0.5) * abs_tol, depth - 1) +
-         integrate_gk<S, V>(f, m, b, S(0.5) * abs_tol, depth - 1);
+  return {kron, static_cast<S>(magnitude(kron - gauss))};
+}
+
+/// Integral of f over [a, b] to absolute accuracy ~abs_tol: globally adaptive (the panel
+/// with the largest error estimate is bisected next, as QUADPACK's QAG), so integrable end
+/// singularities (log, 1/sqrt) converge; at most max_panels panels.
+template <class S, class V, class F>
+V integrate_gk(const F& f, S a, S b, S abs_tol, int max_panels = 400) {
+  struct panel {
+    S a, b;
+    V v;
+    S err;
+  };
+  std::vector<panel> heap;
+  auto less = [](const panel& x, const panel& y) { return x.err < y.err; };
+  {
+    auto [v, e] = gk15_panel<S, V>(f, a, b);
+    heap.push_back({a, b, v, e});
+  }
+  S total_err = heap.front().err;
+  while (total_err > abs_tol && static_cast<int>(heap.size()) < max_panels) {
+    std::pop_heap(heap.begin(), heap.end(), less);
+    const panel p = heap.back();
+    heap.pop_back();
+    const S m = S(0.5) * (p.a + p.b);
+    if (!(m > p.a && m < p.b)) {  // cannot split further in this precision
+      heap.push_back(p);
+      std::push_heap(heap.begin(), heap.end(), less);
+      break;
+    }
+    auto [v1, e1] = gk15_panel<S, V>(f, p.a, m);
+    auto [v2, e2] = gk15_panel<S, V>(f, m, p.b);
+    heap.push_back({p.a, m, v1, e1});
+    std::push_heap(heap.begin(), heap.end(), less);
+    heap.push_back({m, p.b, v2, e2});
+    std::push_heap(heap.begin(), heap.end(), less);
+    total_err = S(0);
+    for (const panel& q : heap) total_err += q.err;
+  }
+  V total = V{};
+  for (const panel& q : heap) total += q.v;
+  return total;
 }
 
 /// Angles phi (in (-pi, pi]) where the circle (c, r1) meets the circle (0, r2).
@@ -309,7 +346,7 @@ halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R
       auto g = [&](S rho) -> acc {
         return {(rho / stress_scale) * field(cx + rho * ex, cy + rho * ey), rho};
       };
-      total += detail::integrate_gk<S, acc>(g, lo, hi, S(0.05) * tol / (S(2) * pi), 30);
+      total += detail::integrate_gk<S, acc>(g, lo, hi, S(0.05) * tol / (S(2) * pi), 200);
     }
     return total;
   };
@@ -340,7 +377,7 @@ halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R
   std::sort(cuts.begin(), cuts.end());
   acc total;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
-    if (cuts[i + 1] > cuts[i]) total += detail::integrate_gk<S, acc>(ray, cuts[i], cuts[i + 1], S(0.5) * tol, 30);
+    if (cuts[i + 1] > cuts[i]) total += detail::integrate_gk<S, acc>(ray, cuts[i], cuts[i + 1], S(0.5) * tol / S(cuts.size()), 400);
   if (!(total.area > S(0))) beamdem::detail::fail(who, ": the clipped halo has zero area");
   return {(stress_scale / total.area) * total.s, total.area};
 }
