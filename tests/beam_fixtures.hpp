@@ -47,7 +47,7 @@ struct lattice_cluster {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const int nzz = Sp::dim == 3 ? nz : 1;
     p.resize(nx * ny * nzz);
-    index k = 0;
+    beamdem::index k = 0;
     for (int iz = 0; iz < nzz; ++iz)
       for (int iy = 0; iy < ny; ++iy)
         for (int ix = 0; ix < nx; ++ix, ++k) {
@@ -57,8 +57,8 @@ struct lattice_cluster {
           p.set(k, x, static_cast<typename Sp::scalar>(R), static_cast<typename Sp::scalar>(rho));
         }
     const double cut = 1.5 * h;
-    for (index i = 0; i < p.size(); ++i)
-      for (index j = i + 1; j < p.size(); ++j)
+    for (beamdem::index i = 0; i < p.size(); ++i)
+      for (beamdem::index j = i + 1; j < p.size(); ++j)
         if ((p.x.col(j) - p.x.col(i)).template cast<double>().norm() < cut) pairs.push_back({i, j});
   }
 };

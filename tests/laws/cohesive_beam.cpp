@@ -94,7 +94,8 @@ TEMPLATE_TEST_CASE_SIG("cohesive_beam: transverse offset gives 12EI/L^3 and 6EI/
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("cohesive_beam: torsion gives G J / L", "[laws]", (typename S), float, double) {
+TEMPLATE_TEST_CASE("cohesive_beam: torsion gives G J / L", "[laws]", float, double) {
+  using S = TestType;
   using Sp = space<3, S>;
   single_beam<Sp> b;
   const double th = b.eps();

@@ -1,0 +1,56 @@
+// Quasi-static relaxation (FIRE): a straight chain cantilever under a tip load deflects
+// P L^3 / (3 E I), the Euler-Bernoulli result (the beam elements are exact for a cubic
+// deflection, so the chain reproduces it up to the relaxation tolerance and the small
+// geometric nonlinearity of the load).
+#include "beam_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace beamdem;
+
+TEMPLATE_TEST_CASE_SIG("relax: chain cantilever deflects P L^3 / (3 E I)", "[integrate][relax]", BEAMDEM_ALL_SPACES) {
+  using Sp = space<D, S>;
+  using law = cohesive_beam<Sp>;
+  using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
+  const int n = 21;  // 20 beams
+  const double R = 1e-3, E = 2e9, r_mu = 0.5;
+  sc s{particles<Sp>{}, bond_forces<law>(law(S(E), S(r_mu))), external_loads<Sp>{}};
+  s.p.resize(n);
+  std::vector<bond_pair> pairs;
+  for (int k = 0; k < n; ++k) {
+    s.p.set(k, test::vec<Sp>(2 * R * k, 0, 0), S(R), S(1500));
+    if (k > 0) pairs.push_back({k - 1, k});
+  }
+  s.p.prescribe(0);  // clamped: no translation, no rotation
+  s.template get<bond_forces<law>>().connect(s.p, pairs);
+  const double L = 2 * R * (n - 1), EI = E * test::section(r_mu * R).I;
+  const double P = 1e-4 * 3 * EI / (L * L);  // tip deflection 1e-4 L: geometrically linear
+  const int dir = D == 3 ? 2 : 1;
+  typename Sp::vector F = Sp::vector::Zero();
+  F(dir) = S(P);
+  s.template get<external_loads<Sp>>().add(n - 1, F);
+  relax_options<S> o;
+  o.force_scale = S(P);
+  o.tolerance = S(sizeof(S) == 4 ? 1e-3 : 1e-7);
+  o.max_steps = 2000000;
+  const auto r = relax(s, o);
+  const double w = s.p.x(dir, n - 1), w_theory = P * L * L * L / (3 * EI);
+  const double theta = s.template get<bond_forces<law>>().b.size();
+  INFO("steps " << r.steps << ", residual " << r.residual << ", deflection " << w << " vs " << w_theory << " " << theta);
+  CHECK(r.converged);
+  CHECK(std::abs(w - w_theory) / w_theory < 0.01);
+}
+
+TEST_CASE("relax: a scene that cannot reach equilibrium is an error", "[integrate][relax][errors]") {
+  using Sp = space<2, double>;
+  using law = cohesive_beam<Sp>;
+  scene<Sp, bond_forces<law>, external_loads<Sp>> s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), {}};
+  s.p.add(Sp::vector(0, 0), 1e-3, 1500);
+  s.p.add(Sp::vector(2e-3, 0), 1e-3, 1500);
+  s.get<bond_forces<law>>().connect(s.p, {{0, 1}});
+  s.get<external_loads<Sp>>().add(1, Sp::vector(1.0, 0));  // pulls the free pair away: no equilibrium
+  relax_options<double> o;
+  o.max_steps = 2000;
+  CHECK_THROWS_WITH(relax(s, o), Catch::Contains("no equilibrium after max_steps = 2000"));
+}

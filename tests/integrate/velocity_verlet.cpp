@@ -1,0 +1,175 @@
+// Velocity Verlet on bonded clusters: energy conservation at half the critical step,
+// detected instability above it, time-step errors, and Rayleigh damping against the
+// logarithmic decrement of a damped oscillator.
+#include "beam_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+#if defined(BEAMDEM_FPE_TRAPS) && defined(__GLIBC__)
+#include <fenv.h>
+#endif
+
+using namespace beamdem;
+
+namespace {
+
+template <class Sp, class... Extra>
+using beam_scene = scene<Sp, bond_forces<cohesive_beam<Sp>>, Extra...>;
+
+/// A bonded cluster (jittered lattice, face and in-plane diagonal neighbours) released
+/// with a smooth velocity field: a long-wave shear and a twist, as a tablet ringing after
+/// impact. Energy sits in the resolved (low) modes, as in the physical runs.
+template <class Sp>
+beam_scene<Sp> ringing_cluster(int n, unsigned seed) {
+  using S = typename Sp::scalar;
+  const double h = 2e-3;
+  test::lattice_cluster<Sp> c(n, n, n, h, 1500, seed, 0.1);
+  beam_scene<Sp> s{c.p, bond_forces<cohesive_beam<Sp>>(cohesive_beam<Sp>(S(2e9), S(0.5)))};
+  s.template get<bond_forces<cohesive_beam<Sp>>>().connect(s.p, c.pairs);
+  const double Lx = n * h;
+  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+    const double x = s.p.x(0, i) / Lx, y = s.p.x(1, i) / Lx;
+    s.p.v(1, i) = S(0.05 * std::sin(std::numbers::pi * x));
+    s.p.v(0, i) = S(0.03 * std::cos(std::numbers::pi * y));
+    if constexpr (Sp::dim == 3) s.p.v(2, i) = S(0.02 * std::sin(2 * std::numbers::pi * x * y));
+  }
+  return s;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("velocity_verlet: undamped cluster at half the critical step conserves energy", "[integrate]",
+                       ((int D), D), 2, 3) {
+  using Sp = space<D, double>;
+  auto s = ringing_cluster<Sp>(D == 2 ? 45 : 13, 17);
+  REQUIRE(s.p.size() >= 2000);
+  velocity_verlet vv(s, 0.5 * s.critical_dt());
+  const double E0 = s.total_energy();
+  REQUIRE(E0 > 0);
+  const std::int64_t steps = std::max<std::int64_t>(2000, std::int64_t(100000 * test::scale()));
+  double worst = 0, first_half = 0, second_half = 0;
+  const int blocks = 100;
+  for (int b = 0; b < blocks; ++b) {
+    vv.run(steps / blocks);
+    const double err = std::abs(s.total_energy() - E0) / E0;
+    worst = std::max(worst, err);
+    (b < blocks / 2 ? first_half : second_half) = std::max(b < blocks / 2 ? first_half : second_half, err);
+  }
+  INFO("particles " << s.p.size() << ", steps " << steps << ", worst relative energy error " << worst
+                    << ", first half " << first_half << ", second half " << second_half);
+  CHECK(worst < 1e-3);
+  // bounded, no secular drift: the second half of the run is no worse than twice the first
+  CHECK(second_half < 2 * first_half + 1e-6);
+}
+
+TEMPLATE_TEST_CASE_SIG("velocity_verlet: 1.5x the critical step is detected as unstable", "[integrate][errors]",
+                       BEAMDEM_ALL_SPACES) {
+  using Sp = space<D, S>;
+#if defined(BEAMDEM_FPE_TRAPS) && defined(__GLIBC__)
+  // this run diverges on purpose: the integrator, not the trap, must report it
+  const int traps = fedisableexcept(FE_ALL_EXCEPT);
+#endif
+  auto s = ringing_cluster<Sp>(D == 2 ? 20 : 8, 5);
+  const S dt = S(1.5) * s.critical_dt();
+  velocity_verlet vv(s, dt, dt_check::allow_above_critical);
+  CHECK_THROWS_WITH(vv.run(100000), Catch::Contains("unstable integration") && Catch::Contains("dt / dt_crit = 1.5"));
+#if defined(BEAMDEM_FPE_TRAPS) && defined(__GLIBC__)
+  feclearexcept(FE_ALL_EXCEPT);
+  feenableexcept(traps);
+#endif
+}
+
+TEMPLATE_TEST_CASE_SIG("velocity_verlet: the time step is checked", "[integrate][errors]", BEAMDEM_ALL_SPACES) {
+  using Sp = space<D, S>;
+  auto s = ringing_cluster<Sp>(4, 1);
+  const S dtc = s.critical_dt();
+  REQUIRE(std::isfinite(dtc));
+  CHECK_THROWS_WITH(velocity_verlet(s, S(0)), Catch::Contains("time step dt (s) = 0") && Catch::Contains("> 0"));
+  CHECK_THROWS_WITH(velocity_verlet(s, S(-1e-9)), Catch::Contains("dt (s) = -1e-09"));
+  CHECK_THROWS_WITH(velocity_verlet(s, S(1.01) * dtc), Catch::Contains("exceeds the critical step estimate") &&
+                                                            Catch::Contains("allow_above_critical"));
+  CHECK_NOTHROW(velocity_verlet(s, S(0.99) * dtc));
+  CHECK_NOTHROW(velocity_verlet(s, S(1.2) * dtc, dt_check::allow_above_critical));
+}
+
+TEMPLATE_TEST_CASE_SIG("velocity_verlet: a rigidly spinning cluster keeps its shape and energy", "[integrate]",
+                       BEAMDEM_ALL_SPACES) {
+  // large rigid rotation: many full turns; the co-rotational beam must not load up
+  using Sp = space<D, S>;
+  using V = typename Sp::vector;
+  test::lattice_cluster<Sp> c(4, 4, 3, 2e-3, 1500, 2, 0.1);
+  beam_scene<Sp> s{c.p, bond_forces<cohesive_beam<Sp>>(cohesive_beam<Sp>(S(2e9), S(0.5)))};
+  s.template get<bond_forces<cohesive_beam<Sp>>>().connect(s.p, c.pairs);
+  V centre = V::Zero();
+  for (beamdem::index i = 0; i < s.p.size(); ++i) centre += s.p.x.col(i) / S(s.p.size());
+  typename Sp::angular w;
+  if constexpr (D == 2) w(0) = S(200);
+  else w = typename Sp::angular(S(60), S(-120), S(150));
+  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+    s.p.w.col(i) = w;
+    s.p.v.col(i) = cross(w, V(s.p.x.col(i) - centre));
+  }
+  velocity_verlet vv(s, S(0.3) * s.critical_dt());
+  const double E0 = s.total_energy();
+  const double period = 2 * std::numbers::pi / double(w.norm());
+  const std::int64_t steps = std::int64_t(std::max(1.0, 3 * test::scale()) * period / double(vv.dt()));
+  vv.run(steps);
+  // three full turns: kinetic energy of the rigid rotation is kept and almost none goes
+  // into the bonds (the centrifugal stretch is (w R)^2 rho / E ~ 1e-8)
+  CHECK(std::abs(s.total_energy() - E0) / E0 < (sizeof(S) == 4 ? 1e-2 : 1e-5));
+  CHECK(s.stored_energy() / E0 < (sizeof(S) == 4 ? 1e-2 : 1e-5));
+  CHECK(s.p.x.allFinite());
+}
+
+TEST_CASE("rayleigh_damping: logarithmic decrement of a damped beam", "[integrate][damping]") {
+  using Sp = space<3, double>;
+  using V = Sp::vector;
+  for (int mode = 0; mode < 3; ++mode) {  // mass-proportional, stiffness-proportional, both
+    for (double zeta : {0.02, 0.1}) {
+      using sc = beam_scene<Sp, rayleigh_damping<Sp>>;
+      using law = cohesive_beam<Sp>;
+      sc s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), rayleigh_damping<Sp>{}};
+      s.p.add(V(0, 0, 0), 1e-3, 1500);
+      s.p.add(V(2e-3, 0, 0), 1e-3, 1500);
+      s.p.prescribe(0);
+      auto& bf = s.get<bond_forces<law>>();
+      bf.connect(s.p, {{0, 1}});
+      const double omega = std::sqrt(bf.b.state[0].k_n / s.p.mass(1));  // axial mode, end 0 clamped
+      auto& rd = s.get<rayleigh_damping<Sp>>();
+      rd = mode == 0   ? rayleigh_damping<Sp>::mass_proportional(zeta, omega)
+           : mode == 1 ? rayleigh_damping<Sp>::stiffness_proportional(zeta, omega)
+                       : rayleigh_damping<Sp>::from_ratio(zeta, 0.5 * omega, 2 * omega);
+      const double z = rd.ratio(omega);
+      s.p.x(0, 1) += 1e-6;
+      const double dt = 2 * std::numbers::pi / omega / 400;
+      velocity_verlet vv(s, dt);
+      std::vector<double> peaks;
+      double prev2 = s.p.x(0, 1) - 2e-3, prev1 = prev2;
+      for (int k = 0; k < 400 * 6 && peaks.size() < 4; ++k) {
+        vv.step();
+        const double u = s.p.x(0, 1) - 2e-3;
+        if (k > 1 && prev1 > prev2 && prev1 >= u) {
+          // parabola through the three samples around the maximum
+          const double a = 0.5 * (prev2 - 2 * prev1 + u), b = 0.5 * (u - prev2);
+          peaks.push_back(prev1 - b * b / (4 * a));
+        }
+        prev2 = prev1;
+        prev1 = u;
+      }
+      REQUIRE(peaks.size() >= 3);
+      const double delta = std::log(peaks[0] / peaks[1]);
+      const double zeta_measured = delta / std::sqrt(4 * std::numbers::pi * std::numbers::pi + delta * delta);
+      INFO("mode " << mode << ", requested zeta " << z << ", measured " << zeta_measured);
+      CHECK(std::abs(zeta_measured - z) / z < 0.05);
+    }
+  }
+}
+
+TEST_CASE("rayleigh_damping: bad ratios are errors", "[damping][errors]") {
+  using R = rayleigh_damping<space<2, double>>;
+  CHECK_THROWS_WITH(R::from_ratio(-0.1, 1, 2), Catch::Contains("zeta = -0.1") && Catch::Contains("[0, 1)"));
+  CHECK_THROWS_WITH(R::mass_proportional(1.5, 1), Catch::Contains("zeta = 1.5"));
+  CHECK_THROWS_WITH(R::stiffness_proportional(0.1, 0), Catch::Contains("omega (rad/s) = 0"));
+  CHECK_THROWS_WITH(R(-1.0, 0.0), Catch::Contains("alpha = -1"));
+}
