@@ -25,7 +25,7 @@
 // iteration's outputs, so results are identical for any thread count.
 #ifndef BEAMDEM_DETAIL_OMP_FOR
 #if defined(_OPENMP)
-#define BEAMDEM_DETAIL_OMP_FOR _Pragma("omp parallel for schedule(dynamic, 1)")
+#define BEAMDEM_DETAIL_OMP_FOR _Pragma("omp parallel for schedule(static)")
 #else
 #define BEAMDEM_DETAIL_OMP_FOR
 #endif

@@ -15,6 +15,9 @@
 //                         into the body), i.e. the direction a wall pushes a particle
 //   contains(x, R)        the sphere lies fully in the body: distance(x) >= R
 //   bounds()              axis-aligned bounding box {lo, hi}
+//   walls(x, reach, f)    calls f(wall_point) for every boundary surface (face, edge)
+//                         closer to x than `reach`: a sphere in a corner touches several
+//                         surfaces, and each pushes (the packer's wall forces)
 //   segment_inside(a, b)  for a, b in the body: the straight segment stays in the body
 //                         (does not cross a hole or a re-entrant notch); bonds use it
 #pragma once
@@ -57,6 +60,7 @@ concept Domain = requires(const T& d, const typename T::space_type::vector& x, t
   { d.contains(x, R) } -> std::same_as<bool>;
   { d.bounds() } -> std::same_as<aabb<typename T::space_type>>;
   { d.segment_inside(x, x) } -> std::same_as<bool>;
+  d.walls(x, R, [](const wall_point<typename T::space_type>&) {});
 };
 
 namespace detail {
@@ -121,6 +125,15 @@ public:
     }
     w.normal(best) = sign;
     return w;
+  }
+  template <class F>
+  void walls(const vector& x, S reach, F&& f) const {
+    for (int d = 0; d < D; ++d) {
+      vector n = vector::Zero();
+      n(d) = S(1);
+      if (x(d) - lo_(d) < reach) f(wall_point<Sp>{x(d) - lo_(d), n});
+      if (hi_(d) - x(d) < reach) f(wall_point<Sp>{hi_(d) - x(d), -n});
+    }
   }
   bool contains(const vector& x, S R) const { return distance(x) >= R; }
   aabb<Sp> bounds() const { return {lo_, hi_}; }
@@ -188,6 +201,19 @@ public:
       if (h_ / 2 - x(2) < w.distance) w = {h_ / 2 - x(2), vector(S(0), S(0), S(-1))};
     }
     return w;
+  }
+  template <class F>
+  void walls(const vector& x, S reach, F&& f) const {
+    const S r = std::hypot(x(0), x(1));
+    vector e = vector::Zero();
+    if (r > S(0)) e(0) = x(0) / r, e(1) = x(1) / r;
+    else e(0) = S(1);
+    if (R_ - r < reach) f(wall_point<Sp>{R_ - r, -e});
+    if (a_ > S(0) && r - a_ < reach) f(wall_point<Sp>{r - a_, e});
+    if constexpr (D == 3) {
+      if (x(2) + h_ / 2 < reach) f(wall_point<Sp>{x(2) + h_ / 2, vector(S(0), S(0), S(1))});
+      if (h_ / 2 - x(2) < reach) f(wall_point<Sp>{h_ / 2 - x(2), vector(S(0), S(0), S(-1))});
+    }
   }
   bool contains(const vector& x, S R) const { return distance(x) >= R; }
   aabb<Sp> bounds() const {
@@ -277,6 +303,28 @@ public:
     }
     return w;
   }
+  /// Every edge within reach (signed by the edge's inward normal), and the z faces.
+  template <class F>
+  void walls(const vector& x, S reach, F&& f) const {
+    for (std::size_t k = 0; k < ax_.size(); ++k) {
+      S cx, cy;
+      const S dk = detail::segment_distance(x(0), x(1), ax_[k], ay_[k], bx_[k], by_[k], cx, cy);
+      if (dk >= reach) continue;
+      vector n = vector::Zero();
+      const S side = (x(0) - cx) * nx_[k] + (x(1) - cy) * ny_[k];
+      if (dk > S(0) && side != S(0)) {
+        n(0) = (x(0) - cx) / dk, n(1) = (x(1) - cy) / dk;
+        if (side < S(0)) n = -n;  // centre beyond this edge
+      } else {
+        n(0) = nx_[k], n(1) = ny_[k];
+      }
+      f(wall_point<Sp>{side < S(0) ? -dk : dk, n});
+    }
+    if constexpr (D == 3) {
+      if (x(2) + h_ / 2 < reach) f(wall_point<Sp>{x(2) + h_ / 2, vector(S(0), S(0), S(1))});
+      if (h_ / 2 - x(2) < reach) f(wall_point<Sp>{h_ / 2 - x(2), vector(S(0), S(0), S(-1))});
+    }
+  }
   bool contains(const vector& x, S R) const { return distance(x) >= R; }
   aabb<Sp> bounds() const { return {lo_, hi_}; }
   bool segment_inside(const vector& a, const vector& b) const {
@@ -332,10 +380,18 @@ private:
     lo_(1) = *std::min_element(ay_.begin(), ay_.begin() + outer);
     hi_(1) = *std::max_element(ay_.begin(), ay_.begin() + outer);
     if constexpr (D == 3) lo_(2) = -h_ / 2, hi_(2) = h_ / 2;
+    for (std::size_t k = 0; k < ax_.size(); ++k) {  // inward unit normals of the edges
+      const S ex = bx_[k] - ax_[k], ey = by_[k] - ay_[k], l = std::hypot(ex, ey);
+      S nx = -ey / l, ny = ex / l;
+      const S mx = (ax_[k] + bx_[k]) / 2, my = (ay_[k] + by_[k]) / 2, eps = l * S(1e-4);
+      if (!inside_xy(mx + nx * eps, my + ny * eps)) nx = -nx, ny = -ny;
+      nx_.push_back(nx), ny_.push_back(ny);
+    }
   }
 
   S h_, area_ = 0;
   std::vector<S> ax_, ay_, bx_, by_;  ///< every ring edge [a, b]
+  std::vector<S> nx_, ny_;            ///< inward unit normal of each edge
   vector lo_, hi_;
 };
 

@@ -5,11 +5,11 @@
 // requested mean radius and coefficient of variation (docs/packing.md, "Sizes"):
 //   - a lognormal is positive, right-skewed and a scale family (CV independent of the
 //     mean), and it is how milled and granulated pharmaceutical powders are described;
-//   - truncation bounds the size ratio R_max / R_min = exp(2 c sigma) (4.4 at CV 0.3,
-//     11 at CV 0.5), which keeps the cell grid, the neighbour lists and later the
+//   - truncation bounds the size ratio R_max / R_min = exp(2 c sigma) (4.7 at CV 0.3,
+//     12.6 at CV 0.5), which keeps the cell grid, the neighbour lists and later the
 //     critical time step efficient;
 //   - truncation alone would lower the CV (at c = 2.5 a plain lognormal asked for 0.3
-//     gives 0.287, asked for 0.5 gives 0.455): solving for sigma removes that bias, so
+//     gives 0.283, asked for 0.5 gives 0.464): solving for sigma removes that bias, so
 //     the realised CV differs from the request only by sampling noise ~ CV / sqrt(2 N).
 //
 // Sampling is by inversion: u from std::mt19937_64 (whose sequence the C++ standard

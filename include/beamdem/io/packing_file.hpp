@@ -1,0 +1,211 @@
+// beamdem/io/packing_file.hpp: save and load a packing (particles and bond pairs).
+//
+// Binary format, version 1, little-endian:
+//   "BMDMPACK"  8 bytes magic
+//   u32 version = 1, u32 D, u32 bytes per scalar (4 or 8), u32 zero
+//   u64 particles N, u64 bonds M
+//   x      D * N scalars (particle after particle)
+//   radius N scalars, mass N scalars, inertia N scalars
+//   flags  N bytes (bit 0: translation prescribed, inv_mass = 0; bit 1: rotation prescribed)
+//   group  N i32
+//   bonds  2 * M i32 (i, j)
+//   u64 FNV-1a hash of every preceding byte
+// Velocities, orientations and loads are not stored: a packing is at rest. The round
+// trip is exact (mass and inertia are stored, not recomputed from a density).
+// load_packing reads the whole file and checks size, magic, version, dimension, scalar
+// type, hash and contents before building anything, so a failure leaves nothing behind.
+//
+// Text export (write_packing_text): a commented header, one particle per line
+// "x y [z] radius mass group", then one bond per line "i j", in full precision.
+#pragma once
+
+#include <beamdem/core/bonds.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace beamdem {
+
+static_assert(std::endian::native == std::endian::little,
+              "beamdem/io/packing_file.hpp: the packing file format is little-endian; add byte swaps for this host");
+
+inline constexpr std::uint32_t packing_file_version = 1;
+
+template <Space Sp>
+struct packing_data {
+  ::beamdem::particles<Sp> particles;  // qualified: the member reuses the type's name
+  std::vector<bond_pair> bonds;
+};
+
+namespace detail {
+
+inline std::uint64_t fnv1a(const unsigned char* p, std::size_t n) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t k = 0; k < n; ++k) h = (h ^ p[k]) * 1099511628211ull;
+  return h;
+}
+
+struct byte_writer {
+  std::vector<unsigned char> buf;
+  template <class T>
+  void put(const T& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    buf.insert(buf.end(), p, p + sizeof(T));
+  }
+  void put_bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    buf.insert(buf.end(), p, p + n);
+  }
+};
+
+struct byte_reader {
+  const unsigned char* p;
+  std::size_t n, at = 0;
+  const std::string& path;
+  template <class T>
+  T get() {
+    T v;
+    get_bytes(&v, sizeof(T));
+    return v;
+  }
+  void get_bytes(void* out, std::size_t k) {
+    if (k > n - at) fail("load_packing: ", path, " is truncated (needs ", at + k, " bytes, has ", n, ")");
+    std::memcpy(out, p + at, k);
+    at += k;
+  }
+};
+
+}  // namespace detail
+
+/// Writes p and the bond pairs to `path` (binary format above). The file is written to
+/// `path.tmp` and renamed, so a crash never leaves a half-written packing under `path`.
+template <Space Sp>
+void save_packing(const std::string& path, const particles<Sp>& p, const std::vector<bond_pair>& bonds) {
+  using S = typename Sp::scalar;
+  constexpr int D = Sp::dim;
+  const index n = p.size();
+  detail::byte_writer w;
+  w.put_bytes("BMDMPACK", 8);
+  w.put(packing_file_version);
+  w.put(std::uint32_t(D));
+  w.put(std::uint32_t(sizeof(S)));
+  w.put(std::uint32_t(0));
+  w.put(std::uint64_t(n));
+  w.put(std::uint64_t(bonds.size()));
+  for (index i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) w.put(S(p.x(d, i)));
+  for (index i = 0; i < n; ++i) w.put(S(p.radius(i)));
+  for (index i = 0; i < n; ++i) w.put(S(p.mass(i)));
+  for (index i = 0; i < n; ++i) w.put(S(p.inertia(i)));
+  for (index i = 0; i < n; ++i)
+    w.put(std::uint8_t((p.inv_mass(i) == S(0) ? 1 : 0) | (p.inv_inertia(i) == S(0) ? 2 : 0)));
+  for (index i = 0; i < n; ++i) w.put(std::int32_t(p.group[static_cast<std::size_t>(i)]));
+  for (const auto& b : bonds) w.put(std::int32_t(b[0])), w.put(std::int32_t(b[1]));
+  w.put(detail::fnv1a(w.buf.data(), w.buf.size()));
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) detail::fail("save_packing: cannot open ", tmp, " for writing");
+    f.write(reinterpret_cast<const char*>(w.buf.data()), static_cast<std::streamsize>(w.buf.size()));
+    if (!f) detail::fail("save_packing: writing ", tmp, " failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) detail::fail("save_packing: cannot rename ", tmp, " to ", path, ": ", ec.message());
+}
+
+/// Reads a packing written by save_packing for the same space<D, S>. Throws
+/// beamdem::error for a missing, truncated, corrupt, wrong-version or wrong-type file.
+template <Space Sp>
+packing_data<Sp> load_packing(const std::string& path) {
+  using S = typename Sp::scalar;
+  constexpr int D = Sp::dim;
+  std::ifstream f(path, std::ios::binary);
+  if (!f) detail::fail("load_packing: cannot open ", path);
+  const std::vector<unsigned char> buf((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  detail::byte_reader r{buf.data(), buf.size(), 0, path};
+  char magic[8];
+  r.get_bytes(magic, 8);
+  if (std::memcmp(magic, "BMDMPACK", 8) != 0) detail::fail("load_packing: ", path, " is not a beamdem packing file (bad magic)");
+  const auto version = r.get<std::uint32_t>();
+  if (version != packing_file_version)
+    detail::fail("load_packing: ", path, " has format version ", version, "; this beamdem reads version ", packing_file_version);
+  const auto dim = r.get<std::uint32_t>(), bytes = r.get<std::uint32_t>();
+  r.get<std::uint32_t>();
+  if (dim != std::uint32_t(D)) detail::fail("load_packing: ", path, " holds a ", dim, "D packing; expected ", D, "D");
+  if (bytes != sizeof(S))
+    detail::fail("load_packing: ", path, " stores ", bytes, "-byte scalars; this space<D, S> has ", sizeof(S), "-byte scalars");
+  const auto n = r.get<std::uint64_t>(), m = r.get<std::uint64_t>();
+  constexpr std::uint64_t imax = std::uint64_t(std::numeric_limits<index>::max());
+  if (n > imax || m > imax) detail::fail("load_packing: ", path, " is corrupt (counts ", n, " particles, ", m, " bonds)");
+  const std::uint64_t expect = r.at + n * (D * sizeof(S) + 3 * sizeof(S) + 1 + 4) + m * 8 + 8;
+  if (buf.size() != expect)
+    detail::fail("load_packing: ", path, " has ", buf.size(), " bytes; its header announces ", expect,
+                 " (truncated or corrupt)");
+  std::uint64_t stored;
+  std::memcpy(&stored, buf.data() + buf.size() - 8, 8);
+  if (stored != detail::fnv1a(buf.data(), buf.size() - 8))
+    detail::fail("load_packing: ", path, " is corrupt (checksum mismatch)");
+
+  packing_data<Sp> out;  // temporaries: the caller sees it only if everything checks out
+  auto& p = out.particles;
+  const index N = static_cast<index>(n);
+  p.resize(N);
+  for (index i = 0; i < N; ++i)
+    for (int d = 0; d < D; ++d) p.x(d, i) = r.get<S>();
+  for (index i = 0; i < N; ++i) p.radius(i) = r.get<S>();
+  for (index i = 0; i < N; ++i) p.mass(i) = r.get<S>();
+  for (index i = 0; i < N; ++i) p.inertia(i) = r.get<S>();
+  for (index i = 0; i < N; ++i) {
+    const auto fl = r.get<std::uint8_t>();
+    if (!std::isfinite(double(p.radius(i))) || !(p.radius(i) > S(0)) || !(p.mass(i) > S(0)) || !(p.inertia(i) > S(0)))
+      detail::fail("load_packing: ", path, " is corrupt (particle ", i, " has radius ", p.radius(i), ", mass ", p.mass(i), ")");
+    p.inv_mass(i) = (fl & 1) ? S(0) : S(1) / p.mass(i);
+    p.inv_inertia(i) = (fl & 2) ? S(0) : S(1) / p.inertia(i);
+  }
+  for (index i = 0; i < N; ++i) p.group[static_cast<std::size_t>(i)] = r.get<std::int32_t>();
+  p.v.setZero();
+  p.f.setZero();
+  p.w.setZero();
+  p.t.setZero();
+  for (index i = 0; i < N; ++i) p.set_orientation(i, particles<Sp>::identity());
+  out.bonds.resize(static_cast<std::size_t>(m));
+  for (auto& b : out.bonds) {
+    b[0] = r.get<std::int32_t>();
+    b[1] = r.get<std::int32_t>();
+    if (b[0] < 0 || b[0] >= N || b[1] < 0 || b[1] >= N || b[0] == b[1])
+      detail::fail("load_packing: ", path, " is corrupt (bond (", b[0], ", ", b[1], ") with ", N, " particles)");
+  }
+  return out;
+}
+
+/// Text export for other tools (see the file comment). Not read back by beamdem.
+template <Space Sp>
+void write_packing_text(const std::string& path, const particles<Sp>& p, const std::vector<bond_pair>& bonds) {
+  using S = typename Sp::scalar;
+  constexpr int D = Sp::dim;
+  std::ofstream f(path);
+  if (!f) detail::fail("write_packing_text: cannot open ", path, " for writing");
+  f.precision(std::numeric_limits<S>::max_digits10);
+  f << "# beamdem packing text export, format 1\n# dim " << D << " particles " << p.size() << " bonds " << bonds.size()
+    << "\n# particles: " << (D == 3 ? "x y z" : "x y") << " radius mass group (SI units)\n";
+  for (index i = 0; i < p.size(); ++i) {
+    for (int d = 0; d < D; ++d) f << p.x(d, i) << ' ';
+    f << p.radius(i) << ' ' << p.mass(i) << ' ' << p.group[static_cast<std::size_t>(i)] << '\n';
+  }
+  f << "# bonds: i j (0-based particle indices)\n";
+  for (const auto& b : bonds) f << b[0] << ' ' << b[1] << '\n';
+  if (!f) detail::fail("write_packing_text: writing ", path, " failed");
+}
+
+}  // namespace beamdem

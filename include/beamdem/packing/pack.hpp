@@ -1,0 +1,482 @@
+// beamdem/packing/pack.hpp: dense random packings of polydisperse spheres (discs in 2D)
+// at a target volume (area) fraction, by swell-and-relax (docs/packing.md, "Algorithm").
+//
+//   1. Radii are drawn from the size distribution until their volume reaches phi V, then
+//      scaled by one common factor (~1 + 1/N) so that sum(v) = phi V exactly.
+//   2. Centres are placed uniformly at random in the body, at radii s0 R with s0 chosen so
+//      that the packing starts at phi0 = 0.30 (3D), 0.45 (2D); particles are renumbered in
+//      cell order so that neighbours are close in memory.
+//   3. Stages: the radii are s R; the overlap energy U = sum_pairs d^2 / 2 + sum_walls d^2 / 2
+//      (d = overlap) is minimised with FIRE (Bitzek et al. 2006) over a Verlet neighbour
+//      list built with the cell grid, then s grows by a factor 1 + eps (eps adapts to how
+//      hard the last stage was) until s = 1, where the minimisation runs to the final
+//      overlap tolerance. Compression from a random state at a finite rate is isotropic
+//      (no gravity, no preferred direction) and gives the random close packing structure.
+//   4. Particles still crossing a wall by round-off are moved inside along the wall normal.
+//
+// A target above what the distribution can reach shows up as a stage whose energy stops
+// decreasing (a jammed state): pack() then throws beamdem::error naming the fraction where
+// it jammed. Every stage and the whole run also have iteration budgets, so it never hangs.
+//
+// Determinism: the only random numbers come from std::mt19937_64(seed) through our own
+// transforms (sizes.hpp); forces are gathered per particle from a full neighbour list
+// (each particle writes only its own force) and sums are reduced over fixed blocks of
+// particles in block order, so the result is bit-identical for any number of threads.
+#pragma once
+
+#include <beamdem/core/cell_grid.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+#include <beamdem/packing/domain.hpp>
+#include <beamdem/packing/sizes.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+namespace beamdem {
+
+/// Default target fraction. 3D: 0.64 (the reference tablet). 2D: 0.82 area fraction of
+/// discs, which, like 0.64 in 3D, lies about 0.02 to 0.03 below random close packing of
+/// polydisperse discs (~0.84 to 0.85 at CV 0.2 to 0.3; monodisperse discs crystallise at
+/// 0.9069): dense, disordered, and reachable without jamming (docs/packing.md).
+template <int D>
+inline constexpr double default_target_phi = D == 3 ? 0.64 : 0.82;
+
+template <std::floating_point S>
+struct pack_options {
+  S target_phi = S(0);             ///< volume (3D) or area (2D) fraction; 0: default_target_phi<D>
+  std::uint64_t seed = 1;          ///< seeds the sizes and the initial positions
+  S density = S(1500);             ///< particle density rho (kg/m^3)
+  std::int32_t group = 0;          ///< group id of every particle
+  S overlap_tolerance = S(1e-3);   ///< final max overlap (pair or wall) / mean diameter
+  long max_iterations = 200000;    ///< FIRE iteration budget of the whole run
+  index max_particles = 40'000'000;
+  bool verbose = false;            ///< one line per stage on stderr
+};
+
+template <std::floating_point S>
+struct pack_report {
+  index particles = 0;
+  S phi = 0;            ///< sum of particle volumes / body volume
+  S mean_overlap = 0;   ///< mean overlap of overlapping pairs / mean diameter
+  S max_overlap = 0;    ///< largest pair overlap / mean diameter
+  index contacts = 0;   ///< overlapping pairs
+  long iterations = 0;  ///< FIRE iterations
+  int stages = 0;
+  int neighbour_builds = 0;
+  double seconds = 0;
+};
+
+namespace detail {
+
+template <class T>
+std::vector<T> permuted(const std::vector<T>& a, const std::vector<index>& order) {
+  std::vector<T> b(a.size());
+  for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[static_cast<std::size_t>(order[k])];
+  return b;
+}
+
+template <Domain Dom>
+class packer {
+public:
+  using Sp = typename Dom::space_type;
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using columns = Eigen::Matrix<S, Sp::dim, Eigen::Dynamic>;
+  static constexpr int D = Sp::dim;
+  static constexpr index block = 1024;  // reduction blocks: fixed, so sums do not depend on threads
+
+  packer(const Dom& dom, const radius_distribution<S>& sizes, const pack_options<S>& opt)
+      : dom_(dom), sizes_(sizes), opt_(opt) {}
+
+  particles<Sp> run(pack_report<S>* report) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double phi = opt_.target_phi > S(0) ? double(opt_.target_phi) : default_target_phi<D>;
+    if (!(phi > 0 && phi < 1)) fail("pack: target phi = ", phi, " must lie in (0, 1)");
+    require_positive("pack density rho", opt_.density);
+    require_positive("pack overlap tolerance", opt_.overlap_tolerance);
+    draw_radii(phi);
+    place();
+    relax_all(phi);
+    project_inside();
+    particles<Sp> p;
+    p.resize(n_);
+    for (index i = 0; i < n_; ++i) p.set(i, x_.col(i), r_[i], opt_.density, opt_.group);
+    if (report) {
+      final_overlaps(*report);
+      report->particles = n_;
+      double vol = 0;
+      for (index i = 0; i < n_; ++i) vol += volume_of(r_[i]);
+      report->phi = S(vol / double(dom_.volume()));
+      report->iterations = iterations_;
+      report->stages = stages_;
+      report->neighbour_builds = builds_;
+      report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return p;
+  }
+
+private:
+  static double volume_of(double R) {
+    return D == 3 ? 4.0 / 3.0 * std::numbers::pi * R * R * R : std::numbers::pi * R * R;
+  }
+
+  void draw_radii(double phi) {
+    const double V = double(dom_.volume());
+    const double target = phi * V;
+    const double mean_v = D == 3 ? 4.0 / 3.0 * std::numbers::pi * sizes_.moment(3) : std::numbers::pi * sizes_.moment(2);
+    const double n_est = target / mean_v;
+    if (n_est > double(opt_.max_particles))
+      fail("pack: the body needs about ", n_est, " particles, more than max_particles = ", opt_.max_particles,
+           " (larger particles or a smaller body)");
+    if (n_est < 1) fail("pack: the body (volume ", V, ") holds less than one particle at phi = ", phi);
+    std::mt19937_64 g(opt_.seed);
+    r_.reserve(static_cast<std::size_t>(n_est * 1.01) + 16);
+    double sum = 0;
+    while (sum < target) {
+      const S R = sizes_(g);
+      r_.push_back(R);
+      sum += volume_of(R);
+    }
+    const double c = std::pow(target / sum, 1.0 / D);  // exact phi
+    for (auto& R : r_) R = S(R * c);
+    n_ = static_cast<index>(r_.size());
+    double m = 0, mx = 0;
+    for (auto R : r_) m += R, mx = std::max<double>(mx, R);
+    rmean_ = S(m / n_);
+    rmax_ = S(mx);
+  }
+
+  void place() {
+    const double phi0 = D == 3 ? 0.30 : 0.45;
+    const double phi = opt_.target_phi > S(0) ? double(opt_.target_phi) : default_target_phi<D>;
+    s_ = S(std::min(1.0, std::pow(phi0 / phi, 1.0 / D)));
+    const auto bb = dom_.bounds();
+    std::mt19937_64 g(opt_.seed ^ 0x9E3779B97F4A7C15ull);
+    x_.resize(D, n_);
+    for (index i = 0; i < n_; ++i) {
+      long tries = 0;
+      for (;;) {
+        vector p;
+        for (int d = 0; d < D; ++d) p(d) = bb.lo(d) + S(uniform_open(g)) * (bb.hi(d) - bb.lo(d));
+        if (dom_.contains(p, r_[i])) {
+          x_.col(i) = p;
+          break;
+        }
+        if (++tries > 1'000'000)
+          fail("pack: no place found for a particle of radius ", r_[i], " in the body after 1e6 random tries ",
+               "(is the body thinner than a particle?)");
+      }
+    }
+    // renumber in cell order: neighbours near in memory
+    cell_grid<Sp> g2(x_, S(4) * rmean_);
+    const auto& order = g2.order();
+    columns y(D, n_);
+    for (index k = 0; k < n_; ++k) y.col(k) = x_.col(order[k]);
+    x_.swap(y);
+    r_ = permuted(r_, order);
+    minv_.resize(r_.size());
+    for (index i = 0; i < n_; ++i) minv_[i] = S(1) / std::max(S(1), S(std::pow(r_[i] / rmean_, S(D - 1))));
+    v_ = columns::Zero(D, n_);
+    f_ = columns::Zero(D, n_);
+  }
+
+  struct partial {
+    double P = 0, FF = 0, VV = 0, E = 0, sum_ov = 0, max_ov = 0, max_disp2 = 0;
+    std::int64_t n_ov = 0;
+  };
+
+  index blocks() const { return (n_ + block - 1) / block; }
+
+  void build_list() {
+    ++builds_;
+    skin_ = S(0.4) * s_ * rmean_;
+    grid_.build(x_, S(2) * s_ * rmax_ + skin_);
+    const index nb = blocks();
+    local_.resize(static_cast<std::size_t>(nb));
+    count_.resize(static_cast<std::size_t>(n_));
+    near_.resize(static_cast<std::size_t>(n_));
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
+#endif
+    for (index b = 0; b < nb; ++b) {
+      auto& out = local_[static_cast<std::size_t>(b)];
+      out.clear();
+      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
+        const std::size_t before = out.size();
+        const S ri = s_ * r_[i];
+        grid_.for_each_within(x_.col(i), ri + s_ * rmax_ + skin_, [&](index j, S r2) {
+          const S c = ri + s_ * r_[j] + skin_;
+          if (j != i && r2 < c * c) out.push_back(j);
+        });
+        count_[i] = static_cast<index>(out.size() - before);
+        near_[i] = dom_.distance(x_.col(i)) < ri + skin_;
+      }
+    }
+    start_.resize(static_cast<std::size_t>(n_) + 1);
+    start_[0] = 0;
+    for (index i = 0; i < n_; ++i) start_[i + 1] = start_[i] + count_[i];
+    nb_.resize(static_cast<std::size_t>(start_[n_]));
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
+#endif
+    for (index b = 0; b < nb; ++b) {
+      const auto& in = local_[static_cast<std::size_t>(b)];
+      std::copy(in.begin(), in.end(), nb_.begin() + start_[b * block]);
+    }
+    xref_ = x_;
+    if (opt_.verbose && std::getenv("BEAMDEM_PACK_TRACE")) std::fprintf(stderr, "  list: %.1f neighbours per particle\n", double(nb_.size()) / n_);
+  }
+
+  // Forces and the block sums of one FIRE iteration.
+  void forces() {
+    const index nb = blocks();
+    parts_.assign(static_cast<std::size_t>(nb), partial{});
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
+#endif
+    for (index b = 0; b < nb; ++b) {
+      partial q;
+      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
+        vector fi = vector::Zero();
+        const vector xi = x_.col(i);
+        const S ri = s_ * r_[i];
+        for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
+          const index j = nb_[static_cast<std::size_t>(k)];
+          const vector d = xi - x_.col(j);
+          const S r2 = d.squaredNorm();
+          const S c = ri + s_ * r_[j];
+          if (r2 >= c * c) continue;
+          const S dist = std::sqrt(r2);
+          const S ov = c - dist;
+          if (dist > S(0))
+            fi += (ov / dist) * d;
+          else
+            fi(0) += i < j ? -ov : ov;
+          if (j > i) {
+            q.E += 0.5 * double(ov) * double(ov);
+            q.sum_ov += double(ov);
+            q.max_ov = std::max(q.max_ov, double(ov));
+            ++q.n_ov;
+          }
+        }
+        if (near_[i])
+          dom_.walls(xi, ri, [&](const wall_point<Sp>& w) {  // every surface: corners push twice
+            const S ov = ri - w.distance;
+            fi += ov * w.normal;
+            q.E += 0.5 * double(ov) * double(ov);
+            q.max_ov = std::max(q.max_ov, double(ov));
+          });
+        f_.col(i) = fi;
+        q.P += double(fi.dot(v_.col(i)));
+        q.FF += double(fi.squaredNorm());
+        q.VV += double(v_.col(i).squaredNorm());
+      }
+      parts_[static_cast<std::size_t>(b)] = q;
+    }
+    tot_ = partial{};
+    for (const auto& q : parts_) {  // block order: deterministic
+      tot_.P += q.P, tot_.FF += q.FF, tot_.VV += q.VV, tot_.E += q.E, tot_.sum_ov += q.sum_ov;
+      tot_.max_ov = std::max(tot_.max_ov, q.max_ov);
+      tot_.n_ov += q.n_ov;
+    }
+  }
+
+  // One FIRE move: mixing, kick, drift. Returns the largest squared displacement since
+  // the last neighbour build.
+  double move(bool uphill) {
+    const S cv = S(1 - alpha_);
+    const S cf = (!uphill && tot_.FF > 0) ? S(alpha_ * std::sqrt(tot_.VV / tot_.FF)) : S(0);
+    const S dt = S(dt_);
+    const index nb = blocks();
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
+#endif
+    for (index b = 0; b < nb; ++b) {
+      double m2 = 0;
+      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
+        vector vi = v_.col(i);
+        if (uphill) {
+          x_.col(i) -= S(0.5) * dt_prev_ * vi;  // FIRE 2.0: step back half a step, stop
+          vi.setZero();
+        } else {
+          vi = cv * vi + cf * f_.col(i);
+        }
+        vi += (dt * minv_[i]) * f_.col(i);
+        v_.col(i) = vi;
+        x_.col(i) += dt * vi;
+        m2 = std::max(m2, double((x_.col(i) - xref_.col(i)).squaredNorm()));
+      }
+      parts_[static_cast<std::size_t>(b)].max_disp2 = m2;
+    }
+    double m2 = 0;
+    for (const auto& q : parts_) m2 = std::max(m2, q.max_disp2);
+    return m2;
+  }
+
+  enum class outcome { converged, stalled, budget };
+
+  // FIRE down to max overlap <= tol (m).
+  outcome relax(double tol, long budget) {
+    alpha_ = 0.1;
+    dt_ = 0.1;
+    dt_prev_ = S(dt_);
+    v_.setZero();
+    int npos = 0;
+    const int window = 100;
+    double e_window = -1;
+    int slow = 0;
+    for (long it = 0;; ++it) {
+      forces();
+      if (tot_.max_ov <= tol) return outcome::converged;
+      if (it >= budget || iterations_ >= opt_.max_iterations) return outcome::budget;
+      if (it % window == 0) {
+        // jammed: the energy has a positive minimum; unjammed systems keep losing energy
+        slow = (e_window > 0 && tot_.E > 0.98 * e_window) ? slow + 1 : 0;
+        if (slow >= 10) return outcome::stalled;  // < 2 % per 100 iterations, 1000 times over
+        e_window = tot_.E;
+        if (opt_.verbose && it > 0 && std::getenv("BEAMDEM_PACK_TRACE"))
+          std::fprintf(stderr, "  it %ld E %.4g max_ov %.4g mean_ov %.4g contacts %lld dt %.3g\n", it, tot_.E, tot_.max_ov, tot_.sum_ov / std::max<double>(1, double(tot_.n_ov)), (long long)tot_.n_ov, dt_);
+      }
+      ++iterations_;
+      const bool uphill = tot_.P < 0;
+      dt_prev_ = S(dt_);
+      if (!uphill) {
+        if (++npos > 5) {
+          dt_ = std::min(dt_ * 1.1, dt_max_);
+          alpha_ *= 0.99;
+        }
+      } else {
+        npos = 0;
+        dt_ = std::max(dt_ * 0.5, 0.02);
+        alpha_ = 0.1;
+      }
+      const double m2 = move(uphill);
+      if (m2 > 0.25 * double(skin_) * double(skin_)) build_list();
+    }
+  }
+
+  double phi_now(double phi) const { return phi * std::pow(double(s_), D); }
+
+  void relax_all(double phi) {
+    const double d_mean = 2 * double(rmean_);
+    double eps = 0.02;
+    dt_max_ = D == 3 ? 0.35 : 0.4;
+    for (;;) {
+      build_list();
+      ++stages_;
+      const bool last = s_ == S(1);
+      const double tol = last ? double(opt_.overlap_tolerance) * d_mean : 0.01 * d_mean * double(s_);
+      const long before = iterations_;
+      const outcome o = relax(tol, last ? opt_.max_iterations : 10000);
+      const long its = iterations_ - before;
+      if (opt_.verbose)
+        std::fprintf(stderr, "beamdem::pack: stage %d phi %.5f iterations %ld max overlap %.3g d energy %.3g builds %d\n",
+                     stages_, phi_now(phi), its, tot_.max_ov / d_mean, tot_.E, builds_);
+      // At the target, a stalled tail is accepted once the mean overlap is within the
+      // tolerance (half of it) and the largest within five times it (the acceptance is on the mean;
+      // the report gives the max).
+      const double mean_ov = tot_.n_ov ? tot_.sum_ov / double(tot_.n_ov) : 0.0;
+      const double tol_d = double(opt_.overlap_tolerance) * d_mean;
+      const bool good_enough = last && mean_ov <= 0.5 * tol_d && tot_.max_ov <= 5 * tol_d;
+      if (o != outcome::converged && !good_enough) {
+        if (o == outcome::stalled)
+          fail("pack: target phi = ", phi, " is not reachable for this size distribution (cv = ", sizes_.cv(),
+               ") in this body: the packing jammed at phi = ", phi_now(phi), " (max overlap ", tot_.max_ov / d_mean,
+               " mean diameters after ", iterations_, " iterations); lower target_phi or widen the size distribution");
+        fail("pack: iteration budget exhausted at phi = ", phi_now(phi), " of target ", phi, " (max overlap ",
+             tot_.max_ov / d_mean, " mean diameters after ", iterations_,
+             " iterations, max_iterations = ", opt_.max_iterations, "); the target is at or above jamming for this ",
+             "distribution, or raise max_iterations");
+      }
+      if (last) return;
+      // Growth in phi: a fraction eps of phi (adapted to the cost of the last stage), but
+      // at most half the remaining gap (or 0.004): compression slows down near the target,
+      // which keeps jamming (whose fraction falls with the compression rate) away.
+      eps = its < 150 ? std::min(eps * 1.5, 0.05) : its > 600 ? std::max(eps * 0.5, 0.001) : eps;
+      const double now = phi_now(phi);
+      const double step = std::min(eps * now, std::max(0.5 * (phi - now), 0.004));
+      const double next = (phi - now - step) < 0.004 ? phi : now + step;
+      s_ = next >= phi ? S(1) : S(std::pow(next / phi, 1.0 / D));
+    }
+  }
+
+  void project_inside() {
+    // Wall overlaps are below the tolerance; move them out entirely, with a margin of
+    // 1e-6 R plus a few ulp of the body size against round-off, so that every particle
+    // lies in the body.
+    const auto bb = dom_.bounds();
+    const S size = std::max(bb.lo.cwiseAbs().maxCoeff(), bb.hi.cwiseAbs().maxCoeff());
+    const S ulp = S(16) * std::numeric_limits<S>::epsilon() * size;
+    for (int round = 0; round < 50; ++round) {
+      bool all_in = true;
+      for (index i = 0; i < n_; ++i) {
+        const S R = r_[i] + S(1e-6) * r_[i] + ulp;  // accepted clearance
+        dom_.walls(x_.col(i), R, [&](const wall_point<Sp>& w) {
+          x_.col(i) += (R + S(1e-6) * r_[i] + ulp - w.distance) * w.normal;  // aim above it
+          all_in = false;
+        });
+      }
+      if (all_in) return;
+    }
+    fail("pack: could not move every particle fully inside the body (a corner sharper than a particle?)");
+  }
+
+  void final_overlaps(pack_report<S>& rep) {
+    build_list();
+    forces();
+    const double d_mean = 2 * double(rmean_);
+    rep.contacts = static_cast<index>(tot_.n_ov);
+    rep.mean_overlap = tot_.n_ov ? S(tot_.sum_ov / double(tot_.n_ov) / d_mean) : S(0);
+    double mx = 0;  // pairs only (wall overlaps are removed by project_inside)
+    for (index i = 0; i < n_; ++i)
+      for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
+        const index j = nb_[static_cast<std::size_t>(k)];
+        const double c = double(r_[i]) + double(r_[j]);
+        mx = std::max(mx, c - double((x_.col(i) - x_.col(j)).norm()));
+      }
+    rep.max_overlap = S(mx / d_mean);
+  }
+
+  const Dom& dom_;
+  const radius_distribution<S>& sizes_;
+  const pack_options<S>& opt_;
+  index n_ = 0;
+  std::vector<S> r_, minv_;
+  columns x_, v_, f_, xref_;
+  S s_ = 1, skin_ = 0, rmean_ = 0, rmax_ = 0;
+  cell_grid<Sp> grid_;
+  std::vector<std::vector<index>> local_;
+  std::vector<index> count_, nb_;
+  std::vector<std::int64_t> start_;
+  std::vector<std::uint8_t> near_;
+  std::vector<partial> parts_;
+  partial tot_;
+  double alpha_ = 0.1, dt_ = 0.1, dt_max_ = 0.35;
+  S dt_prev_ = S(0.1);
+  long iterations_ = 0;
+  int stages_ = 0, builds_ = 0;
+};
+
+}  // namespace detail
+
+/// Packs the body `domain` with spheres (discs) of the size distribution to
+/// options.target_phi. The particle count follows from the body volume, the fraction
+/// and the mean particle volume. Throws beamdem::error for an unreachable fraction.
+template <Domain Dom>
+particles<typename Dom::space_type> pack(const Dom& domain, const radius_distribution<typename Dom::space_type::scalar>& sizes,
+                                         const pack_options<typename Dom::space_type::scalar>& options = {},
+                                         pack_report<typename Dom::space_type::scalar>* report = nullptr) {
+  return detail::packer<Dom>(domain, sizes, options).run(report);
+}
+
+}  // namespace beamdem

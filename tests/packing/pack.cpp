@@ -1,0 +1,143 @@
+// Packing acceptance: phi, CV, overlaps, containment, reproducibility, hard cases.
+#include <beamdem/packing/pack.hpp>
+#include <beamdem/packing/stats.hpp>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "test_support.hpp"
+
+using namespace beamdem;
+using S2 = space<2, double>;
+using S3 = space<3, double>;
+
+namespace {
+
+// Body radius holding about n particles of the distribution at fraction phi.
+double disc_radius(double n, const radius_distribution<double>& d, double phi, double lambda) {
+  return std::sqrt(n * d.moment(2) / phi / (1 - lambda * lambda));
+}
+double tablet_radius(double n, const radius_distribution<double>& d, double phi, double lambda, double h_over_R) {
+  return std::cbrt(n * 4.0 / 3.0 * d.moment(3) / phi / h_over_R / (1 - lambda * lambda));
+}
+
+template <class Dom>
+void check_packing(const particles<typename Dom::space_type>& p, const Dom& body, double phi, double cv) {
+  CHECK(volume_fraction(p, body) == Approx(phi).margin(0.005));
+  const auto sz = size_statistics(p);
+  CHECK(sz.cv == Approx(cv).margin(0.02));
+  const auto ov = overlap_statistics(p);
+  CHECK(ov.mean <= 1e-3);
+  CHECK(ov.max <= 5e-3);
+  beamdem::index outside = 0;
+  for (beamdem::index i = 0; i < p.size(); ++i) outside += !body.contains(p.x.col(i), p.radius(i));
+  CHECK(outside == 0);
+}
+
+}  // namespace
+
+TEST_CASE("2D disc packings with and without hole", "[pack]") {
+  const double n = 3000 * std::max(0.2, test::scale());
+  const radius_distribution<double> sizes(1e-4, 0.3);
+  for (const double lambda : {0.0, 0.3}) {
+    const disc<double> body(disc_radius(n, sizes, 0.82, lambda), lambda);
+    pack_options<double> o;
+    o.seed = 3;
+    pack_report<double> rep;
+    const auto p = pack(body, sizes, o, &rep);
+    INFO("lambda " << lambda << " iterations " << rep.iterations);
+    CHECK(std::abs(p.size() - n) < 0.05 * n);
+    check_packing(p, body, default_target_phi<2>, 0.3);
+    CHECK(rep.max_overlap <= 5e-3);
+  }
+}
+
+TEST_CASE("3D tablet packings with and without hole", "[pack]") {
+  // Small tablets have a large wall share, where the packing is looser, so the global
+  // fraction reachable at N = 6000 is below the 0.64 of the reference tablet.
+  const double n = 6000 * std::max(0.2, test::scale());
+  const radius_distribution<double> sizes(1e-4, 0.3);
+  for (const double lambda : {0.0, 0.25}) {
+    const double R = tablet_radius(n, sizes, 0.60, lambda, 0.8);
+    const cylinder<S3> body(R, 0.8 * R, lambda);
+    pack_options<double> o;
+    o.target_phi = 0.60;
+    const auto p = pack(body, sizes, o);
+    INFO("lambda " << lambda);
+    check_packing(p, body, 0.60, 0.3);
+  }
+}
+
+TEST_CASE("packing is bit-reproducible from the seed", "[pack]") {
+  const radius_distribution<double> sizes(1.0, 0.3);
+  const disc<double> body(30.0, 0.2);
+  pack_options<double> o;
+  o.seed = 11;
+  const auto a = pack(body, sizes, o), b = pack(body, sizes, o);
+  REQUIRE(a.size() == b.size());
+  CHECK((a.x.array() == b.x.array()).all());
+  CHECK((a.radius == b.radius).all());
+  o.seed = 12;
+  const auto c = pack(body, sizes, o);
+  CHECK(!(c.size() == a.size() && (c.x.array() == a.x.array()).all()));
+}
+
+TEST_CASE("packing in float and in a polygon prism", "[pack]") {
+  const radius_distribution<float> sizes(1.0f, 0.3f);
+  const disc<float> body(25.0f);
+  const auto p = pack(body, sizes);
+  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(body.contains(p.x.col(i), p.radius(i)));
+  // a square tablet with a square hole (2D polygon)
+  polygon<double> sq;
+  for (auto [x, y] : {std::pair{0., 0.}, {0., 40.}, {40., 40.}, {40., 0.}, {0., 0.}}) sq.outer().push_back({x, y});
+  sq.inners().emplace_back();
+  for (auto [x, y] : {std::pair{15., 15.}, {25., 15.}, {25., 25.}, {15., 25.}, {15., 15.}}) sq.inners().back().push_back({x, y});
+  const prism<S2> pr(sq);
+  const radius_distribution<double> sd(1.0, 0.3);
+  pack_options<double> o;
+  o.target_phi = 0.80;  // 90-degree corners leave gaps a small body cannot fill at 0.82
+  const auto q = pack(pr, sd, o);
+  check_packing(q, pr, 0.80, 0.3);
+}
+
+TEST_CASE("hard cases stay in tolerance or fail clearly", "[pack][hard]") {
+  SECTION("CV 0.5") {
+    const radius_distribution<double> sizes(1.0, 0.5);
+    const disc<double> body(disc_radius(3000 * std::max(0.2, test::scale()), sizes, 0.82, 0.2), 0.2);
+    const auto p = pack(body, sizes);
+    check_packing(p, body, 0.82, 0.5);
+  }
+  SECTION("a hole a few particles wide: lambda = 0.02 at reference resolution") {
+    // reference: R = 2 cm, mean radius 120 um, so a = 0.02 R = 3.3 mean radii
+    const radius_distribution<double> sizes(1.0, 0.3);
+    const double R = test::scale() < 1 ? 60.0 : 167.0;
+    const disc<double> body(R, 0.02 * 167.0 / R);
+    try {
+      const auto p = pack(body, sizes);
+      check_packing(p, body, 0.82, 0.3);
+    } catch (const error& e) {  // allowed by the issue: a clear error, never a hang
+      CHECK_THAT(e.what(), Catch::Contains("not reachable") || Catch::Contains("budget"));
+    }
+  }
+  SECTION("a tablet 4 diameters thick") {
+    const radius_distribution<double> sizes(1.0, 0.3);
+    const cylinder<S3> body(25.0, 8.0);
+    pack_options<double> o;
+    o.target_phi = 0.58;  // the wall layers are half of this tablet
+    const auto p = pack(body, sizes, o);
+    check_packing(p, body, 0.58, 0.3);
+    o.target_phi = 0.64;  // beyond what 4 diameters allow: clear error
+    CHECK_THROWS_WITH(pack(body, sizes, o), Catch::Contains("not reachable") || Catch::Contains("budget"));
+  }
+  SECTION("unreachable phi") {
+    const radius_distribution<double> sizes(1.0, 0.3);
+    pack_options<double> o;
+    o.target_phi = 0.93;
+    CHECK_THROWS_WITH(pack(disc<double>(30.0), sizes, o), Catch::Contains("not reachable") || Catch::Contains("budget"));
+    o.target_phi = 0.78;
+    CHECK_THROWS_WITH(pack(box<S3>(S3::vector::Zero(), S3::vector(16, 16, 16)), sizes, o),
+                      Catch::Contains("not reachable") || Catch::Contains("budget"));
+    o.target_phi = 1.2;
+    CHECK_THROWS_AS(pack(disc<double>(30.0), sizes, o), error);
+  }
+}
