@@ -20,7 +20,8 @@ TEMPLATE_TEST_CASE_SIG("scene: 1 and 2 threads give bit-identical states", "[sce
   using sc = scene<Sp, bond_forces<law>, rayleigh_damping<Sp>, gravity<Sp>>;
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    test::lattice_cluster<Sp> c(D == 2 ? 60 : 16, D == 2 ? 50 : 14, 12, 2e-3, 1500, 4, 0.15);
+    // above detail::parallel_threshold particles, so both loops really run on 2 threads
+    test::lattice_cluster<Sp> c(D == 2 ? 80 : 18, D == 2 ? 70 : 18, 14, 2e-3, 1500, 4, 0.15);
     typename Sp::vector g = Sp::vector::Zero();
     g(1) = S(-9.81);
     sc s{c.p, bond_forces<law>(law(S(2e9), S(0.5))), rayleigh_damping<Sp>(S(50), S(1e-8)), gravity<Sp>(g)};

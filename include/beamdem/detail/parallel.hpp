@@ -15,11 +15,15 @@ namespace beamdem::detail {
 /// rounding of a sum is the same for any thread count.
 inline constexpr std::int64_t reduction_chunk = 2048;
 
+/// Loops shorter than this run on the calling thread: forking a team costs more than the
+/// work of a few thousand items (and small scenes are common in tests and calibration).
+inline constexpr std::int64_t parallel_threshold = 4096;
+
 /// body(k) for k in [0, n), statically scheduled over the threads.
 template <class Body>
 inline void parallel_for(std::int64_t n, Body&& body) {
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
   for (std::int64_t k = 0; k < n; ++k) body(k);
 #else
   for (std::int64_t k = 0; k < n; ++k) body(k);
@@ -48,7 +52,7 @@ template <class T, class Term>
 inline T parallel_max(std::int64_t n, T lowest, Term&& term) {
   T best = lowest;
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(max : best)
+#pragma omp parallel for schedule(static) reduction(max : best) if (n >= parallel_threshold)
 #endif
   for (std::int64_t k = 0; k < n; ++k) best = std::max(best, term(k));
   return best;
@@ -59,7 +63,7 @@ template <class Pred>
 inline bool parallel_any(std::int64_t n, Pred&& pred) {
   bool any = false;
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(|| : any)
+#pragma omp parallel for schedule(static) reduction(|| : any) if (n >= parallel_threshold)
 #endif
   for (std::int64_t k = 0; k < n; ++k) {
     const bool hit = pred(k);

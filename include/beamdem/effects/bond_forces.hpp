@@ -13,6 +13,7 @@
 #include <beamdem/detail/parallel.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -112,35 +113,64 @@ struct bond_forces {
     });
   }
 
-  /// Critical step estimate 2 / omega_max, omega_max^2 bounded per particle by the row
-  /// sums of the mass-scaled bond stiffness M^-1/2 K M^-1/2 in each bond's own frame
-  /// (Gershgorin), translational and rotational rows (docs/model.md, "Time step").
+  /// Critical step estimate 2 / omega_max (docs/model.md, "Time step"). omega_max^2 is
+  /// bounded per particle from its bonds' linearised stiffness, mass-scaled as in
+  /// M^-1/2 K M^-1/2 and summed as world-frame blocks, so that bonds pointing in
+  /// different directions are not counted as if they were aligned (a scalar Gershgorin
+  /// sum over-estimates omega^2 by about D in a random packing):
+  ///   T = sum_b (k_n n n^T + k_s (1 - n n^T)) (1/m_i + 1/sqrt(m_i m_o))
+  ///   R = sum_b (4 k_b (1 - n n^T) + k_t n n^T) / I_i + (2 k_b (1 - n n^T) + k_t n n^T) / sqrt(I_i I_o)
+  ///   C = sum_b 6 E I / L^2 (1/sqrt(m_i I_i) + 1/sqrt(m_i I_o))
+  ///   omega_i^2 <= max(lambda_max(T), lambda_max(R)) + C
+  /// with k_s = 12 E I / L^3; the neighbour (off-diagonal) blocks are taken in phase
+  /// with the own ones, the worst (checkerboard) mode. tests/integrate/time_step.cpp
+  /// checks it against the highest frequency found by power iteration.
   template <class Scene>
   S stable_dt(const Scene& s) const {
     const auto& p = s.p;
     if (!b.adjacency_valid(p.size())) detail::fail("bond_forces: adjacency not built (call scene.prepare())");
+    constexpr int D = Sp::dim;
+    using block = Eigen::Matrix<S, D, D>;
     const S w2 = detail::parallel_max<S>(p.size(), S(0), [&](std::int64_t pi) {
-      S trans = S(0), rot = S(0);
+      block T = block::Zero(), R = block::Zero();
+      S C = S(0);
       const S mp = p.mass(pi), Ip = p.inertia(pi);
       for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
         const index code = b.entry[static_cast<std::size_t>(e)];
         const auto& st = b.state[static_cast<std::size_t>(code >> 1)];
         if (st.broken) continue;
-        const index o = b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1];
+        const auto& ends = b.ends[static_cast<std::size_t>(code >> 1)];
+        const index o = ends[(code & 1) ? 0 : 1];
         const S mo = p.mass(o), Io = p.inertia(o);
         const beam_stiffness<S> k = Law::stiffness(st);
-        const S mm = S(1) / mp + S(1) / std::sqrt(mp * mo), II = S(1) / Ip + S(1) / std::sqrt(Ip * Io);
-        const S axial = k.axial * mm;
-        const S shear = k.shear * mm + k.coupling * (S(1) / std::sqrt(mp * Ip) + S(1) / std::sqrt(mp * Io));
-        const S bend = k.rot_self / Ip + k.rot_other / std::sqrt(Ip * Io) +
-                       k.coupling * (S(1) / std::sqrt(Ip * mp) + S(1) / std::sqrt(Ip * mo));
-        const S twist = k.twist * II;
-        trans += std::max(axial, shear);
-        rot += std::max(bend, twist);
+        vector n = p.x.col(ends[1]) - p.x.col(ends[0]);
+        n /= n.norm();
+        const block nn = n * n.transpose(), P = block::Identity() - nn;
+        T += (k.axial * nn + k.shear * P) * (S(1) / mp + S(1) / std::sqrt(mp * mo));
+        if constexpr (D == 3)
+          R += (k.rot_self * P + k.twist * nn) / Ip + (k.rot_other * P + k.twist * nn) / std::sqrt(Ip * Io);
+        else
+          R(0, 0) += k.rot_self / Ip + k.rot_other / std::sqrt(Ip * Io);
+        C += k.coupling * (S(1) / std::sqrt(mp * Ip) + S(1) / std::sqrt(mp * Io));
       }
-      return std::max(trans, rot);
+      const S lt = largest_eigenvalue(T);
+      const S lr = D == 3 ? largest_eigenvalue(R) : R(0, 0);
+      return std::max(lt, lr) + C;
     });
     return w2 > S(0) ? S(2) / std::sqrt(w2) : std::numeric_limits<S>::infinity();
+  }
+
+  /// Largest eigenvalue of a symmetric 2x2 or 3x3 block (closed form).
+  template <int N>
+  static S largest_eigenvalue(const Eigen::Matrix<S, N, N>& A) {
+    if constexpr (N == 2) {
+      const S m = (A(0, 0) + A(1, 1)) / S(2), d = (A(0, 0) - A(1, 1)) / S(2);
+      return m + std::sqrt(d * d + A(0, 1) * A(0, 1));
+    } else {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<S, N, N>> es;
+      es.computeDirect(A, Eigen::EigenvaluesOnly);
+      return es.eigenvalues().maxCoeff();
+    }
   }
 
   /// Largest angular frequency of the estimate (rad/s), used by damping to turn ratios

@@ -1,0 +1,75 @@
+// beamdem/io/json.hpp: a minimal JSON object writer for result summaries (flat keys,
+// numbers, strings, booleans, arrays of numbers, nested objects). Numbers are written
+// in shortest round-trip form; non-finite numbers become null (JSON has no NaN).
+#pragma once
+
+#include <beamdem/core/error.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace beamdem::io {
+
+class json_object {
+public:
+  json_object& set(std::string_view key, double v) { return raw(key, number(v)); }
+  json_object& set(std::string_view key, long long v) { return raw(key, std::to_string(v)); }
+  json_object& set(std::string_view key, int v) { return raw(key, std::to_string(v)); }
+  json_object& set(std::string_view key, bool v) { return raw(key, v ? "true" : "false"); }
+  json_object& set(std::string_view key, const char* v) { return raw(key, quote(v)); }
+  json_object& set(std::string_view key, const std::string& v) { return raw(key, quote(v)); }
+  json_object& set(std::string_view key, const std::vector<double>& v) {
+    std::string s = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) s += (k ? ", " : "") + number(v[k]);
+    return raw(key, s + "]");
+  }
+  json_object& set(std::string_view key, const json_object& o) { return raw(key, o.str()); }
+
+  std::string str() const {
+    std::string s = "{";
+    for (std::size_t k = 0; k < items_.size(); ++k) s += (k ? ",\n  " : "\n  ") + items_[k];
+    return s + (items_.empty() ? "}" : "\n}");
+  }
+
+  /// Writes the object to `path`; an unwritable path is an error naming it.
+  void write(const std::string& path) const {
+    std::ofstream out(path);
+    if (!out) detail::fail("json: cannot open '", path, "' for writing");
+    out << str() << '\n';
+    if (!out) detail::fail("json: writing '", path, "' failed");
+  }
+
+  static std::string number(double v) {
+    if (!std::isfinite(v)) return "null";
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+  }
+  static std::string quote(std::string_view v) {
+    std::string s = "\"";
+    for (char c : v) {
+      if (c == '"' || c == '\\') s += '\\';
+      if (c == '\n') {
+        s += "\\n";
+        continue;
+      }
+      s += c;
+    }
+    return s + "\"";
+  }
+
+private:
+  json_object& raw(std::string_view key, const std::string& value) {
+    items_.push_back(quote(key) + ": " + value);
+    return *this;
+  }
+  std::vector<std::string> items_;
+};
+
+}  // namespace beamdem::io
