@@ -49,7 +49,7 @@ install(FILES ${PROJECT_BINARY_DIR}/beamdemConfig.cmake ${PROJECT_BINARY_DIR}/be
 # Warnings and flags for our own targets (not propagated to users).
 add_library(beamdem_dev INTERFACE)
 target_link_libraries(beamdem_dev INTERFACE beamdem::beamdem)
-target_compile_options(beamdem_dev INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized
+target_compile_options(beamdem_dev INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized -fno-math-errno
   $<$<CONFIG:Release>:-march=native>)
 
 if(BEAMDEM_BUILD_TESTS)

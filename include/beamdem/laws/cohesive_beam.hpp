@@ -42,16 +42,17 @@ namespace beamdem {
 
 namespace detail {
 
-/// atan2(s, c) / s for the sine s and cosine c of an angle in (-pi, pi): the factor that
-/// turns a sine-weighted axis into a rotation vector. A short series of asin(s)/s for the
-/// common small angles (accurate to 1e-16 for s^2 < 2.5e-3, c > 0) avoids atan2 in the
-/// hot loop; the general branch handles any angle up to (not including) pi.
+/// atan2(s, c) / s for the sine s (given as s^2) and cosine c of an angle in (-pi, pi):
+/// the factor that turns a sine-weighted axis into a rotation vector. A short series of
+/// asin(s)/s for the common small angles (accurate to 1e-16 for s^2 < 2.5e-3, c > 0)
+/// needs neither atan2 nor a square root in the hot loop; the general branch handles any
+/// angle up to (not including) pi.
 template <class S>
-inline S angle_over_sine(S s, S c) {
-  const S s2 = s * s;
+inline S angle_over_sine_sq(S s2, S c) {
   if (c > S(0) && s2 < S(2.5e-3))
     return S(1) + s2 * (S(1) / S(6) + s2 * (S(3) / S(40) + s2 * (S(5) / S(112) + s2 * (S(35) / S(1152)))));
-  return std::atan2(s, c) / s;
+  const S s = std::sqrt(s2);
+  return s > S(0) ? std::atan2(s, c) / s : S(1);
 }
 
 /// x wrapped into (-pi, pi] for |x| < 3 pi (sums of wrapped angles), without remainder().
@@ -63,6 +64,15 @@ inline S fold_angle(S x) {
   if (x <= -pi) x += S(2) * pi;
   if (x <= -pi) x += S(2) * pi;
   return x;
+}
+
+/// First two axes (images of e_x, e_y) of a unit quaternion's rotation.
+template <class S>
+inline void frame_axes(const Eigen::Quaternion<S>& q, Eigen::Matrix<S, 3, 1>& ex, Eigen::Matrix<S, 3, 1>& ey) {
+  const S x = q.x(), y = q.y(), z = q.z(), w = q.w();
+  const S tx = S(2) * x, ty = S(2) * y, tz = S(2) * z;
+  ex = Eigen::Matrix<S, 3, 1>(S(1) - ty * y - tz * z, tx * y + tz * w, tx * z - ty * w);
+  ey = Eigen::Matrix<S, 3, 1>(tx * y - tz * w, S(1) - tx * x - tz * z, ty * z + tx * w);
 }
 
 }  // namespace detail
@@ -174,11 +184,12 @@ public:
     S phi;
   };
 
-  static deformation deform(const state& s, const vector& xi, const vector& xj, const auto& qi, const auto& qj) {
+  [[gnu::always_inline]] static deformation deform(const state& s, const vector& xi, const vector& xj, const auto& qi, const auto& qj) {
     deformation d;
     const vector dx = xj - xi;
     d.L = dx.norm();
-    d.n = dx / d.L;
+    const S inv_L = S(1) / d.L;
+    d.n = dx * inv_L;
     d.delta = d.L - s.L0;
     if constexpr (D == 2) {
       const S beta = std::atan2(dx.y(), dx.x());
@@ -186,29 +197,31 @@ public:
       d.theta_j(0) = detail::fold_angle(detail::fold_angle(qj(0) + s.alpha_j) - beta);
       d.phi = S(0);
     } else {
+      // end frames F = q r: only their first two axes are needed
       const Eigen::Quaternion<S> Fi = Eigen::Quaternion<S>(qi(3), qi(0), qi(1), qi(2)) * s.r_i;
       const Eigen::Quaternion<S> Fj = Eigen::Quaternion<S>(qj(3), qj(0), qj(1), qj(2)) * s.r_j;
-      const Eigen::Matrix<S, 3, 3> Ri = Fi.toRotationMatrix(), Rj = Fj.toRotationMatrix();
-      const vector di = Ri.col(0), dj = Rj.col(0), ei = Ri.col(1), ej = Rj.col(1);
+      vector di, ei, dj, ej;
+      detail::frame_axes(Fi, di, ei);
+      detail::frame_axes(Fj, dj, ej);
       const vector n = d.n;
       // bending: rotation vector carrying n onto d
       const vector ki = n.cross(di), kj = n.cross(dj);
       const S ci = n.dot(di), cj = n.dot(dj);
-      d.theta_i = detail::angle_over_sine(ki.norm(), ci) * ki;
-      d.theta_j = detail::angle_over_sine(kj.norm(), cj) * kj;
+      d.theta_i = detail::angle_over_sine_sq(ki.squaredNorm(), ci) * ki;
+      d.theta_j = detail::angle_over_sine_sq(kj.squaredNorm(), cj) * kj;
       // twist: transport e_i, e_j onto the plane normal to n by the minimal rotation d -> n,
       // R w = c w + k' x w + k' (k' . w) / (1 + c) with k' = d x n = -k
       const vector ti = ci * ei - ki.cross(ei) + ki * (ki.dot(ei) / (S(1) + ci));
       const vector tj = cj * ej - kj.cross(ej) + kj * (kj.dot(ej) / (S(1) + cj));
       const S sphi = n.dot(ti.cross(tj)), cphi = ti.dot(tj);
-      d.phi = detail::angle_over_sine(sphi, cphi) * sphi;
+      d.phi = detail::angle_over_sine_sq(sphi * sphi, cphi) * sphi;
     }
     return d;
   }
 
   /// Loads from generalised deformations (or, for damping, their rates), in the world
   /// frame. Exact moment balance by construction.
-  static bond_load<Sp> loads(const state& s, const vector& n, S L, S delta, const angular& theta_i,
+  [[gnu::always_inline]] static bond_load<Sp> loads(const state& s, const vector& n, S L, S delta, const angular& theta_i,
                              const angular& theta_j, S phi) {
     bond_load<Sp> out;
     out.mi = -s.k_b * (S(4) * theta_i + S(2) * theta_j);
@@ -218,10 +231,11 @@ public:
       out.mj -= s.k_t * phi * n;
     }
     const angular msum = out.mi + out.mj;
+    const S inv_L = S(1) / L;
     if constexpr (D == 2)
-      out.f = -s.k_n * delta * n - (msum(0) / L) * perp(n);
+      out.f = -s.k_n * delta * n - (msum(0) * inv_L) * perp(n);
     else
-      out.f = -s.k_n * delta * n + n.cross(msum) / L;
+      out.f = -s.k_n * delta * n + n.cross(msum) * inv_L;
     return out;
   }
 
@@ -233,7 +247,7 @@ public:
 
   /// Stiffness-proportional damping loads beta K v: the linearised beam stiffness applied
   /// to the deformation rates (delta', theta_i', theta_j', phi') of the current velocities.
-  static bond_load<Sp> damping(const state& s, const vector& n, S L, const end_rates<Sp>& r, S beta) {
+  [[gnu::always_inline]] static bond_load<Sp> damping(const state& s, const vector& n, S L, const end_rates<Sp>& r, S beta) {
     const vector dv = r.vj - r.vi;
     const S ddelta = n.dot(dv);
     const angular chord_rate = cross(n, dv) / L;  // rate of rotation of the chord

@@ -1,0 +1,179 @@
+// bench/scene_overhead.cpp: what does the compile-time scene cost?
+//
+//   scene_bonds_only_3d_double/threads:<n>         scene<Sp, bond_forces<law>>::compute_forces()
+//   hand_loop_3d_double/threads:<n>                the same work written out by hand: clear
+//                                                  loads, for each bond deform + loads, gather
+//                                                  per particle in CSR order (same data)
+//   scene_with_unused_effects_3d_double/threads:<n> the bonds-only scene plus effects with no
+//                                                  hooks: must cost nothing
+//
+// Issue 2 acceptance: the bonds-only scene runs within 5% of the hand-written loop.
+// items_per_second = bond-steps/s, as in beam_kernel.cpp.
+#include "bench_support.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+namespace {
+
+using namespace beamdem;
+namespace bb = beamdem::bench;
+
+using Sp = space<3, double>;
+using S = Sp::scalar;
+using law = cohesive_beam<Sp>;
+using bonds_only = scene<Sp, bond_forces<law>>;
+
+/// Effects that name the space but define no hook: the scene generates nothing for them.
+struct no_hooks {
+  using space_type = Sp;
+};
+struct no_hooks_with_data {
+  using space_type = Sp;
+  std::vector<double> unused = std::vector<double>(16, 0.0);
+};
+using with_unused = scene<Sp, no_hooks, bond_forces<law>, no_hooks_with_data>;
+
+bonds_only& base() {
+  static std::unique_ptr<bonds_only> s;
+  if (!s) {
+    const bb::cluster_params c;
+    s = std::make_unique<bonds_only>(particles<Sp>{}, bond_forces<law>(law(S(c.E_mu), S(c.r_mu))));
+    bb::build_cluster(*s, c);
+  }
+  return *s;
+}
+
+/// The same particles and bonds (copied) in a scene that also names hookless effects.
+with_unused& unused() {
+  static std::unique_ptr<with_unused> s;
+  if (!s) {
+    auto& b = base();
+    const auto& bf = b.get<bond_forces<law>>();
+    s = std::make_unique<with_unused>(b.p, no_hooks{}, bond_forces<law>(bf.law, bf.b), no_hooks_with_data{});
+    s->prepare();
+  }
+  return *s;
+}
+
+/// The hand-written equivalent of compute_forces() for a bonds-only scene.
+void hand_loop(particles<Sp>& p, bonds<Sp, law>& b) {
+  using vector = Sp::vector;
+  using angular = Sp::angular;
+  using coeffs = Sp::orientation_coeffs;
+  p.f.setZero();
+  p.t.setZero();
+  const double* x = p.x.data();
+  const double* q = p.q.data();
+  const auto* state = b.state.data();
+  const bond_pair* ends = b.ends.data();
+  bond_load<Sp>* load = b.load.data();
+  const std::int64_t nb = b.size(), np = p.size();
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (std::int64_t k = 0; k < nb; ++k) {
+    const auto& st = state[k];
+    if (st.broken) {
+      load[k] = bond_load<Sp>{};
+      continue;
+    }
+    const beamdem::index i = ends[k][0], j = ends[k][1];
+    const auto d = law::deform(st, Eigen::Map<const vector>(x + 3 * i), Eigen::Map<const vector>(x + 3 * j),
+                               Eigen::Map<const coeffs>(q + 4 * i), Eigen::Map<const coeffs>(q + 4 * j));
+    load[k] = law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+  }
+  const beamdem::index* offset = b.offset.data();
+  const beamdem::index* entry = b.entry.data();
+  double* f = p.f.data();
+  double* t = p.t.data();
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (std::int64_t i = 0; i < np; ++i) {
+    vector fi = vector::Zero();
+    angular ti = angular::Zero();
+    for (beamdem::index e = offset[i]; e < offset[i + 1]; ++e) {
+      const beamdem::index code = entry[e];
+      const bond_load<Sp>& l = load[code >> 1];
+      if (code & 1) {
+        fi += l.f;
+        ti += l.mj;
+      } else {
+        fi -= l.f;
+        ti += l.mi;
+      }
+    }
+    Eigen::Map<vector>(f + 3 * i) += fi;
+    Eigen::Map<angular>(t + 3 * i) += ti;
+  }
+}
+
+template <class Scene>
+void report(benchmark::State& st, Scene& s, int threads) {
+  const double nb = s.template get<bond_forces<law>>().b.size(), np = s.p.size();
+  // compute_forces = kernel + clearing f and t (written once more per particle)
+  const double bytes = bb::traffic<Sp>::kernel(nb, np) + 2.0 * 3 * sizeof(S) * np / nb;
+  bb::report(st, nb, np, bytes, threads);
+}
+
+void scene_bonds_only(benchmark::State& st, int threads) {
+  auto& s = base();
+  for (auto _ : st) {
+    s.compute_forces();
+    benchmark::DoNotOptimize(s.p.f.data());
+    benchmark::ClobberMemory();
+  }
+  report(st, s, threads);
+}
+
+void hand(benchmark::State& st, int threads) {
+  auto& s = base();
+  auto& b = s.get<bond_forces<law>>().b;
+  for (auto _ : st) {
+    hand_loop(s.p, b);
+    benchmark::DoNotOptimize(s.p.f.data());
+    benchmark::ClobberMemory();
+  }
+  report(st, s, threads);
+}
+
+void scene_unused(benchmark::State& st, int threads) {
+  auto& s = unused();
+  for (auto _ : st) {
+    s.compute_forces();
+    benchmark::DoNotOptimize(s.p.f.data());
+    benchmark::ClobberMemory();
+  }
+  report(st, s, threads);
+}
+
+/// The hand loop and the scene must compute the same forces (else the comparison is moot).
+void check_same_forces() {
+  auto& s = base();
+  s.compute_forces();
+  const Eigen::MatrixXd f_scene = s.p.f, t_scene = s.p.t;
+  hand_loop(s.p, s.get<bond_forces<law>>().b);
+  if (!(s.p.f == f_scene) || !(s.p.t == t_scene)) {
+    std::fprintf(stderr, "scene_overhead: hand loop and scene forces differ\n");
+    std::exit(1);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // interleaved per thread count, so that drifting machine load hits both alike
+  for (int t : {1, 2}) {
+    bb::register_threads("hand_loop_3d_double", hand, {t});
+    bb::register_threads("scene_bonds_only_3d_double", scene_bonds_only, {t});
+    bb::register_threads("scene_with_unused_effects_3d_double", scene_unused, {t});
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  check_same_forces();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
