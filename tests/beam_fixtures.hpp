@@ -36,13 +36,13 @@ typename Sp::orientation turned(double angle, Eigen::Vector3d axis = Eigen::Vect
 }
 
 /// A jittered cubic (square) lattice of polydisperse spheres, nx x ny (x nz) sites of
-/// spacing h, bonded to neighbours closer than 1.5 h. Deterministic from the seed.
+/// spacing h, bonded to neighbours closer than cut_over_h * h (1.5: face and edge diagonals). Deterministic from the seed.
 template <class Sp>
 struct lattice_cluster {
   particles<Sp> p;
   std::vector<bond_pair> pairs;
 
-  lattice_cluster(int nx, int ny, int nz, double h, double rho, unsigned seed, double jitter = 0.1) {
+  lattice_cluster(int nx, int ny, int nz, double h, double rho, unsigned seed, double jitter = 0.1, double cut_over_h = 1.5) {
     std::mt19937_64 gen(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const int nzz = Sp::dim == 3 ? nz : 1;
@@ -56,7 +56,7 @@ struct lattice_cluster {
                            Sp::dim == 3 ? h * (iz + jitter * u(gen)) : 0.0);
           p.set(k, x, static_cast<typename Sp::scalar>(R), static_cast<typename Sp::scalar>(rho));
         }
-    const double cut = 1.5 * h;
+    const double cut = cut_over_h * h;
     for (beamdem::index i = 0; i < p.size(); ++i)
       for (beamdem::index j = i + 1; j < p.size(); ++j)
         if ((p.x.col(j) - p.x.col(i)).template cast<double>().norm() < cut) pairs.push_back({i, j});

@@ -88,11 +88,11 @@ int main(int argc, char** argv) {
                      "cantilever: chain cantilever under a tip load vs P L^3 / (3 E I)\n"
                      "  --dim 2|3|both   dimension (default both)\n"
                      "  --beams N        number of beams (default 20)\n"
-                     "  --tolerance t    relative residual force at equilibrium (default 1e-8)\n"
+                     "  --tolerance t    relative residual force at equilibrium (default 1e-6; round-off floor ~4e-7)\n"
                      "  --json FILE      write a JSON summary");
   const std::string dim = args.get("dim", std::string("both"));
   const int beams = int(args.get_int("beams", 20));
-  const double tol = args.get("tolerance", 1e-8);
+  const double tol = args.get("tolerance", 1e-6);
   const std::string json = args.get("json", std::string());
   args.check_unknown();
   if (beams < 1) {

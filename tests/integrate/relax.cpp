@@ -9,7 +9,11 @@
 
 using namespace beamdem;
 
-TEMPLATE_TEST_CASE_SIG("relax: chain cantilever deflects P L^3 / (3 E I)", "[integrate][relax]", BEAMDEM_ALL_SPACES) {
+// Double precision only: in float, positions 4 cm from the root carry 4e-9 m of round-off,
+// i.e. axial force noise k_n * 4e-9 m of the order of the tip load of a slender chain, so
+// the equilibrium residual cannot be resolved (float is for dynamics, docs/performance.md).
+TEMPLATE_TEST_CASE_SIG("relax: chain cantilever deflects P L^3 / (3 E I)", "[integrate][relax]", ((int D), D), 2, 3) {
+  using S = double;
   using Sp = space<D, S>;
   using law = cohesive_beam<Sp>;
   using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
@@ -32,7 +36,7 @@ TEMPLATE_TEST_CASE_SIG("relax: chain cantilever deflects P L^3 / (3 E I)", "[int
   s.template get<external_loads<Sp>>().add(n - 1, F);
   relax_options<S> o;
   o.force_scale = S(P);
-  o.tolerance = S(sizeof(S) == 4 ? 1e-3 : 1e-7);
+  o.tolerance = S(1e-6);  // the round-off floor of the residual is ~4e-7 P here
   o.max_steps = 2000000;
   const auto r = relax(s, o);
   const double w = s.p.x(dir, n - 1), w_theory = P * L * L * L / (3 * EI);
