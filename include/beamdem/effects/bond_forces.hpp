@@ -12,12 +12,14 @@
 #include <beamdem/core/particles.hpp>
 #include <beamdem/detail/parallel.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
+#include <beamdem/laws/failure.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 namespace beamdem {
 
@@ -35,6 +37,17 @@ struct bond_forces {
   Law law;
   bonds<Sp, Law> b;
 
+  /// A beam that broke (recorded only when the law's failure criterion is enabled).
+  struct breakage {
+    index bond;
+    S time;                ///< s
+    vector position;       ///< bond midpoint at failure (m)
+    failure_mode mode;
+    S energy;              ///< strain energy released (J)
+  };
+  std::vector<breakage> broken_log;  ///< in order of failure (bond order within a step)
+  S broken_energy = S(0);           ///< total strain energy of the broken beams (J)
+
   explicit bond_forces(Law l) : law(std::move(l)) {}
   bond_forces(Law l, bonds<Sp, Law> bb) : law(std::move(l)), b(std::move(bb)) {}
 
@@ -51,25 +64,41 @@ struct bond_forces {
     constexpr bool damped = Scene::template has<rayleigh_damping<Sp>>;
     S beta = S(0);
     if constexpr (damped) beta = s.template get<rayleigh_damping<Sp>>().beta;
-    compute_bond_loads<damped>(s.p, beta);
+    if constexpr (Law::can_break) {
+      if (compute_bond_loads<damped>(s.p, beta) > 0) record_breakages(s.p, s.time);
+    } else {
+      compute_bond_loads<damped>(s.p, beta);
+    }
     gather(s.p);
   }
 
-  /// Loop 1: loads of every bond (broken bonds carry none).
+  index broken_count() const { return static_cast<index>(broken_log.size()); }
+
+  /// Loop 1: loads of every bond (broken bonds carry none). With a failure criterion, a
+  /// beam whose stresses reach its strength is flagged (state.broken = 1 + mode) and
+  /// carries no load from this evaluation on; returns the number of newly broken beams.
   template <bool Damped>
-  void compute_bond_loads(const particles<Sp>& p, S beta = S(0)) {
+  std::int64_t compute_bond_loads(const particles<Sp>& p, S beta = S(0)) {
     const auto& x = p.x;
     const auto& q = p.q;
-    detail::parallel_for(b.size(), [&](std::int64_t k) {
-      const auto& st = b.state[static_cast<std::size_t>(k)];
+    auto one = [&](std::int64_t k) -> std::int64_t {
+      auto& st = b.state[static_cast<std::size_t>(k)];
       auto& out = b.load[static_cast<std::size_t>(k)];
       if (st.broken) {
         out = bond_load<Sp>{};
-        return;
+        return 0;
       }
       const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       const auto d = Law::deform(st, x.col(i), x.col(j), q.col(i), q.col(j));
       out = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+      if constexpr (Law::can_break) {
+        const failure_mode m = law.failure.check(k, Law::stresses(st, d, out));
+        if (m != failure_mode::none) {
+          st.broken = static_cast<std::uint8_t>(1 + static_cast<int>(m));
+          out = bond_load<Sp>{};
+          return 1;
+        }
+      }
       if constexpr (Damped) {
         const end_rates<Sp> r{p.v.col(i), p.v.col(j), p.w.col(i), p.w.col(j)};
         const bond_load<Sp> dl = Law::damping(st, d.n, d.L, r, beta);
@@ -77,7 +106,29 @@ struct bond_forces {
         out.mi += dl.mi;
         out.mj += dl.mj;
       }
-    });
+      return 0;
+    };
+    if constexpr (Law::can_break) {
+      return detail::ordered_sum<std::int64_t>(b.size(), 0, one);
+    } else {
+      detail::parallel_for(b.size(), one);
+      return 0;
+    }
+  }
+
+  /// Records the beams flagged in the last evaluation (state.broken in 2..3), in bond
+  /// order, with the strain energy they held; marks them recorded (bit 7).
+  void record_breakages(const particles<Sp>& p, S time) {
+    for (index k = 0; k < b.size(); ++k) {
+      auto& st = b.state[static_cast<std::size_t>(k)];
+      if (st.broken == 0 || (st.broken & 0x80)) continue;
+      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const S U = Law::energy(st, p.x.col(i), p.x.col(j), p.q.col(i), p.q.col(j));
+      broken_log.push_back({k, time, vector((p.x.col(i) + p.x.col(j)) / S(2)),
+                            static_cast<failure_mode>(st.broken - 1), U});
+      broken_energy += U;
+      st.broken |= 0x80;
+    }
   }
 
   /// Loop 2: every particle adds its bonds' loads, in CSR (bond) order.

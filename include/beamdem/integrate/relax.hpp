@@ -10,6 +10,7 @@
 #pragma once
 
 #include <beamdem/core/error.hpp>
+#include <beamdem/core/space.hpp>
 #include <beamdem/detail/parallel.hpp>
 
 #include <algorithm>

@@ -33,10 +33,12 @@
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
+#include <beamdem/laws/failure.hpp>
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <utility>
 
 namespace beamdem {
 
@@ -116,10 +118,12 @@ struct beam_stiffness {
   S twist;      ///< G J / L (0 in 2D)
 };
 
-template <Space Sp>
+template <Space Sp, class Failure = no_failure>
 class cohesive_beam {
 public:
   using space_type = Sp;
+  using failure_type = Failure;
+  static constexpr bool can_break = Failure::enabled;
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
   using angular = typename Sp::angular;
@@ -128,12 +132,15 @@ public:
   static constexpr int D = Sp::dim;
 
   /// E_mu (Pa) > 0, r_mu > 0, nu_mu in (-1, 0.5]; default nu_mu = 0.3 (docs/model.md).
-  explicit cohesive_beam(S E_mu, S r_mu, S nu_mu = S(0.3)) : E_mu_(E_mu), r_mu_(r_mu), nu_mu_(nu_mu) {
+  explicit cohesive_beam(S E_mu, S r_mu, S nu_mu = S(0.3), Failure f = {})
+      : failure(std::move(f)), E_mu_(E_mu), r_mu_(r_mu), nu_mu_(nu_mu) {
     require_positive("cohesive_beam: E_mu (Pa)", E_mu);
     require_positive("cohesive_beam: r_mu", r_mu);
     if (!(nu_mu > S(-1) && nu_mu <= S(0.5)))
       detail::fail("cohesive_beam: nu_mu = ", nu_mu, " must lie in (-1, 0.5]");
   }
+
+  Failure failure;  ///< failure criterion (laws/failure.hpp)
 
   S E_mu() const { return E_mu_; }
   S r_mu() const { return r_mu_; }
@@ -273,6 +280,22 @@ public:
           s.k_b * (S(2) * d.theta_i.squaredNorm() + S(2) * d.theta_j.squaredNorm() + S(2) * d.theta_i.dot(d.theta_j));
     if constexpr (D == 3) U += torsion_stiffness(s) * d.phi * d.phi / S(2);
     return U;
+  }
+
+  /// Maximum tensile and shear stresses in the beam from its elastic loads (Pa):
+  /// sigma = N/S + |M| a/I with the larger end bending moment, tau = |V|/S + |T| a/J.
+  static beam_stresses<S> stresses(const state& s, const deformation& d, const bond_load<Sp>& l) {
+    constexpr S pi = std::numbers::pi_v<S>;
+    const S a = s.a, area = pi * a * a, I = pi * a * a * a * a / S(4);
+    const S N = s.k_n * d.delta;  // tension > 0
+    const angular bi = -s.k_b * (S(4) * d.theta_i + S(2) * d.theta_j);
+    const angular bj = -s.k_b * (S(2) * d.theta_i + S(4) * d.theta_j);
+    const S M = std::sqrt(std::max(bi.squaredNorm(), bj.squaredNorm()));
+    const S V = (bi + bj).norm() / d.L;
+    S T = S(0);
+    if constexpr (D == 3) T = s.k_t * std::abs(d.phi);
+    (void)l;
+    return {N / area + M * a / I, V / area + T * a / (S(2) * I)};
   }
 
   /// Torsion asked of a 2D beam is a misuse caught at compile time.

@@ -1,0 +1,97 @@
+// beamdem/laws/failure.hpp: beam failure criteria, as policies of the bond law
+// (cohesive_beam<Space, Failure>). docs/model.md, "Beam failure".
+//
+// A criterion sees one bond's loads right after they are computed and answers whether
+// the beam breaks, and in which mode. `no_failure` has enabled = false: bond_forces then
+// compiles no check, no flag scan and no record (bench/beam_kernel.cpp measures it).
+//
+// Beam stresses, from the axial force N (tension > 0), the larger end bending moment
+// |M| (normal to the beam axis), the shear force V and the torque T:
+//   sigma = N / S + |M| a / I                  (maximum tensile stress in the beam)
+//   tau   = |V| / S + |T| a / J                 (maximum shear stress, 3D torsion included)
+#pragma once
+
+#include <beamdem/core/error.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+namespace beamdem {
+
+/// How a beam broke.
+enum class failure_mode : std::uint8_t { none = 0, tension = 1, shear = 2 };
+
+/// Beam stresses of one bond, for criteria and output.
+template <class S>
+struct beam_stresses {
+  S sigma;  ///< maximum tensile stress (Pa), N/S + |M| a / I
+  S tau;    ///< maximum shear stress (Pa), |V|/S + |T| a / J
+};
+
+/// Beams never break: the check compiles away.
+struct no_failure {
+  static constexpr bool enabled = false;
+};
+
+/// Maximum tensile stress criterion: the beam breaks when sigma >= sigma_f (Pa). An
+/// optional per-bond factor (stochastic strengths, Weibull) multiplies sigma_f.
+template <class S>
+struct max_tensile_stress {
+  static constexpr bool enabled = true;
+  S sigma_f;
+  std::vector<S> factor;  ///< empty, or one factor per bond
+
+  explicit max_tensile_stress(S sigma_f_) : sigma_f(sigma_f_) {
+    require_positive("max_tensile_stress: beam strength sigma_f (Pa)", sigma_f_);
+  }
+  failure_mode check(std::int64_t bond, const beam_stresses<S>& st) const {
+    const S limit = factor.empty() ? sigma_f : sigma_f * factor[static_cast<std::size_t>(bond)];
+    return st.sigma >= limit ? failure_mode::tension : failure_mode::none;
+  }
+};
+
+/// Combined criterion: the beam breaks in tension when sigma >= sigma_f, or in shear when
+/// tau >= tau_f (Pa), whichever is reached first (tension is reported if both are).
+template <class S>
+struct tensile_shear {
+  static constexpr bool enabled = true;
+  S sigma_f, tau_f;
+  std::vector<S> factor;
+
+  tensile_shear(S sigma_f_, S tau_f_) : sigma_f(sigma_f_), tau_f(tau_f_) {
+    require_positive("tensile_shear: beam tensile strength sigma_f (Pa)", sigma_f_);
+    require_positive("tensile_shear: beam shear strength tau_f (Pa)", tau_f_);
+  }
+  failure_mode check(std::int64_t bond, const beam_stresses<S>& st) const {
+    const S k = factor.empty() ? S(1) : factor[static_cast<std::size_t>(bond)];
+    if (st.sigma >= k * sigma_f) return failure_mode::tension;
+    if (st.tau >= k * tau_f) return failure_mode::shear;
+    return failure_mode::none;
+  }
+};
+
+/// Per-bond strength factors drawn from a Weibull distribution of modulus m and unit
+/// mean, reproducible from the seed (inverse transform of a 64-bit Mersenne twister, so
+/// the sequence does not depend on the standard library's distributions).
+template <class S>
+std::vector<S> weibull_factors(std::size_t n, S m, std::uint64_t seed) {
+  require_positive("weibull_factors: Weibull modulus m", m);
+  std::vector<S> out(n);
+  std::uint64_t state = seed ^ 0x9E3779B97F4A7C15ull;
+  const double scale = 1.0 / std::tgamma(1.0 + 1.0 / double(m));  // unit mean
+  for (auto& f : out) {
+    // splitmix64: portable and fast
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    const double u = (double(z >> 11) + 0.5) * 0x1.0p-53;  // (0, 1)
+    f = S(scale * std::pow(-std::log(u), 1.0 / double(m)));
+  }
+  return out;
+}
+
+}  // namespace beamdem
