@@ -1,0 +1,338 @@
+// examples/05_diametral_compression: THE MAIN JOB. The diametral compression (Brazilian)
+// test of a tablet, with or without a central hole: pack, bond, load quasi-statically,
+// estimate the stress field with the halo, and compare with the closed forms.
+//
+//   diametral_compression                          2D disc of 20,000 discs, no hole (~1 min)
+//   diametral_compression --lambda 0.4             with a hole: K0, K1 against the ring
+//   diametral_compression --dim 3 --particles 20000
+//   diametral_compression --full                   the 2M-particle reference tablet (hours)
+//
+// Output folder (--out, default out/diametral_compression): summary.json, profile_x.csv
+// (sigma_yy* along x), profile_y.csv (sigma_xx* along y), stress.vtk (particles with
+// per-particle Zhou stress and halo stress, normalised), plots via scripts/plot_diametral.py.
+// docs/diametral-compression.md explains the test, the quasi-static path and the results.
+#include "common/cli.hpp"
+
+#include <beamdem/analytic/brazilian_disc.hpp>
+#include <beamdem/analytic/ring.hpp>
+#include <beamdem/io/csv.hpp>
+#include <beamdem/io/json.hpp>
+#include <beamdem/io/vtk.hpp>
+#include <beamdem/scenes/diametral_compression.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+namespace bd = beamdem;
+using clock_type = std::chrono::steady_clock;
+
+const char* usage =
+    "usage: diametral_compression [options]\n"
+    "  --dim 2|3        2D disc of discs or 3D tablet (default 2)\n"
+    "  --R R            tablet radius in m (default 0.02)\n"
+    "  --h h            tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
+    "  --lambda L       hole radius / tablet radius in [0, 1) (default 0)\n"
+    "  --particles N    about N particles (default 20000); sets the mean diameter\n"
+    "  --halo X         halo radius: R_h = X R without hole (default 0.08),\n"
+    "                   R_h = X a with a hole (default 0.1)\n"
+    "  --halo-height Y  3D halo height h_h = Y h (default 0.8)\n"
+    "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, or 0.60 below\n"
+    "                   500,000 particles, where small tablets jam before 0.64)\n"
+    "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
+    "  --strain E       platen displacement / R on each side (default 1e-5)\n"
+    "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
+    "  --E_mu E         beam Young's modulus in Pa (default 2.469e9)\n"
+    "  --r_mu r         beam radius ratio (default 0.5)\n"
+    "  --seed S         packing seed (default 1)\n"
+    "  --full           the reference tablet of the paper: 3D, R = 2 cm, h = 1.6 cm, mean\n"
+    "                   diameter 240 um (about 2 million particles; hours on 2 cores)\n"
+    "  --out DIR        output folder (default out/diametral_compression)\n"
+    "  --json FILE      also write the summary to FILE\n"
+    "  --no-plot        do not run scripts/plot_diametral.py\n"
+    "  --no-vtk         do not write stress.vtk\n"
+    "  --help";
+
+struct args {
+  int dim = 2;
+  bd::diametral_compression_options o;
+  double halo = 0, halo_height = 0.8;
+  bool full = false, plot = true, vtk = true;
+  std::string out = "out/diametral_compression", json;
+};
+
+/// A progress bar with ETA on stderr (redrawn in place on a terminal, a line per 10 %
+/// otherwise).
+class progress_bar {
+public:
+  explicit progress_bar(std::string label) : label_(std::move(label)), tty_(isatty(2)) {}
+  void update(double frac, double seconds, const std::string& extra) {
+    frac = std::clamp(frac, 0.0, 1.0);
+    const int width = 30, fill = static_cast<int>(frac * width + 0.5);
+    const double eta = frac > 0.02 ? seconds * (1 - frac) / frac : -1;
+    char eta_s[32];
+    if (eta < 0) std::snprintf(eta_s, sizeof eta_s, "--");
+    else std::snprintf(eta_s, sizeof eta_s, "%.0f s", eta);
+    if (!tty_ && frac < 1 && static_cast<int>(frac * 10) == last_decile_) return;
+    last_decile_ = static_cast<int>(frac * 10);
+    std::fprintf(stderr, "%s%s [%s%s] %3.0f%%  %.0f s, ETA %s  %s%s", tty_ ? "\r" : "", label_.c_str(),
+                 std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), 100 * frac, seconds, eta_s,
+                 extra.c_str(), tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void done() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+private:
+  std::string label_;
+  bool tty_;
+  int last_decile_ = -1;
+};
+
+double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
+
+/// Appends normalised per-particle fields to the legacy VTK file written by write_vtk.
+void append_vtk_scalars(const std::string& path, const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
+  std::ofstream f(path, std::ios::binary | std::ios::app);
+  if (!f) bd::detail::fail("cannot append to ", path);
+  for (const auto& [name, v] : fields) {
+    f << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
+    for (double x : v) bd::detail::vtk_put<double>(f, x, true);
+    f << '\n';
+  }
+  if (!f) bd::detail::fail("writing ", path, " failed");
+}
+
+template <int D>
+int run(const args& a) {
+  using Sp = bd::space<D, double>;
+  using vector = typename Sp::vector;
+  const auto t_start = clock_type::now();
+  const auto& o = a.o;
+  const double R = o.R, h = o.h, lambda = o.lambda, hole = lambda * R;
+  const bool with_hole = lambda > 0;
+  const double halo_ratio = a.halo > 0 ? a.halo : (with_hole ? 0.1 : 0.08);
+  const double R_h = halo_ratio * (with_hole ? hole : R);
+  const bd::halo_shape shape{R_h, a.halo_height * h};
+
+  std::printf("diametral compression %dD: R = %g m, h = %g m, lambda = %g, E_mu = %g Pa, r_mu = %g\n", D, R, h, lambda,
+              o.E_mu, o.r_mu);
+  std::fprintf(stderr, "packing and bonding ...\n");
+  bd::pack_report<double> rep;
+  bd::diametral_compression<Sp> test(o, &rep);
+  const auto& p = test.get_scene().p;
+  std::printf("  packing      %d particles (mean diameter %.4g m), %d bonds, Z = %.3f, phi = %.4f, %.1f s\n", p.size(),
+              test.mean_diameter(), test.bond_count(), double(test.network().Z), double(rep.phi), rep.seconds);
+  std::printf("  platens      %d + %d driven particles, contact half-angle alpha = %.4f rad\n", test.driven(1),
+              test.driven(2), test.alpha());
+
+  progress_bar bar("relaxing");
+  std::fflush(stdout);
+  const auto res = test.solve([&](const bd::relax_progress& pr) {
+    char extra[96];
+    std::snprintf(extra, sizeof extra, "residual %.2e (target %.0e), %ld steps", pr.residual, o.tolerance, pr.steps);
+    bar.update(pr.fraction, pr.seconds, extra);
+  });
+  bar.done();
+  const double F = res.F, pu = test.stress_unit(F);
+  std::printf("  equilibrium  F = %.6g N, |F_left + F_right| / F = %.2e, residual / F = %.2e, %ld FIRE steps, %.1f s\n",
+              F, res.balance, res.residual, res.steps, res.seconds);
+  std::printf("               elastic energy %.6g J vs platen work F delta %.6g J (ratio %.5f)\n", res.elastic_energy,
+              res.work, res.elastic_energy / res.work);
+
+  // ---- stress: per-particle Zhou and halo
+  const auto t_stress = clock_type::now();
+  const auto M = test.zhou();
+  const bd::halo_estimator<Sp> halo(test.body(), shape, p, M, h);
+  auto point = [&](double x, double y) {
+    vector c = vector::Zero();
+    c(0) = x, c(1) = y;
+    return c;
+  };
+  auto star = [&](const bd::halo_value<D>& v) { return v.stress / pu; };
+
+  // theory: the loaded width is a Hondros arc of half-angle alpha (no hole); the ring
+  // (point loads) with a hole; both also averaged over the same halo, clipped (2D).
+  const double alpha = test.alpha();
+  const bd::analytic::brazilian_disc<double> disc_arc(R, h, F, alpha), disc_point(R, h, F);
+  std::optional<bd::analytic::ring<double>> ring;
+  if (with_hole) ring.emplace(R, h, F, lambda);
+  auto theory = [&](double x, double y) {
+    return with_hole ? ring->normalised_stress(x, y) : disc_arc.normalised_stress(x, y);
+  };
+  auto theory_halo = [&](double x, double y) {
+    const auto m = with_hole ? ring->halo(x, y, R_h, 1e-7) : disc_arc.halo(x, y, R_h, 1e-7);
+    return (1 / pu) * m.stress;
+  };
+
+  bd::io::json_object js;
+  js.set("dim", D).set("particles", static_cast<long long>(p.size())).set("bonds", static_cast<long long>(test.bond_count()));
+  js.set("R", R).set("h", h).set("lambda", lambda).set("mean_diameter", test.mean_diameter());
+  js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi));
+  js.set("alpha", alpha).set("halo_radius", R_h).set("halo_ratio", halo_ratio).set("halo_ratio_of", with_hole ? "a" : "R");
+  if (D == 3) js.set("halo_height", shape.height);
+  js.set("F", F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
+  js.set("equilibrium_residual", res.residual).set("relax_steps", static_cast<long long>(res.steps));
+  js.set("energy_ratio", res.elastic_energy / res.work);
+
+  if (!with_hole) {
+    const auto c = halo.at(point(0, 0));
+    const auto s = star(c);
+    const auto th = disc_arc.normalised_stress(0, 0);
+    const auto thh = theory_halo(0, 0);
+    std::printf("\n  centre stress (normalised s* = s pi R h / F), halo R_h = %.3g R (%d particles):\n", halo_ratio, c.count);
+    std::printf("                   DEM       Hondros(alpha)  Hondros halo   point loads   error vs -3/+1\n");
+    std::printf("    sigma_xx*  %9.4f   %9.4f       %9.4f      %9.4f      %+6.2f %%\n", s(0, 0), th.xx, thh.xx, -3.0,
+                100 * (s(0, 0) + 3) / 3);
+    std::printf("    sigma_yy*  %9.4f   %9.4f       %9.4f      %9.4f      %+6.2f %%\n", s(1, 1), th.yy, thh.yy, 1.0,
+                100 * (s(1, 1) - 1));
+    std::printf("    sigma_xy*  %9.4f   %9.4f       %9.4f      %9.4f\n", s(0, 1), th.xy, thh.xy, 0.0);
+    js.set("sigma_xx_center", s(0, 0)).set("sigma_yy_center", s(1, 1)).set("sigma_xy_center", s(0, 1));
+    js.set("sigma_xx_center_theory", -3.0).set("sigma_yy_center_theory", 1.0);
+    js.set("sigma_xx_center_theory_arc", th.xx).set("sigma_yy_center_theory_arc", th.yy);
+    js.set("sigma_xx_center_theory_halo", thh.xx).set("sigma_yy_center_theory_halo", thh.yy);
+    js.set("center_halo_particles", static_cast<long long>(c.count));
+  } else {
+    // K0 at (+-a, 0), K1 at (0, +-a): the two symmetric points are averaged.
+    const auto v = halo.at_points({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
+    const double K0a = star(v[0])(1, 1), K0b = star(v[1])(1, 1), K1a = -star(v[2])(0, 0), K1b = -star(v[3])(0, 0);
+    const double K0 = 0.5 * (K0a + K0b), K1 = 0.5 * (K1a + K1b);
+    const auto scf = ring->scf();
+    const double K0h = theory_halo(hole, 0).yy, K1h = -theory_halo(0, hole).xx;
+    std::printf("\n  stress concentration factors, halo R_h = %.3g a (%d and %d particles):\n", halo_ratio, v[0].count,
+                v[2].count);
+    std::printf("            DEM (+, - side)            ring     ring halo   DEM/ring  DEM/ring halo\n");
+    std::printf("    K0  %8.3f (%7.3f, %7.3f)  %8.3f  %8.3f    %6.3f    %6.3f\n", K0, K0a, K0b, scf.K0, K0h, K0 / scf.K0,
+                K0 / K0h);
+    std::printf("    K1  %8.3f (%7.3f, %7.3f)  %8.3f  %8.3f    %6.3f    %6.3f\n", K1, K1a, K1b, scf.K1, K1h, K1 / scf.K1,
+                K1 / K1h);
+    js.set("K0", K0).set("K1", K1).set("K0_theory", scf.K0).set("K1_theory", scf.K1);
+    js.set("K0_theory_halo", K0h).set("K1_theory_halo", K1h);
+    js.set("K0_sides", std::vector<double>{K0a, K0b}).set("K1_sides", std::vector<double>{K1a, K1b});
+    js.set("K_halo_particles", std::vector<double>{double(v[0].count), double(v[2].count)});
+  }
+
+  // ---- profiles in the mid-plane: sigma_yy* along x, sigma_xx* along y
+  std::filesystem::create_directories(a.out);
+  const int n_prof = 81;
+  auto profile = [&](int axis, const std::string& file) {
+    const int comp = axis == 0 ? 1 : 0;  // along x: sigma_yy; along y: sigma_xx
+    const std::string nm = axis == 0 ? "sigma_yy" : "sigma_xx";
+    bd::io::csv_table t({axis == 0 ? "x_over_R" : "y_over_R", nm + "_dem", nm + "_theory", nm + "_theory_halo",
+                         nm + "_point_loads", "halo_particles"});
+    std::vector<vector> pts;
+    std::vector<double> u;
+    for (int k = 0; k < n_prof; ++k) {
+      const double s = -1 + 2.0 * k / (n_prof - 1);
+      const double r = std::abs(s) * R;
+      if (r > R * (1 - 1e-9) || (with_hole && r < hole)) continue;  // load points and the hole
+      u.push_back(s);
+      pts.push_back(axis == 0 ? point(s * R, 0) : point(0, s * R));
+    }
+    const auto v = halo.at_points(pts);
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const double x = double(pts[k](0)), y = double(pts[k](1));
+      const auto th = theory(x, y);
+      const auto thh = theory_halo(x, y);
+      const auto pl = with_hole ? th : disc_point.normalised_stress(x, y);
+      t.add({u[k], star(v[k])(comp, comp), comp == 1 ? th.yy : th.xx, comp == 1 ? thh.yy : thh.xx,
+             comp == 1 ? pl.yy : pl.xx, double(v[k].count)});
+    }
+    t.write(a.out + "/" + file);
+  };
+  profile(0, "profile_x.csv");
+  profile(1, "profile_y.csv");
+
+  if (a.vtk) {
+    // per-particle Zhou stress and, up to 500,000 particles, the halo stress at every particle
+    const double phi = double(rep.phi);
+    const auto ps = bd::particle_stress(p, M, phi, h);
+    std::vector<std::pair<std::string, std::vector<double>>> fields;
+    std::vector<double> zxx, zyy, zxy;
+    for (const auto& m : ps) zxx.push_back(m(0, 0) / pu), zyy.push_back(m(1, 1) / pu), zxy.push_back(m(0, 1) / pu);
+    fields.push_back({"zhou_sigma_xx_star", zxx});
+    fields.push_back({"zhou_sigma_yy_star", zyy});
+    fields.push_back({"zhou_sigma_xy_star", zxy});
+    if (p.size() <= 500000) {
+      const auto hv = halo.at_particles(p);
+      std::vector<double> hxx, hyy, hxy;
+      for (const auto& v : hv) hxx.push_back(v.stress(0, 0) / pu), hyy.push_back(v.stress(1, 1) / pu), hxy.push_back(v.stress(0, 1) / pu);
+      fields.push_back({"halo_sigma_xx_star", hxx});
+      fields.push_back({"halo_sigma_yy_star", hyy});
+      fields.push_back({"halo_sigma_xy_star", hxy});
+    }
+    bd::write_vtk(a.out + "/stress.vtk", p, test.network().pairs);
+    append_vtk_scalars(a.out + "/stress.vtk", fields);
+  }
+  const double stress_seconds = seconds_since(t_stress);
+  const double wall = seconds_since(t_start);
+  js.set("pack_seconds", double(rep.seconds)).set("relax_seconds", res.seconds).set("stress_seconds", stress_seconds);
+  js.set("wall_seconds", wall).set("threads", bd::detail::max_threads());
+  js.write(a.out + "/summary.json");
+  if (!a.json.empty()) js.write(a.json);
+  std::printf("\n  wrote        %s/{summary.json, profile_x.csv, profile_y.csv%s}\n", a.out.c_str(), a.vtk ? ", stress.vtk" : "");
+
+  std::fflush(stdout);
+  if (a.plot) {
+    const std::filesystem::path script =
+        std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() / "scripts" / "plot_diametral.py";
+    if (std::filesystem::exists(script) && std::filesystem::exists("/usr/bin/python3")) {
+      const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + a.out + "'";
+      if (std::system(cmd.c_str()) != 0) std::printf("  (plotting failed: %s)\n", cmd.c_str());
+    } else {
+      std::printf("  (no plots: %s or /usr/bin/python3 not found)\n", script.string().c_str());
+    }
+  }
+  std::printf("  wall time    %.1f s (packing %.1f s, relaxation %.1f s, stress %.1f s), %d threads\n", wall,
+              double(rep.seconds), res.seconds, stress_seconds, bd::detail::max_threads());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  examples::cli cl(argc, argv, usage);
+  args a;
+  a.full = cl.has("full");
+  a.dim = static_cast<int>(cl.get_int("dim", a.full ? 3 : 2));
+  a.o.R = cl.get("R", 0.02);
+  a.o.h = cl.get("h", 0.016);
+  a.o.lambda = cl.get("lambda", 0.0);
+  a.o.particles = cl.get_int("particles", a.full ? 0 : 20000);
+  if (a.full) a.o.mean_diameter = 240e-6;
+  a.halo = cl.get("halo", 0.0);
+  a.halo_height = cl.get("halo-height", 0.8);
+  a.o.alpha = cl.get("alpha", 0.0);
+  a.o.phi = cl.get("phi", 0.0);
+  if (a.o.phi == 0 && a.dim == 3 && a.o.particles > 0 && a.o.particles < 500000) a.o.phi = 0.60;
+  a.o.strain = cl.get("strain", 1e-5);
+  a.o.tolerance = cl.get("tol", 1e-4);
+  a.o.E_mu = cl.get("E_mu", 2.469e9);
+  a.o.r_mu = cl.get("r_mu", 0.5);
+  a.o.seed = static_cast<std::uint64_t>(cl.get_int("seed", 1));
+  a.out = cl.get("out", a.out);
+  a.json = cl.get("json", std::string());
+  a.plot = !cl.has("no-plot");
+  a.vtk = !cl.has("no-vtk");
+  cl.check_unknown();
+  try {
+    if (a.dim == 2) return run<2>(a);
+    if (a.dim == 3) return run<3>(a);
+    std::fprintf(stderr, "error: --dim must be 2 or 3\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nerror: %s\n", e.what());
+    return 1;
+  }
+}

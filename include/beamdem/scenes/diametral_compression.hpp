@@ -1,0 +1,289 @@
+// beamdem/scenes/diametral_compression.hpp: the diametral compression (Brazilian) test of a
+// tablet, with or without a central hole, as a ready-made scene (docs/diametral-compression.md).
+//
+// Geometry (loading axis x, as in analytic/): a tablet of radius R, height h (3D; in 2D a
+// disc of discs, with h the thickness used for normalisation), central hole a = lambda R.
+// The particles of the outer layer within the half-angle alpha of the x axis at x = +-R
+// form two groups (ids 1 at x = -R, 2 at x = +R) driven along x: the platens, rigid and
+// stuck (no slip, no rotation). F is the reaction of the body on the driven particles.
+//
+// The quasi-static path. The reference test moves the platens at 1 mm/min; integrating
+// that explicitly would take ~1e9 steps. The elastic problem is linear for the small
+// strains of interest, and its normalised field s* = s pi R h / F does not depend on the
+// displacement magnitude, so the scene instead
+//   1. moves both groups by delta = strain * R towards the centre (strain 1e-5 keeps the
+//      co-rotational beams in their linear range: geometric terms ~ strain ~ 1e-5),
+//   2. starts the free particles from the affine guess u_x = -delta x / R (it carries the
+//      lowest, slowest mode of the relaxation),
+//   3. relaxes to static equilibrium with FIRE (integrate/relax.hpp) until the residual
+//      force norm of the free particles is below `tolerance` * F,
+// and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
+// `balance_tolerance` * F) and the residual be below the tolerance, else beamdem::error
+// (a run never returns an unconverged field silently). Kinetic energy is exactly zero at
+// the end of a FIRE relaxation; the residual is the honest measure of what is left, and
+// the elastic energy it could still release is bounded by residual^2 / (2 k_min).
+#pragma once
+
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+#include <beamdem/effects/bond_forces.hpp>
+#include <beamdem/effects/driven_groups.hpp>
+#include <beamdem/integrate/relax.hpp>
+#include <beamdem/laws/cohesive_beam.hpp>
+#include <beamdem/packing/bond_network.hpp>
+#include <beamdem/packing/domain.hpp>
+#include <beamdem/packing/pack.hpp>
+#include <beamdem/packing/sizes.hpp>
+#include <beamdem/scene/scene.hpp>
+#include <beamdem/stress/halo.hpp>
+#include <beamdem/stress/zhou.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+namespace beamdem {
+
+/// Parameters of the test. Defaults: the reference tablet of the paper (section 3.1), with
+/// E_mu, r_mu of its section 3.1 (TODO: from calibration/ once it lands).
+struct diametral_compression_options {
+  double R = 0.02;           ///< tablet radius (m)
+  double h = 0.016;          ///< tablet height (m); 2D: thickness for normalisation only
+  double lambda = 0;         ///< hole ratio a / R in [0, 1)
+  long particles = 0;        ///< > 0: about this many particles (sets the mean diameter)
+  double mean_diameter = 240e-6;  ///< m, used when particles == 0
+  double cv = 0.3;           ///< coefficient of variation of the radii
+  double phi = 0;            ///< target solid fraction; 0: default_target_phi<D>
+  double Z = 0;              ///< target cardinal number; 0: default_target_Z<D>
+  double density = 1515;     ///< kg/m^3
+  double E_mu = 2.469e9;     ///< beam Young's modulus (Pa)
+  double r_mu = 0.5;         ///< dimensionless beam radius
+  double nu_mu = 0.3;        ///< beam Poisson ratio (torsion only)
+  double alpha = 0;          ///< contact half-angle (rad); 0: max(0.05, 3 mean diameters / R)
+  double strain = 1e-5;      ///< platen displacement / R (each side)
+  double tolerance = 1e-6;   ///< relative residual ||f_free|| / F at equilibrium
+  double balance_tolerance = 0.01;  ///< |F_1 + F_2| / F allowed
+  long max_steps = 2000000;  ///< FIRE step budget
+  bool affine_guess = true;  ///< start from u_x = -delta x / R
+  std::uint64_t seed = 1;
+};
+
+/// The state of the solved test.
+struct diametral_compression_result {
+  double F = 0;            ///< diametral load (N): mean of the two reactions along x
+  double F_left = 0;       ///< x reaction on the group at x = -R (N, < 0 in compression)
+  double F_right = 0;      ///< x reaction on the group at x = +R (N, > 0)
+  double balance = 0;      ///< |F_left + F_right| / F
+  double residual = 0;     ///< ||f_free|| / F at the end of the relaxation
+  double elastic_energy = 0;  ///< J
+  double work = 0;         ///< F * 2 delta / 2: work of the platens (J), = energy in the linear range
+  long steps = 0;          ///< FIRE steps
+  double seconds = 0;      ///< relaxation wall time (s)
+};
+
+/// Progress report of the relaxation: steps so far, current relative residual, estimated
+/// fraction done (log residual between start and tolerance) and seconds elapsed.
+struct relax_progress {
+  long steps;
+  double residual;
+  double fraction;
+  double seconds;
+};
+
+template <Space Sp>
+class diametral_compression {
+public:
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using law = cohesive_beam<Sp>;
+  using scene_type = scene<Sp, bond_forces<law>, driven_groups<Sp>>;
+  static constexpr int D = Sp::dim;
+  static constexpr std::int32_t left_group = 1, right_group = 2;
+
+  /// Packs and bonds the tablet and marks the contact zones. Throws for a bad lambda,
+  /// sizes or an unreachable packing.
+  explicit diametral_compression(const diametral_compression_options& o,
+                                 pack_report<S>* report = nullptr)
+      : o_(o), body_(make_body(o)) {
+    require_positive("diametral_compression: strain", o.strain);
+    require_positive("diametral_compression: tolerance", o.tolerance);
+    require_positive("diametral_compression: balance_tolerance", o.balance_tolerance);
+    const double mean_r = mean_radius(o);
+    const radius_distribution<S> sizes(S(mean_r), S(o.cv));
+    pack_options<S> po;
+    po.target_phi = S(o.phi);
+    po.seed = o.seed;
+    po.density = S(o.density);
+    particles<Sp> p = pack(body_, sizes, po, report);
+    bond_network_options<S> bo;
+    bo.target_Z = S(o.Z);
+    net_ = bond_network(p, body_, bo);
+    mean_d_ = 2 * mean_r;
+    alpha_ = o.alpha > 0 ? o.alpha : std::max(0.05, std::asin(std::min(1.0, 3 * mean_d_ / o.R)));
+    if (!(alpha_ > 0 && alpha_ < std::numbers::pi / 2))
+      detail::fail("diametral_compression: contact half-angle alpha = ", alpha_, " rad must lie in (0, pi/2)");
+    mark_contact_zones(p);
+    law l(S(o.E_mu), S(o.r_mu), S(o.nu_mu));
+    bond_forces<law> bf(l);
+    bf.connect(p, net_.pairs);
+    driven_groups<Sp> dg;
+    dg.add(left_group, vector::Zero());
+    dg.add(right_group, vector::Zero());
+    s_.emplace(std::move(p), std::move(bf), std::move(dg));
+    s_->prepare();
+    x0_ = s_->p.x;
+  }
+
+  const diametral_compression_options& options() const { return o_; }
+  const cylinder<Sp>& body() const { return body_; }
+  scene_type& get_scene() { return *s_; }
+  const scene_type& get_scene() const { return *s_; }
+  const bond_network_result<S>& network() const { return net_; }
+  index bond_count() const { return static_cast<index>(net_.pairs.size()); }
+  double alpha() const { return alpha_; }          ///< contact half-angle (rad)
+  double mean_diameter() const { return mean_d_; }  ///< m
+  /// Number of particles in a platen group (left_group or right_group).
+  index driven(std::int32_t group) const {
+    return static_cast<index>(std::count(s_->p.group.begin(), s_->p.group.end(), group));
+  }
+  /// Thickness used for 2D areas (the tablet height h); 3D: h.
+  double thickness() const { return o_.h; }
+  /// Stress unit p = F / (pi R h) (Pa) of a load F (N).
+  double stress_unit(double F) const { return F / (std::numbers::pi * o_.R * o_.h); }
+
+  /// Moves the platens by strain * R each and relaxes to equilibrium; checks it.
+  diametral_compression_result solve(const std::function<void(const relax_progress&)>& progress = {}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    scene_type& s = *s_;
+    auto& p = s.p;
+    auto& dg = s.template get<driven_groups<Sp>>();
+    const double delta = o_.strain * o_.R;
+    p.x = x0_;
+    for (index i = 0; i < p.size(); ++i) {
+      const auto g = p.group[static_cast<std::size_t>(i)];
+      if (g == left_group) p.x(0, i) += S(delta);
+      else if (g == right_group) p.x(0, i) -= S(delta);
+      else if (o_.affine_guess) p.x(0, i) -= S(delta * double(x0_(0, i)) / o_.R);
+    }
+    // The force scale is not known before the solution: estimate it from the affine
+    // start (a uniform strain of delta / R over the section) and refine it as F emerges.
+    s.compute_forces();
+    dg.measure_all(s);
+    double F = std::max(std::abs(double(dg[right_group].reaction(0))), std::abs(double(dg[left_group].reaction(0))));
+    if (!(F > 0)) detail::fail("diametral_compression: no load on the platens after the displacement");
+    const double r0 = double(residual_force(s)) / F;
+    relax_options<S> ro;
+    ro.throw_if_not_converged = false;
+    const long chunk = 2000;
+    long steps = 0;
+    double res = r0;
+    for (;;) {
+      ro.force_scale = S(F);
+      ro.tolerance = S(o_.tolerance);
+      ro.max_steps = std::min<long>(chunk, o_.max_steps - steps);
+      const relax_result<S> r = relax(s, ro);
+      steps += r.steps;
+      s.compute_forces();
+      dg.measure_all(s);
+      const double Fr = double(dg[right_group].reaction(0)), Fl = double(dg[left_group].reaction(0));
+      const double Fnew = 0.5 * (Fr - Fl);
+      res = double(residual_force(s)) / std::abs(Fnew);
+      F = std::abs(Fnew);
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (progress) {
+        const double frac = std::clamp(std::log(r0 / std::max(res, 1e-300)) / std::log(r0 / o_.tolerance), 0.0, 1.0);
+        progress({steps, res, res <= o_.tolerance ? 1.0 : frac, secs});
+      }
+      if (res <= o_.tolerance) break;
+      if (steps >= o_.max_steps)
+        detail::fail("diametral_compression: no equilibrium after max_steps = ", o_.max_steps,
+                     " FIRE steps: relative residual ", res, " is above the tolerance ", o_.tolerance);
+    }
+    diametral_compression_result out;
+    out.F_right = double(dg[right_group].reaction(0));
+    out.F_left = double(dg[left_group].reaction(0));
+    out.F = 0.5 * (out.F_right - out.F_left);
+    if (!(out.F > 0))
+      detail::fail("diametral_compression: the load F = ", out.F, " N is not compressive (check the contact zones)");
+    out.balance = std::abs(out.F_right + out.F_left) / out.F;
+    out.residual = res;
+    out.steps = steps;
+    out.elastic_energy = double(s.stored_energy());
+    out.work = out.F * delta;  // (1/2) F (2 delta)
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!(out.balance <= o_.balance_tolerance))
+      detail::fail("diametral_compression: the platen reactions do not balance: |F_left + F_right| / F = ", out.balance,
+                   " must be <= ", o_.balance_tolerance, " (F_left = ", out.F_left, " N, F_right = ", out.F_right, " N)");
+    return out;
+  }
+
+  /// Per-particle Zhou tensors at the current state.
+  std::vector<stress_tensor<D>> zhou() const { return zhou_tensors(s_->p, s_->template get<bond_forces<law>>().b); }
+
+  /// Halo estimator over the current state (R_h, h_h in m; h_h ignored in 2D).
+  halo_estimator<Sp> halo(halo_shape shape) const {
+    return halo_estimator<Sp>(body_, shape, s_->p, zhou(), o_.h);
+  }
+
+private:
+  static cylinder<Sp> make_body(const diametral_compression_options& o) {
+    require_positive("diametral_compression: tablet radius R (m)", o.R);
+    require_positive("diametral_compression: tablet height h (m)", o.h);
+    if (!(o.lambda >= 0 && o.lambda < 1))
+      detail::fail("diametral_compression: hole ratio lambda = ", o.lambda, " must lie in [0, 1)");
+    if constexpr (D == 3)
+      return cylinder<Sp>(S(o.R), S(o.h), S(o.lambda));
+    else
+      return cylinder<Sp>(S(o.R), S(o.lambda));
+  }
+
+  /// Mean radius from the particle count: N mean particle volume = phi V.
+  static double mean_radius(const diametral_compression_options& o) {
+    if (o.particles <= 0) {
+      require_positive("diametral_compression: mean particle diameter (m)", o.mean_diameter);
+      return o.mean_diameter / 2;
+    }
+    const radius_distribution<double> unit(1.0, o.cv);
+    const double phi = o.phi > 0 ? o.phi : default_target_phi<D>;
+    const double area = std::numbers::pi * o.R * o.R * (1 - o.lambda * o.lambda);
+    if constexpr (D == 2) {
+      return std::sqrt(phi * area / (double(o.particles) * std::numbers::pi * unit.moment(2)));
+    } else {
+      return std::cbrt(phi * area * o.h / (double(o.particles) * 4.0 / 3.0 * std::numbers::pi * unit.moment(3)));
+    }
+  }
+
+  /// Outer-layer particles (rim clearance below half a mean radius) within alpha of the
+  /// x axis join the platen groups.
+  void mark_contact_zones(particles<Sp>& p) const {
+    const double R = o_.R;
+    index nl = 0, nr = 0;
+    for (index i = 0; i < p.size(); ++i) {
+      const double x = double(p.x(0, i)), y = double(p.x(1, i));
+      const double rho = std::hypot(x, y);
+      if (R - rho - double(p.radius(i)) > 0.25 * mean_d_) continue;
+      const double ang = std::atan2(std::abs(y), std::abs(x));
+      if (ang > alpha_) continue;
+      p.group[static_cast<std::size_t>(i)] = x > 0 ? right_group : left_group;
+      (x > 0 ? nr : nl)++;
+    }
+    if (nl == 0 || nr == 0)
+      detail::fail("diametral_compression: a contact zone is empty (", nl, " and ", nr,
+                   " particles): alpha = ", alpha_, " rad is too narrow for particles of diameter ", mean_d_, " m");
+  }
+
+  diametral_compression_options o_;
+  cylinder<Sp> body_;
+  bond_network_result<S> net_;
+  double mean_d_ = 0, alpha_ = 0;
+  std::optional<scene_type> s_;
+  typename particles<Sp>::template columns<D> x0_;
+};
+
+}  // namespace beamdem

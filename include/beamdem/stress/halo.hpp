@@ -1,0 +1,296 @@
+// beamdem/stress/halo.hpp: the halo stress estimator (Moukadiri et al.; the paper's eq. 6)
+// on a tablet (cylinder<Sp>: disc or annulus in 2D), docs/model-stress.md.
+//
+// The stress at a point c (a particle centre or any probe point in the body) is
+//
+//   sigma(c) = (1 / V(c)) sum_{i in H(c)} M_i,        M_i from stress/zhou.hpp
+//
+// with H(c) the particles whose centres lie in the halo: the cylinder of radius R_h and
+// height h_h centred on c, axis z (2D: the disc of radius R_h), and V(c) the volume of
+// the halo clipped to the body, computed exactly:
+//
+//   V = [A(c, R_h; R) - A(c, R_h; a)] * H(c)        (2D: times the body thickness t)
+//   A(c, r; s) = area of disc(c, r) /\ disc(0, s)   (circle-circle lens, closed form)
+//   H(c)      = min(c_z + h_h/2, h/2) - max(c_z - h_h/2, -h/2)
+//
+// (the hole lies inside the disc, so the annulus part is the difference of two lenses).
+//
+// Cost, O(N) for N evaluations: particles are bucketed in a grid of square columns of
+// edge ~R_h/4 in the xy plane (columns span the full height), sorted by z inside each
+// column, with prefix sums of M along that order. A column entirely inside the halo
+// disc contributes a prefix-sum difference over its z-range (two binary searches); a
+// column cut by the halo circle is scanned over its z-range. Sums run in a fixed order
+// (columns lexicographic, z inside), so results do not depend on the thread count.
+#pragma once
+
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+#include <beamdem/detail/parallel.hpp>
+#include <beamdem/packing/domain.hpp>
+#include <beamdem/stress/zhou.hpp>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <vector>
+
+namespace beamdem {
+
+/// Area of the intersection of two discs of radii r1, r2 whose centres are d apart
+/// (exact, closed form; m^2 for lengths in m).
+inline double circle_overlap_area(double d, double r1, double r2) {
+  d = std::abs(d);
+  if (!(r1 > 0) || !(r2 > 0)) return 0;
+  if (d >= r1 + r2) return 0;
+  const double rs = std::min(r1, r2), rl = std::max(r1, r2);
+  if (d <= rl - rs) return std::numbers::pi * rs * rs;
+  const double c1 = std::clamp((d * d + r1 * r1 - r2 * r2) / (2 * d * r1), -1.0, 1.0);
+  const double c2 = std::clamp((d * d + r2 * r2 - r1 * r1) / (2 * d * r2), -1.0, 1.0);
+  const double k = (-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2);
+  return r1 * r1 * std::acos(c1) + r2 * r2 * std::acos(c2) - 0.5 * std::sqrt(std::max(0.0, k));
+}
+
+/// Area of the halo disc (centre (cx, cy), radius R_h) clipped to the annulus a <= r <= R
+/// (a = 0: the disc of radius R). Exact.
+inline double halo_clipped_area(double cx, double cy, double R_h, double R, double a) {
+  const double d = std::hypot(cx, cy);
+  return circle_overlap_area(d, R_h, R) - (a > 0 ? circle_overlap_area(d, R_h, a) : 0.0);
+}
+
+/// Halo dimensions: radius R_h (m) and, in 3D, height h_h (m) (ignored in 2D).
+struct halo_shape {
+  double radius = 0;
+  double height = 0;
+};
+
+/// One halo evaluation: mean stress [Pa], clipped volume [m^3] (2D: area times the body
+/// thickness), and the number of particle centres in the halo.
+template <int D>
+struct halo_value {
+  stress_tensor<D> stress = stress_tensor<D>::Zero();
+  double volume = 0;
+  index count = 0;
+};
+
+template <Space Sp>
+class halo_estimator {
+public:
+  static constexpr int D = Sp::dim;
+  using vector = typename Sp::vector;
+  using tensor = stress_tensor<D>;
+
+  /// body: the tablet (3D) or disc (2D), with its hole; shape: R_h, h_h; p, M: positions
+  /// and Zhou tensors (zhou_tensors(p, bonds)); thickness: the body thickness t (m) that
+  /// turns 2D areas into volumes (ignored in 3D, where it is body.height()).
+  halo_estimator(const cylinder<Sp>& body, halo_shape shape, const particles<Sp>& p, const std::vector<tensor>& M,
+                 double thickness = 1.0)
+      : R_(double(body.radius())), a_(double(body.hole_radius())), h_(D == 3 ? double(body.height()) : thickness),
+        Rh_(shape.radius), hh_(D == 3 ? shape.height : 0.0) {
+    require_positive("halo_estimator: halo radius R_h (m)", Rh_);
+    if (Rh_ >= R_)
+      detail::fail("halo_estimator: halo radius R_h = ", Rh_, " m is not smaller than the body radius R = ", R_,
+                   " m (a halo larger than the body is no local estimate)");
+    if constexpr (D == 3) {
+      require_positive("halo_estimator: halo height h_h (m)", hh_);
+      if (hh_ > h_ * (1 + 1e-12))
+        detail::fail("halo_estimator: halo height h_h = ", hh_, " m exceeds the body height h = ", h_, " m");
+    } else {
+      require_positive("halo_estimator: 2D body thickness t (m)", thickness);
+    }
+    if (M.size() != static_cast<std::size_t>(p.size()))
+      detail::fail("halo_estimator: ", M.size(), " Zhou tensors for ", p.size(), " particles");
+    build(p, M);
+  }
+
+  halo_shape shape() const { return {Rh_, hh_}; }
+
+  /// Clipped halo volume at c (m^3; 2D: m^2 times the thickness).
+  double clipped_volume(const vector& c) const {
+    const double A = halo_clipped_area(double(c(0)), double(c(1)), Rh_, R_, a_);
+    return A * clipped_height(c);
+  }
+
+  /// The halo estimate at a probe point c, which must lie in the body.
+  halo_value<D> at(const vector& c) const {
+    check_inside(c);
+    return evaluate(c);
+  }
+
+  /// The halo estimate centred on every particle of p (the particles the estimator was
+  /// built from, or any set inside the body).
+  std::vector<halo_value<D>> at_particles(const particles<Sp>& p) const {
+    for (index i = 0; i < p.size(); ++i) check_inside(p.x.col(i));
+    std::vector<halo_value<D>> out(static_cast<std::size_t>(p.size()));
+    detail::parallel_for(p.size(), [&](std::int64_t i) { out[static_cast<std::size_t>(i)] = evaluate(p.x.col(i)); });
+    return out;
+  }
+
+  /// The halo estimate at each probe point.
+  std::vector<halo_value<D>> at_points(const std::vector<vector>& pts) const {
+    for (const auto& c : pts) check_inside(c);
+    std::vector<halo_value<D>> out(pts.size());
+    detail::parallel_for(static_cast<std::int64_t>(pts.size()),
+                         [&](std::int64_t k) { out[static_cast<std::size_t>(k)] = evaluate(pts[static_cast<std::size_t>(k)]); });
+    return out;
+  }
+
+private:
+  static constexpr int V = D == 3 ? 6 : 3;  // independent components
+  using voigt = Eigen::Matrix<double, V, 1>;
+
+  static voigt to_voigt(const tensor& m) {
+    voigt v;
+    if constexpr (D == 2)
+      v << m(0, 0), m(1, 1), m(0, 1);
+    else
+      v << m(0, 0), m(1, 1), m(2, 2), m(1, 2), m(0, 2), m(0, 1);
+    return v;
+  }
+  static tensor from_voigt(const voigt& v) {
+    tensor m;
+    if constexpr (D == 2)
+      m << v(0), v(2), v(2), v(1);
+    else
+      m << v(0), v(5), v(4), v(5), v(1), v(3), v(4), v(3), v(2);
+    return m;
+  }
+
+  double clipped_height(const vector& c) const {
+    if constexpr (D == 2) {
+      return h_;
+    } else {
+      const double z = double(c(2));
+      return std::max(0.0, std::min(z + hh_ / 2, h_ / 2) - std::max(z - hh_ / 2, -h_ / 2));
+    }
+  }
+
+  void check_inside(const vector& c) const {
+    const double r = std::hypot(double(c(0)), double(c(1)));
+    const double slack = 1e-9;
+    bool in = std::isfinite(r) && r <= R_ * (1 + slack) && r >= a_ * (1 - slack);
+    if constexpr (D == 3) in = in && std::abs(double(c(2))) <= h_ / 2 * (1 + slack);
+    if (!in) {
+      if constexpr (D == 3)
+        detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ", ", double(c(2)),
+                     ") lies outside the body (a = ", a_, " <= r <= R = ", R_, ", |z| <= h/2 = ", h_ / 2, "): r = ", r);
+      else
+        detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ") lies outside the body (a = ", a_,
+                     " <= r <= R = ", R_, "): r = ", r);
+    }
+  }
+
+  void build(const particles<Sp>& p, const std::vector<tensor>& M) {
+    const index n = p.size();
+    cell_ = Rh_ / 4;
+    // at most ~4 N + 4096 columns: sparse particles in a big body get coarser columns
+    const double span = 2 * R_;
+    while ((std::floor(span / cell_) + 1) * (std::floor(span / cell_) + 1) > 4.0 * double(n) + 4096.0) cell_ *= 1.5;
+    origin_ = -R_ * (1 + 1e-9);
+    nc_ = static_cast<std::int64_t>(std::floor(2 * R_ * (1 + 1e-9) / cell_)) + 1;
+    start_.assign(static_cast<std::size_t>(nc_ * nc_) + 1, 0);
+    std::vector<std::int64_t> col(static_cast<std::size_t>(n));
+    for (index i = 0; i < n; ++i) {
+      col[static_cast<std::size_t>(i)] = column_of(double(p.x(0, i)), double(p.x(1, i)));
+      ++start_[static_cast<std::size_t>(col[static_cast<std::size_t>(i)]) + 1];
+    }
+    for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
+    std::vector<index> order(static_cast<std::size_t>(n));
+    {
+      std::vector<index> fill(start_.begin(), start_.end() - 1);
+      for (index i = 0; i < n; ++i) order[static_cast<std::size_t>(fill[static_cast<std::size_t>(col[static_cast<std::size_t>(i)])]++)] = i;
+    }
+    if constexpr (D == 3) {
+      for (std::size_t c = 0; c + 1 < start_.size(); ++c)
+        std::stable_sort(order.begin() + start_[c], order.begin() + start_[c + 1],
+                         [&](index i, index j) { return p.x(2, i) < p.x(2, j); });
+    }
+    xs_.resize(static_cast<std::size_t>(n));
+    ys_.resize(static_cast<std::size_t>(n));
+    zs_.resize(static_cast<std::size_t>(n));
+    prefix_.assign(static_cast<std::size_t>(n) + 1, voigt::Zero());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const index i = order[k];
+      xs_[k] = double(p.x(0, i));
+      ys_[k] = double(p.x(1, i));
+      zs_[k] = D == 3 ? double(p.x(D - 1, i)) : 0.0;
+      const voigt m = to_voigt(M[static_cast<std::size_t>(i)]);
+      for (int d = 0; d < V; ++d) require_finite("halo_estimator: Zhou tensor component", m(d));
+      prefix_[k + 1] = prefix_[k] + m;
+    }
+  }
+
+  std::int64_t column_of(double x, double y) const {
+    const auto idx = [&](double u) {
+      return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((u - origin_) / cell_)), 0, nc_ - 1);
+    };
+    return idx(y) * nc_ + idx(x);
+  }
+
+  halo_value<D> evaluate(const vector& c) const {
+    const double cx = double(c(0)), cy = double(c(1));
+    const double cz = D == 3 ? double(c(D - 1)) : 0.0;
+    const double r2 = Rh_ * Rh_;
+    const double zlo = cz - hh_ / 2, zhi = cz + hh_ / 2;
+    const auto lo_idx = [&](double u) {
+      return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_) / cell_)));
+    };
+    const auto hi_idx = [&](double u) {
+      return std::min<std::int64_t>(nc_ - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_) / cell_)));
+    };
+    const std::int64_t x0 = lo_idx(cx), x1 = hi_idx(cx), y0 = lo_idx(cy), y1 = hi_idx(cy);
+    voigt sum = voigt::Zero();
+    index count = 0;
+    for (std::int64_t iy = y0; iy <= y1; ++iy) {
+      const double by0 = origin_ + double(iy) * cell_, by1 = by0 + cell_;
+      const double dy_near = cy < by0 ? by0 - cy : (cy > by1 ? cy - by1 : 0.0);
+      const double dy_far = std::max(std::abs(cy - by0), std::abs(cy - by1));
+      for (std::int64_t ix = x0; ix <= x1; ++ix) {
+        const double bx0 = origin_ + double(ix) * cell_, bx1 = bx0 + cell_;
+        const double dx_near = cx < bx0 ? bx0 - cx : (cx > bx1 ? cx - bx1 : 0.0);
+        if (dx_near * dx_near + dy_near * dy_near > r2) continue;
+        const std::size_t colk = static_cast<std::size_t>(iy * nc_ + ix);
+        std::size_t k0 = static_cast<std::size_t>(start_[colk]), k1 = static_cast<std::size_t>(start_[colk + 1]);
+        if (k0 == k1) continue;
+        if constexpr (D == 3) {  // z-range of the halo inside the column (sorted by z)
+          k0 = static_cast<std::size_t>(std::lower_bound(zs_.begin() + k0, zs_.begin() + k1, zlo) - zs_.begin());
+          k1 = static_cast<std::size_t>(std::upper_bound(zs_.begin() + k0, zs_.begin() + k1, zhi) - zs_.begin());
+        }
+        const double dx_far = std::max(std::abs(cx - bx0), std::abs(cx - bx1));
+        if (dx_far * dx_far + dy_far * dy_far <= r2) {  // column inside the halo disc
+          sum += prefix_[k1] - prefix_[k0];
+          count += static_cast<index>(k1 - k0);
+        } else {
+          for (std::size_t k = k0; k < k1; ++k) {
+            const double ex = xs_[k] - cx, ey = ys_[k] - cy;
+            if (ex * ex + ey * ey <= r2) {
+              sum += prefix_[k + 1] - prefix_[k];
+              ++count;
+            }
+          }
+        }
+      }
+    }
+    halo_value<D> out;
+    out.volume = clipped_volume(c);
+    out.count = count;
+    if (!(out.volume > 0))
+      detail::fail("halo_estimator: the halo at (", cx, ", ", cy, ") has no volume inside the body");
+    out.stress = from_voigt(sum) / out.volume;
+    return out;
+  }
+
+  double R_, a_, h_, Rh_, hh_;
+  double cell_ = 1, origin_ = 0;
+  std::int64_t nc_ = 1;
+  std::vector<std::int64_t> start_;  ///< CSR over columns (row-major, x fastest)
+  std::vector<double> xs_, ys_, zs_;  ///< positions in column order (z sorted inside a column)
+  std::vector<voigt> prefix_;         ///< prefix sums of M in column order
+};
+
+}  // namespace beamdem

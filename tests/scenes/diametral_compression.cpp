@@ -1,0 +1,95 @@
+// The diametral compression scene on small 2D discs: equilibrium checks, linearity of the
+// normalised field in the platen displacement, centre stresses and stress concentration
+// factors near the closed forms (loose bounds: a few thousand discs are noisy; the
+// example diametral_compression and docs/diametral-compression.md measure the accuracy),
+// and errors for bad input and an unreachable equilibrium.
+#include "test_support.hpp"
+
+#include <beamdem/analytic/brazilian_disc.hpp>
+#include <beamdem/analytic/ring.hpp>
+#include <beamdem/scenes/diametral_compression.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace beamdem;
+using Sp = space<2, double>;
+
+namespace {
+diametral_compression_options small(long n, double lambda = 0) {
+  diametral_compression_options o;
+  o.particles = static_cast<long>(n * test::scale()) + 300;
+  o.lambda = lambda;
+  o.tolerance = 1e-5;
+  return o;
+}
+}  // namespace
+
+TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near Hondros", "[scenes][diametral]") {
+  diametral_compression<Sp> t(small(4000));
+  CHECK(t.driven(t.left_group) > 0);
+  CHECK(t.driven(t.right_group) > 0);
+  const auto r = t.solve();
+  INFO("F " << r.F << " balance " << r.balance << " residual " << r.residual << " steps " << r.steps);
+  CHECK(r.balance < 0.01);
+  CHECK(r.residual <= 1e-5);
+  CHECK(r.elastic_energy / r.work == Approx(1).epsilon(2e-3));  // linear: U = F delta
+  const double p = t.stress_unit(r.F);
+  const auto c = t.halo({0.2 * t.options().R, 0}).at(Sp::vector::Zero());
+  const auto th = analytic::brazilian_disc<double>(t.options().R, t.options().h, r.F, t.alpha()).halo(0, 0, 0.2 * t.options().R);
+  INFO("centre sigma* " << c.stress(0, 0) / p << ", " << c.stress(1, 1) / p << " vs halo theory " << th.stress.xx / p << ", "
+                        << th.stress.yy / p << " (" << c.count << " particles)");
+  CHECK(c.stress(0, 0) / p == Approx(th.stress.xx / p).epsilon(0.1));
+  CHECK(c.stress(1, 1) / p == Approx(th.stress.yy / p).epsilon(0.2));
+  // the whole disc: mean sigma_xx* = -2 exactly for any load distribution on the rim
+  // (average-stress theorem; the two platen forces are -+F at x = -+R)
+  const auto M = t.zhou();
+  double sxx = 0;
+  for (const auto& m : M) sxx += m(0, 0);
+  const double V = t.body().volume() * t.options().h;
+  CHECK(sxx / V / p == Approx(-2).epsilon(0.02));
+}
+
+TEST_CASE("diametral_compression: the normalised field does not depend on the displacement", "[scenes][diametral]") {
+  auto o = small(1500);
+  diametral_compression<Sp> a(o);
+  const auto ra = a.solve();
+  const stress_tensor<2> sa = a.halo({0.25 * o.R, 0}).at(Sp::vector::Zero()).stress / a.stress_unit(ra.F);
+  o.strain = 3e-5;
+  diametral_compression<Sp> b(o);
+  const auto rb = b.solve();
+  const stress_tensor<2> sb = b.halo({0.25 * o.R, 0}).at(Sp::vector::Zero()).stress / b.stress_unit(rb.F);
+  CHECK(rb.F / ra.F == Approx(3).epsilon(1e-3));
+  CHECK((sa - sb).norm() < 2e-3 * sa.norm());
+}
+
+TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes][diametral]") {
+  diametral_compression<Sp> t(small(6000, 0.4));
+  const auto r = t.solve();
+  const double p = t.stress_unit(r.F), a = 0.4 * t.options().R, Rh = 0.3 * a;
+  const auto h = t.halo({Rh, 0});
+  const auto v = h.at_points({Sp::vector(a, 0), Sp::vector(-a, 0), Sp::vector(0, a), Sp::vector(0, -a)});
+  const double K0 = 0.5 * (v[0].stress(1, 1) + v[1].stress(1, 1)) / p, K1 = -0.5 * (v[2].stress(0, 0) + v[3].stress(0, 0)) / p;
+  const analytic::ring<double> ring(t.options().R, t.options().h, r.F, 0.4);
+  const double K0h = ring.halo(a, 0, Rh, 1e-7).stress.yy / p, K1h = -ring.halo(0, a, Rh, 1e-7).stress.xx / p;
+  INFO("K0 " << K0 << " (halo theory " << K0h << "), K1 " << K1 << " (halo theory " << K1h << ")");
+  CHECK(r.balance < 0.01);
+  CHECK(K0 == Approx(K0h).epsilon(0.25));
+  CHECK(K1 == Approx(K1h).epsilon(0.25));
+}
+
+TEST_CASE("diametral_compression: bad input and no equilibrium are errors", "[scenes][diametral][errors]") {
+  auto o = small(500);
+  o.lambda = 1.0;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("lambda = 1 must lie in [0, 1)"));
+  o.lambda = -0.1;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("lambda = -0.1 must lie in [0, 1)"));
+  o = small(500);
+  o.max_steps = 50;
+  diametral_compression<Sp> t(o);
+  CHECK_THROWS_WITH(t.solve(), Catch::Contains("no equilibrium after max_steps = 50"));
+  o = small(500);
+  o.alpha = 1e-4;  // narrower than a particle: nobody to drive
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("contact zone is empty"));
+}

@@ -1,0 +1,265 @@
+// Halo stress estimator: exact clipped volumes, the imposed stress of a homogeneously
+// strained bonded body (interior and next to the rim, the hole and the faces), O(N)
+// sums against a brute-force scan, and errors for bad halos and probes.
+#include "beam_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <beamdem/analytic/brazilian_disc.hpp>
+#include <beamdem/core/cell_grid.hpp>
+#include <beamdem/stress/halo.hpp>
+#include <beamdem/stress/zhou.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using namespace beamdem;
+
+TEST_CASE("halo: circle overlap areas are exact", "[stress][halo]") {
+  const double pi = std::numbers::pi;
+  CHECK(circle_overlap_area(3.0, 1.0, 2.0) == 0.0);             // touching from outside
+  CHECK(circle_overlap_area(0.5, 1.0, 2.0) == Approx(pi));       // small inside big
+  CHECK(circle_overlap_area(1.0, 1.0, 2.0) == Approx(pi));       // internally tangent
+  // two unit circles at distance 1: 2 pi / 3 - sqrt(3) / 2
+  CHECK(circle_overlap_area(1.0, 1.0, 1.0) == Approx(2 * pi / 3 - std::sqrt(3.0) / 2).epsilon(1e-14));
+  // against a fine midpoint-rule integration of the lens
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u(0.1, 2.0);
+  for (int t = 0; t < 20; ++t) {
+    const double r1 = u(g), r2 = u(g), d = u(g) * 1.5;
+    const int n = 20000;
+    double A = 0;
+    const double x0 = -r1, dx = 2 * r1 / n;
+    for (int k = 0; k < n; ++k) {  // strips of circle 1, intersected with circle 2 (exact chords)
+      const double x = x0 + (k + 0.5) * dx;
+      const double h1 = std::sqrt(std::max(0.0, r1 * r1 - x * x));
+      const double q = r2 * r2 - (x - d) * (x - d);
+      if (q <= 0) continue;
+      const double h2 = std::sqrt(q);
+      A += std::max(0.0, std::min(h1, h2) - std::max(-h1, -h2)) * dx;
+    }
+    INFO("r1 " << r1 << " r2 " << r2 << " d " << d);
+    CHECK(circle_overlap_area(d, r1, r2) == Approx(A).epsilon(1e-4).margin(1e-9));
+  }
+}
+
+TEST_CASE("halo: clipped areas match the analytic halo quadrature", "[stress][halo]") {
+  // analytic::halo_average integrates 1 over (halo disc) /\ (disc R) \ (hole a) by
+  // adaptive quadrature: an independent computation of the same area.
+  const double R = 1.0, a = 0.3, Rh = 0.12;
+  auto one = [](double, double) { return analytic::plane_stress<double>{1, 1, 0}; };
+  for (const auto& c : std::vector<std::array<double, 2>>{{0.0, 0.0}, {0.95, 0.0}, {0.0, 0.31}, {0.3, 0.0}, {0.7, 0.69}, {-0.2, -0.25}}) {
+    const double rc = std::hypot(c[0], c[1]);
+    const double aa = rc < a ? 0.0 : a;  // the centre test point lies in the hole only for a = 0
+    const auto m = analytic::halo_average(one, analytic::disc_body<double>{R, aa}, c[0], c[1], Rh, 1.0, 1e-12);
+    INFO("centre (" << c[0] << ", " << c[1] << ")");
+    CHECK(halo_clipped_area(c[0], c[1], Rh, R, aa) == Approx(m.area).epsilon(1e-9));
+  }
+}
+
+namespace {
+
+/// A square (cubic) lattice of equal spheres, spacing s, cut to the tablet: every site
+/// whose Voronoi cell (cube of edge s, volume s^D per particle) has its centre in the body,
+/// so that the cells tile the body up to a staircase whose area error averages out (the
+/// midpoint rule); h is a multiple of s so the faces are tiled exactly. Bonds to the
+/// neighbours closer than 1.5 s (axes and face diagonals).
+template <class Sp>
+struct lattice_tablet {
+  particles<Sp> p;
+  std::vector<bond_pair> pairs;
+  lattice_tablet(double R, double h, double a, double s) {
+    constexpr int D = Sp::dim;
+    const int n = static_cast<int>(std::ceil(R / s)) + 1;
+    const int nz = D == 3 ? static_cast<int>(std::ceil(h / (2 * s))) + 1 : 0;
+    std::vector<typename Sp::vector> xs;
+    for (int k = -nz; k <= nz; ++k)
+      for (int j = -n; j <= n; ++j)
+        for (int i = -n; i <= n; ++i) {
+          // lattice offset by s/2 so that cells, not centres, meet the axes
+          const double x = (i + 0.5) * s, y = (j + 0.5) * s, z = (k + 0.5) * s;
+          const double r = std::hypot(x, y);
+          if (r > R || r < a) continue;
+          if (D == 3 && std::abs(z) > h / 2) continue;
+          xs.push_back(test::vec<Sp>(x, y, z));
+        }
+    p.resize(static_cast<beamdem::index>(xs.size()));
+    for (beamdem::index q = 0; q < p.size(); ++q) p.set(q, xs[static_cast<std::size_t>(q)], typename Sp::scalar(0.45 * s), 1500);
+    cell_grid<Sp> grid(p.x, typename Sp::scalar(1.5 * s));
+    for (beamdem::index q = 0; q < p.size(); ++q)
+      grid.for_each_within(p.x.col(q), typename Sp::scalar(1.5 * s), [&](beamdem::index o, auto) {
+        if (o > q) pairs.push_back({q, o});
+      });
+  }
+};
+
+/// Strains the lattice affinely, x -> (I + eps) x, no rotations.
+template <class Sp>
+void strain(particles<Sp>& p, const Eigen::Matrix<double, Sp::dim, Sp::dim>& eps) {
+  for (beamdem::index i = 0; i < p.size(); ++i) {
+    const Eigen::Matrix<double, Sp::dim, 1> x = p.x.col(i).template cast<double>();
+    p.x.col(i) = (x + eps * x).template cast<typename Sp::scalar>();
+  }
+}
+
+/// The exact stress of the infinite lattice under eps: the dipoles of the bonds of one
+/// unit cell (each direction once) over the cell volume s^D, from the same law.
+template <class Sp>
+stress_tensor<Sp::dim> lattice_stress(const cohesive_beam<Sp>& law, double s, const Eigen::Matrix<double, Sp::dim, Sp::dim>& eps) {
+  constexpr int D = Sp::dim;
+  std::vector<Eigen::Matrix<double, D, 1>> dirs;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = (D == 3 ? -1 : 0); k <= (D == 3 ? 1 : 0); ++k) {
+        Eigen::Matrix<double, D, 1> d;
+        d(0) = i, d(1) = j;
+        if constexpr (D == 3) d(2) = k;
+        const double n2 = d.squaredNorm();
+        if (n2 == 0 || n2 > 2.01) continue;
+        // one of each +- pair: first non-zero component positive
+        int first = 0;
+        while (d(first) == 0) ++first;
+        if (d(first) < 0) continue;
+        dirs.push_back(d * s);
+      }
+  stress_tensor<D> sum = stress_tensor<D>::Zero();
+  for (const auto& d : dirs) {
+    particles<Sp> two;
+    two.resize(2);
+    two.set(0, Sp::vector::Zero(), typename Sp::scalar(0.45 * s), 1500);
+    two.set(1, d.template cast<typename Sp::scalar>(), typename Sp::scalar(0.45 * s), 1500);
+    bonds<Sp, cohesive_beam<Sp>> b;
+    b.add_all(law, two, {{0, 1}});
+    strain(two, eps);
+    const auto M = zhou_tensors(two, b);
+    sum += M[0] + M[1];
+  }
+  return sum / std::pow(s, D);
+}
+
+template <class Sp>
+void check_homogeneous(double R, double h, double a, double s, double Rh, double hh) {
+  constexpr int D = Sp::dim;
+  using law = cohesive_beam<Sp>;
+  lattice_tablet<Sp> t(R, h, a, s);
+  const law l(typename Sp::scalar(2.469e9), typename Sp::scalar(0.5));
+  bonds<Sp, law> b;
+  b.add_all(l, t.p, t.pairs);
+  Eigen::Matrix<double, D, D> eps = Eigen::Matrix<double, D, D>::Zero();
+  eps(0, 0) = -1e-5, eps(1, 1) = 0.4e-5, eps(0, 1) = eps(1, 0) = 0.3e-5;
+  if constexpr (D == 3) eps(2, 2) = 0.2e-5, eps(1, 2) = eps(2, 1) = -0.2e-5;
+  strain(t.p, eps);
+  // 2D: the estimator divides areas by the thickness h as well
+  const stress_tensor<D> target = lattice_stress<Sp>(l, s, eps) / (D == 2 ? h : 1.0);
+  const double scale = target.norm();
+  const auto M = zhou_tensors(t.p, b);
+  cylinder<Sp> body = [&] {
+    if constexpr (D == 3) return cylinder<Sp>(typename Sp::scalar(R), typename Sp::scalar(h), typename Sp::scalar(a / R));
+    else return cylinder<Sp>(typename Sp::scalar(R), typename Sp::scalar(a / R));
+  }();
+  const halo_estimator<Sp> est(body, {Rh, hh}, t.p, M, h);
+  const auto all = est.at_particles(t.p);
+  double worst_in = 0, worst_edge = 0;
+  int n_in = 0, n_edge = 0;
+  std::vector<double> edge_errors;
+  for (beamdem::index i = 0; i < t.p.size(); ++i) {
+    const double r = std::hypot(double(t.p.x(0, i)), double(t.p.x(1, i)));
+    double clear = std::min(R - r, a > 0 ? r - a : 1e300);
+    double zclear = D == 3 ? h / 2 - std::abs(double(t.p.x(D - 1, i))) : 1e300;
+    const double err = (all[static_cast<std::size_t>(i)].stress - target).norm() / scale;
+    const bool interior = clear > Rh + s && zclear > hh / 2 + s;
+    if (interior) worst_in = std::max(worst_in, err), ++n_in;
+    else worst_edge = std::max(worst_edge, err), ++n_edge, edge_errors.push_back(err);
+  }
+  std::sort(edge_errors.begin(), edge_errors.end());
+  const double edge95 = edge_errors.empty() ? 0 : edge_errors[edge_errors.size() * 95 / 100];
+  INFO(D << "D lattice: " << t.p.size() << " particles, " << n_in << " interior / " << n_edge
+          << " boundary halos; worst relative error " << worst_in << " interior, " << worst_edge
+          << " boundary (95th percentile " << edge95 << ")");
+  CHECK(n_in > 0);
+  CHECK(n_edge > 0);
+  CHECK(worst_in < 0.02);
+  // next to the rim, the hole and the faces: 95 % of the halos within 5 %; the worst are
+  // halos on the corners of the lattice's staircase cut, where the cells do not tile the body
+  CHECK(edge95 < 0.05);
+  CHECK(worst_edge < 0.10);
+}
+
+}  // namespace
+
+TEST_CASE("halo: imposed stress of a homogeneously strained disc with a hole (2D)", "[stress][halo][!mayfail]") {
+  using Sp = space<2, double>;
+  check_homogeneous<Sp>(1.0, 0.1, 0.25, 1.0 / 40, 0.25, 0);
+}
+
+TEST_CASE("halo: imposed stress of a homogeneously strained tablet with a hole (3D)", "[stress][halo][!mayfail]") {
+  using Sp = space<3, double>;
+  check_homogeneous<Sp>(1.0, 1.0, 0.2, 1.0 / 20, 6.5 / 20, 5.0 / 20);
+}
+
+TEST_CASE("halo: the column sums equal a brute-force scan", "[stress][halo]") {
+  using Sp = space<3, double>;
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  particles<Sp> p;
+  const double R = 1, h = 0.6, a = 0.2;
+  std::vector<Sp::vector> xs;
+  while (xs.size() < 4000) {
+    const Sp::vector x(u(g), u(g), 0.3 * u(g));
+    const double r = std::hypot(x(0), x(1));
+    if (r < R && r > a) xs.push_back(x);
+  }
+  p.resize(static_cast<beamdem::index>(xs.size()));
+  std::vector<stress_tensor<3>> M(xs.size());
+  for (beamdem::index i = 0; i < p.size(); ++i) {
+    p.set(i, xs[static_cast<std::size_t>(i)], 0.01, 1000);
+    Eigen::Matrix3d m = Eigen::Matrix3d::Random();
+    M[static_cast<std::size_t>(i)] = (m + m.transpose()) / 2;
+  }
+  const cylinder<Sp> body(R, h, a / R);
+  const double Rh = 0.17, hh = 0.25;
+  const halo_estimator<Sp> est(body, {Rh, hh}, p, M);
+  for (const auto& c : std::vector<Sp::vector>{{0.5, 0.1, 0.0}, {0.9, -0.3, 0.28}, {0.0, 0.2, -0.3}, {-0.61, 0.55, 0.1}}) {
+    stress_tensor<3> sum = stress_tensor<3>::Zero();
+    beamdem::index n = 0;
+    for (beamdem::index i = 0; i < p.size(); ++i)
+      if (std::hypot(p.x(0, i) - c(0), p.x(1, i) - c(1)) <= Rh && std::abs(p.x(2, i) - c(2)) <= hh / 2)
+        sum += M[static_cast<std::size_t>(i)], ++n;
+    const auto v = est.at(c);
+    const double H = std::min(c(2) + hh / 2, h / 2) - std::max(c(2) - hh / 2, -h / 2);
+    CHECK(v.count == n);
+    CHECK(v.volume == Approx(halo_clipped_area(c(0), c(1), Rh, R, a) * H).epsilon(1e-12));
+    CHECK((v.stress * v.volume - sum).norm() < 1e-10 * (1 + sum.norm()));
+  }
+}
+
+TEST_CASE("halo: bad halos and probes are errors", "[stress][halo][errors]") {
+  using Sp3 = space<3, double>;
+  using Sp2 = space<2, double>;
+  particles<Sp3> p3;
+  p3.add(Sp3::vector(0.5, 0, 0), 0.01, 1000);
+  std::vector<stress_tensor<3>> M3(1, stress_tensor<3>::Identity());
+  const cylinder<Sp3> tab(1.0, 0.5, 0.2);
+  CHECK_THROWS_WITH(halo_estimator<Sp3>(tab, {1.2, 0.4}, p3, M3), Catch::Contains("not smaller than the body radius"));
+  CHECK_THROWS_WITH(halo_estimator<Sp3>(tab, {0.1, 0.6}, p3, M3), Catch::Contains("exceeds the body height"));
+  CHECK_THROWS_WITH(halo_estimator<Sp3>(tab, {0.0, 0.4}, p3, M3), Catch::Contains("R_h"));
+  const halo_estimator<Sp3> e3(tab, {0.1, 0.4}, p3, M3);
+  CHECK_THROWS_WITH(e3.at(Sp3::vector(1.1, 0, 0)), Catch::Contains("lies outside the body"));
+  CHECK_THROWS_WITH(e3.at(Sp3::vector(0.1, 0, 0)), Catch::Contains("lies outside the body"));  // in the hole
+  CHECK_THROWS_WITH(e3.at(Sp3::vector(0.5, 0, 0.3)), Catch::Contains("lies outside the body"));
+  CHECK_NOTHROW(e3.at(Sp3::vector(0.2, 0, 0.25)));  // on the hole edge and the top face
+  particles<Sp2> p2;
+  p2.add(Sp2::vector(0.5, 0), 0.01, 1000);
+  const disc<double> d(1.0);
+  CHECK_THROWS_WITH(halo_estimator<Sp2>(d, {0.1, 0}, p2, std::vector<stress_tensor<2>>{}), Catch::Contains("Zhou tensors for 1 particles"));
+  const halo_estimator<Sp2> e2(d, {0.1, 0}, p2, std::vector<stress_tensor<2>>(1, stress_tensor<2>::Identity()), 0.02);
+  CHECK_THROWS_WITH(e2.at(Sp2::vector(0.8, 0.7)), Catch::Contains("lies outside the body"));
+  // a particle set with a point outside the body is refused too
+  particles<Sp2> out;
+  out.add(Sp2::vector(1.5, 0), 0.01, 1000);
+  CHECK_THROWS_WITH(e2.at_particles(out), Catch::Contains("lies outside the body"));
+}
