@@ -1,0 +1,214 @@
+// examples/04_calibration: from the material's (E_M, nu_M) to the beam parameters
+// (E_mu, r_mu), checked on an independent sample; or the other way round; or the sweep
+// that regenerates the shipped table (include/beamdem/calibration/reference_table.hpp).
+//
+//   calibration --E_M 5.1e9 --nu_M 0.24                  calibrate + verify (3D reference)
+//   calibration --forward --E_mu 2.469e9 --r_mu 0.5      what the paper's beams give
+//   calibration --sweep --dim 3 --particles 5000 --seeds 1,2,3 --csv sweep.csv
+//
+// The verification packs a new sample (--particles, --seed; the seed must differ from
+// the table's seeds for the check to be independent), runs the virtual tension test of
+// calibration/elastic.hpp with the calibrated beams and reports the measured E_M, nu_M.
+#include <beamdem/calibration/elastic.hpp>
+#include <beamdem/calibration/reference_table.hpp>
+#include <beamdem/io/json.hpp>
+
+#include "common/cli.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace cal = beamdem::calibration;
+
+namespace {
+
+const char* usage =
+    "usage: calibration [options]\n"
+    "  calibrate (default): beam parameters for a target material, verified on a new sample\n"
+    "    --E_M E          target Young's modulus in Pa (default 5.1e9, lactose)\n"
+    "    --nu_M nu        target Poisson ratio (default 0.24)\n"
+    "  --forward          measure E_M, nu_M of given beams instead\n"
+    "    --E_mu E         beam Young's modulus in Pa (default 2.469e9)\n"
+    "    --r_mu r         dimensionless beam radius (default 0.5)\n"
+    "  --sweep            regenerate a calibration table (prints it as C++ for reference_table.hpp)\n"
+    "    --seeds a,b,..   one sample per seed (default 1,2,3)\n"
+    "    --r_list r,..    r_mu values (default 0.2,0.3,...,1.0)\n"
+    "    --E_mu_list E,.. extra E_mu values at r_mu = 0.5 to show E_M proportional to E_mu\n"
+    "    --csv FILE       one line per test (for scripts/plot_calibration.py)\n"
+    "  common:\n"
+    "    --dim 2|3        dimension (default 3; 2D is plane stress, thickness one mean diameter)\n"
+    "    --particles N    particles per sample (default: the shipped table's sample size)\n"
+    "    --seed S         seed of the verification sample (default 1001)\n"
+    "    --axes K         tension along the first K axes (default 1; D for the isotropy check)\n"
+    "    --tolerance t    relax residual / reaction (default 1e-5)\n"
+    "    --json FILE      write the result as JSON\n"
+    "    --help";
+
+std::vector<double> list(const std::string& s) {
+  std::vector<double> v;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) v.push_back(std::stod(item));
+  return v;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct measured {
+  double E_M = 0, nu_M = 0, E_reaction = 0, residual = 0, energy = 0, seconds = 0;
+  std::vector<double> E_axes, nu_axes;
+  long long steps = 0;
+};
+
+template <int D>
+measured measure(const cal::sample<D>& s, double E_mu, double r_mu, int axes, double tol) {
+  measured m;
+  for (int a = 0; a < axes; ++a) {
+    cal::elastic_options o;
+    o.axis = a;
+    o.tolerance = tol;
+    const auto r = cal::elastic_test(s, E_mu, r_mu, o);
+    std::printf("    axis %d: E_M = %.6g Pa (E_M/E_mu %.5f; from the reaction F/A %.5f), nu_M = %.5f (lateral %.5f %.5f), relax %lld steps, residual %.2g, "
+                "U/W-1 %.2g, reactions balance %.2g, %d interior, %.1f s\n",
+                a, r.E_M, r.E_ratio, r.E_M_reaction / E_mu, r.nu_M, r.nu_lateral[0], r.nu_lateral[1], (long long)r.steps, r.residual,
+                r.energy_balance, r.reaction_balance, int(r.interior), r.seconds);
+    std::fflush(stdout);
+    if (!r.converged) throw beamdem::error("calibration: relax did not converge");
+    m.E_axes.push_back(r.E_M);
+    m.E_reaction += r.E_M_reaction / axes;
+    m.nu_axes.push_back(r.nu_M);
+    m.E_M += r.E_M / axes;
+    m.nu_M += r.nu_M / axes;
+    m.residual = std::max(m.residual, r.residual);
+    m.energy = std::max(m.energy, std::abs(r.energy_balance));
+    m.steps += r.steps;
+    m.seconds += r.seconds;
+  }
+  return m;
+}
+
+template <int D>
+int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
+  const auto& ref = cal::reference_table(D);
+  const auto pd = cal::packing_description::reference(D);
+  const long long n = c.get_int("particles", ref.particles > 0 ? ref.particles : (D == 3 ? 5000 : 5000));
+  const auto seed = static_cast<std::uint64_t>(c.get_int("seed", 1001));
+  const int axes = int(c.get_int("axes", 1));
+  const double tol = c.get("tolerance", 1e-5);
+  const std::string json = c.get("json", std::string());
+  beamdem::io::json_object out;
+  out.set("dim", D).set("particles_requested", n).set("packing", pd.str());
+
+  if (c.has("sweep")) {
+    const auto seeds = list(c.get("seeds", std::string("1,2,3")));
+    const auto rs = list(c.get("r_list", std::string("0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1.0")));
+    const auto Es = list(c.get("E_mu_list", std::string("1e9,2.469e9,1e10")));
+    const std::string csv = c.get("csv", std::string());
+    c.check_unknown();
+    std::ofstream f;
+    if (!csv.empty()) {
+      f.open(csv);
+      f << "dim,particles,seed,r_mu,E_mu,axis,E_M,E_ratio,nu_M,residual,energy_balance,steps,seconds\n";
+    }
+    std::vector<std::vector<double>> nu(rs.size()), er(rs.size());
+    long long n_real = 0;
+    for (double sd : seeds) {
+      const auto s = cal::make_sample<D>(pd, n, std::uint64_t(sd));
+      n_real = s.p.size();
+      std::printf("seed %g: %d particles, %zu bonds, phi %.4f, Z %.4f, packed in %.1f s\n", sd, int(s.p.size()),
+                  s.pairs.size(), s.phi, s.Z, s.seconds);
+      for (std::size_t k = 0; k < rs.size(); ++k) {
+        std::vector<double> E_list{1e9};
+        if (std::abs(rs[k] - 0.5) < 1e-12 && sd == seeds[0]) E_list = Es;
+        for (double E : E_list) {
+          std::printf("  r_mu %.3f, E_mu %.4g Pa\n", rs[k], E);
+          const auto m = measure(s, E, rs[k], axes, tol);
+          if (E == E_list[0]) {
+            nu[k].push_back(m.nu_M);
+            er[k].push_back(m.E_M / E);
+          }
+          if (f)
+            for (int a = 0; a < axes; ++a)
+              f << D << ',' << n_real << ',' << sd << ',' << rs[k] << ',' << E << ',' << a << ',' << m.E_axes[a] << ','
+                << m.E_axes[a] / E << ',' << m.nu_axes[a] << ',' << m.residual << ',' << m.energy << ',' << m.steps << ','
+                << m.seconds << '\n' << std::flush;
+        }
+      }
+    }
+    auto mean_sd = [](const std::vector<double>& v) {
+      double m = 0, q = 0;
+      for (double x : v) m += x / v.size();
+      for (double x : v) q += (x - m) * (x - m);
+      return std::pair{m, v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : 0.0};
+    };
+    std::printf("\n// table rows {r_mu, nu_M, nu_M_sd, E_M/E_mu, sd} over %zu seeds, %lld particles:\n", seeds.size(), n_real);
+    for (std::size_t k = 0; k < rs.size(); ++k) {
+      const auto [mn, sn] = mean_sd(nu[k]);
+      const auto [me, se] = mean_sd(er[k]);
+      std::printf("      {%.2f, %.6f, %.6f, %.7f, %.7f},\n", rs[k], mn, sn, me, se);
+    }
+    out.set("wall_seconds", seconds_since(t0));
+    if (!json.empty()) out.write(json);
+    return 0;
+  }
+
+  const double E_M_target = c.get("E_M", 5.1e9), nu_M_target = c.get("nu_M", 0.24);
+  double E_mu = c.get("E_mu", 2.469e9), r_mu = c.get("r_mu", 0.5);
+  const bool forward = c.has("forward");
+  c.check_unknown();
+  if (!forward) {
+    if (ref.points.empty()) throw beamdem::error("calibration: no shipped table for " + pd.str());
+    const cal::fit F = cal::fit_table(ref);
+    const auto b = cal::calibrate(E_M_target, nu_M_target, F);
+    E_mu = b.E_mu;
+    r_mu = b.r_mu;
+    std::printf("table: %s, %lld particles x %zu seeds; f rms %.2g (r_mu), h rms %.2g (relative); nu_M range [%.4f, %.4f]\n",
+                pd.str().c_str(), (long long)ref.particles, ref.seeds.size(), F.f_rms, F.h_rms, F.nu_min, F.nu_max);
+    std::printf("calibrated: E_mu = %.6g Pa, r_mu = %.5f for E_M = %.6g Pa, nu_M = %.4f\n", E_mu, r_mu, E_M_target,
+                nu_M_target);
+    out.set("target_E_M", E_M_target).set("target_nu_M", nu_M_target);
+    out.set("nu_M_min", F.nu_min).set("nu_M_max", F.nu_max).set("f_rms", F.f_rms).set("h_rms", F.h_rms);
+  }
+  const auto s = cal::make_sample<D>(pd, n, seed);
+  std::printf("sample: seed %llu, %d particles, %zu bonds, core phi %.4f Z %.4f, global phi %.4f Z %.4f, %d packings in %.1f s\n",
+              (unsigned long long)seed, int(s.p.size()), s.pairs.size(), s.phi, s.Z, s.phi_global, s.Z_global, s.packings, s.seconds);
+  const auto m = measure(s, E_mu, r_mu, axes, tol);
+  std::printf("%s: E_mu = %.6g Pa, r_mu = %.5f -> E_M = %.6g Pa, nu_M = %.5f\n", forward ? "forward" : "verified", E_mu,
+              r_mu, m.E_M, m.nu_M);
+  if (!forward)
+    std::printf("errors: E_M %+.3f %%, nu_M %+.3f %%\n", 100 * (m.E_M / E_M_target - 1), 100 * (m.nu_M / nu_M_target - 1));
+  out.set("E_mu", E_mu).set("r_mu", r_mu).set("E_M", m.E_M).set("nu_M", m.nu_M);
+  out.set("E_M_reaction", m.E_reaction).set("E_M_axes", m.E_axes).set("nu_M_axes", m.nu_axes);
+  if (!forward) out.set("E_M_error", m.E_M / E_M_target - 1).set("nu_M_error", m.nu_M / nu_M_target - 1);
+  out.set("particles", int(s.p.size())).set("bonds", (long long)s.pairs.size()).set("phi", s.phi).set("Z", s.Z);
+  out.set("seed", (long long)seed).set("relax_steps", m.steps).set("relax_residual", m.residual);
+  out.set("energy_balance", m.energy).set("packings", s.packings).set("pack_seconds", s.seconds).set("test_seconds", m.seconds);
+  out.set("wall_seconds", seconds_since(t0));
+  if (!json.empty()) out.write(json);
+  std::printf("wall %.1f s\n", seconds_since(t0));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    const examples::cli c(argc, argv, usage);
+    const int dim = int(c.get_int("dim", 3));
+    if (dim == 2) return run<2>(c, t0);
+    if (dim == 3) return run<3>(c, t0);
+    throw beamdem::error("calibration: --dim must be 2 or 3");
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << '\n';
+    return 2;
+  }
+}

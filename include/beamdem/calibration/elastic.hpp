@@ -1,0 +1,538 @@
+// beamdem/calibration/elastic.hpp: macroscopic elastic constants (E_M, nu_M) of a bonded
+// packing from the beam parameters (E_mu, r_mu) by a virtual tension test, the fitted
+// relations r_mu = f(nu_M), E_mu = g(r_mu) E_M of the paper (section 2.3), and their
+// inverse calibrate(E_M, nu_M) -> (E_mu, r_mu). docs/calibration.md shows the curves, the
+// scatter over seeds and what accuracy costs.
+//
+// Virtual test (elastic_test). A box sample (make_sample: pack + exact-Z bond network) is
+// stretched along one axis a by a small strain eps (1e-4: geometrically linear):
+//   * the particles whose centres lie within `end_layer` mean diameters of the two faces
+//     normal to a are the platens. Their coordinate along a is held at the affine value
+//     X_a + eps (X_a - c_a); they move freely in the other directions and rotate freely
+//     (smooth platens: the homogeneous uniaxial stress state is a solution, no end
+//     confinement of the lateral contraction);
+//   * every particle starts from the affine guess u = eps (X_a - c_a) e_a - 0.25 eps
+//     (lateral), then relax() (FIRE) finds the equilibrium. The residual is compared with
+//     the platen reaction: relax_options.force_scale = |F|, measured on the affine guess;
+//   * the reaction F is the sum over a platen of the bond forces along a (they balance
+//     between the two platens at equilibrium); sigma_R = F / A with A the nominal
+//     cross-section of the box (3D: the product of the two lateral edges; 2D: width times
+//     the thickness t, t = one mean diameter by default, the thickness of the monolayer);
+//   * the interior stress sigma_I = -1/V sum_b f_a l_a (Love-Weber, f the force on j,
+//     l = x_j - x_i) over the bonds whose midpoint lies in the fit region of volume V;
+//   * strains come from a least-squares fit of the affine field u = c + G (X - X_c) to the
+//     displacements of the interior particles (farther than `interior_margin` mean
+//     diameters from every face, the core of make_sample): eps_a = G_aa, lateral strains
+//     G_bb; neither the platen layers nor the loose wall layers bias them, and the noise
+//     of one particle averages out over thousands;
+//   * E_M = sigma_I / eps_a by default (the bulk modulus of the material, what a large
+//     tablet sees); sigma_R / eps_a is reported too (E_M_reaction): it includes the loose
+//     lateral skin of the small box, is 10 to 13 % lower at 5,000 to 20,000 particles and
+//     converges to sigma_I as the box grows (docs/calibration.md);
+//   * E_M = sigma / eps_a, nu_M = -mean_b(G_bb) / G_aa.
+// 2D is plane stress: the disc monolayer is a sheet free to contract out of its plane,
+// and the reported nu_M is -eps_yy / eps_xx under uniaxial in-plane stress, which is the
+// plane-stress (E, nu) pair that the 2D analytic solutions (analytic/brazilian_disc.hpp)
+// take. A plane-strain reading of the same sample would be nu' = nu / (1 + nu),
+// E' = E (1 - nu'^2) (docs/calibration.md).
+//
+// Quasi-static checks reported with every test: the relaxation residual (free-particle
+// force norm / |F|), the balance of the two platen reactions, and the energy balance
+// U / W with U the strain energy of the bonds and W = 1/2 sum F_ext . u the work of the
+// platens, which equals U exactly at equilibrium of a linear elastic body; |U / W - 1|
+// small means the field is static (the kinetic energy is zero after relax()).
+//
+// Masses are scaled for the relaxation only (m_i proportional to R_i, I_i = 2/5 m_i R_i^2),
+// which equalises the bond frequencies of small and large particles; the equilibrium does
+// not depend on the masses.
+//
+// Linearity: every bond stiffness is proportional to E_mu, so at eps = 1e-4 E_M / E_mu
+// and nu_M depend on r_mu (and nu_mu, the beam's torsion Poisson ratio, fixed at 0.3)
+// and on the packing only; the sweep checks E_M proportional to E_mu numerically.
+#pragma once
+
+#include <beamdem/beamdem.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/packing/bond_network.hpp>
+#include <beamdem/packing/domain.hpp>
+#include <beamdem/packing/pack.hpp>
+#include <beamdem/packing/sizes.hpp>
+#include <beamdem/packing/stats.hpp>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace beamdem::calibration {
+
+// ------------------------------------------------------------------ packing description
+
+/// The statistics the calibration depends on: dimension, volume (area) fraction phi,
+/// mean cardinal number Z, coefficient of variation of the radii. f and g hold for one
+/// description only (paper, section 2.3).
+struct packing_description {
+  int dim = 3;
+  double phi = 0.64;  ///< 3D reference 0.64; 2D default 0.82
+  double Z = 7.5;     ///< 3D reference 7.5; 2D default 5.0
+  double cv = 0.3;
+
+  /// The reference packing of the tablet study (3D), or its 2D counterpart.
+  static packing_description reference(int dim = 3) {
+    if (dim == 2) return {2, default_target_phi<2>, default_target_Z<2>, 0.3};
+    return {3, default_target_phi<3>, default_target_Z<3>, 0.3};
+  }
+  bool matches(const packing_description& o, double tol = 1e-6) const {
+    return dim == o.dim && std::abs(phi - o.phi) <= tol && std::abs(Z - o.Z) <= tol && std::abs(cv - o.cv) <= tol;
+  }
+  std::string str() const {
+    std::ostringstream os;
+    os << dim << "D, phi " << phi << ", Z " << Z << ", CV " << cv;
+    return os.str();
+  }
+};
+
+// ------------------------------------------------------------------------------ sample
+
+/// A bonded box sample: particles (mean radius 1 m: elastic ratios do not depend on the
+/// length scale), the bond pairs and the box.
+template <int D>
+struct sample {
+  using Sp = space<D, double>;
+  particles<Sp> p;
+  std::vector<bond_pair> pairs;
+  typename Sp::vector lo, hi;  ///< box corners (m)
+  double mean_radius = 1;      ///< m
+  double phi = 0, Z = 0;       ///< realised in the core (make_sample)
+  double phi_global = 0, Z_global = 0;  ///< realised over the whole box
+  std::uint64_t seed = 0;
+  double seconds = 0;          ///< packing + bonding wall time (s)
+  int packings = 0;            ///< packer runs needed to hit the core fraction
+  packing_description packing;
+};
+
+namespace detail {
+
+/// Particles whose centres lie farther than `margin` (m) from every face of [lo, hi].
+template <int D>
+std::vector<char> core_mask(const particles<space<D, double>>& p, const typename space<D, double>::vector& lo,
+                            const typename space<D, double>::vector& hi, double margin) {
+  std::vector<char> in(static_cast<std::size_t>(p.size()), 1);
+  for (index i = 0; i < p.size(); ++i)
+    for (int d = 0; d < D; ++d)
+      if (p.x(d, i) - lo(d) < margin || hi(d) - p.x(d, i) < margin) in[i] = 0;
+  return in;
+}
+
+/// Volume fraction of the core: particle volumes with centres in the core / core volume.
+template <int D>
+double core_phi(const particles<space<D, double>>& p, const typename space<D, double>::vector& lo,
+                const typename space<D, double>::vector& hi, double margin) {
+  const auto in = core_mask<D>(p, lo, hi, margin);
+  double v = 0, V = 1;
+  for (index i = 0; i < p.size(); ++i)
+    if (in[i]) v += particle_volume<space<D, double>>(p.radius(i));
+  for (int d = 0; d < D; ++d) V *= hi(d) - lo(d) - 2 * margin;
+  return v / V;
+}
+
+}  // namespace detail
+
+/// Packs about n particles of the description into a cube and bonds them so that the
+/// description holds in the core of the sample (farther than core_margin mean diameters
+/// from every face), the part that the strain fit reads:
+///   * phi: the packer's global target is set (secant iterations, at most 4 packings)
+///     so that the core fraction is pd.phi within 0.002. A small box needs a denser core
+///     than its global fraction (the wall layers are loose: docs/packing.md), and a
+///     5,000-particle cube cannot even be packed at a global 0.64. The reference
+///     tablet (2 million particles) has a global 0.64 and a bulk about 0.647;
+///   * Z: bonds are the pairs of smallest gap g_ij = |x_i - x_j| / (R_i + R_j) - 1 (the
+///     rule of bond_network.hpp), as many as make the mean cardinal number of the core
+///     particles pd.Z (the global Z is then lower: wall particles have fewer neighbours).
+/// So a small sample and the bulk of a large tablet are the same material, and the
+/// calibration converges with sample size from its interior (docs/calibration.md).
+template <int D>
+sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed, double core_margin = 2.0) {
+  using Sp = space<D, double>;
+  if (pd.dim != D) beamdem::detail::fail("calibration::make_sample: description dim = ", pd.dim, " but the sample has D = ", D);
+  if (n < 100) beamdem::detail::fail("calibration::make_sample: n = ", n, " particles must be >= 100");
+  const auto t0 = std::chrono::steady_clock::now();
+  const radius_distribution<double> sizes(1.0, pd.cv);
+  const double v = D == 3 ? 4.0 / 3.0 * std::numbers::pi * sizes.moment(3) : std::numbers::pi * sizes.moment(2);
+  // first guess of the global fraction: the loose wall layers (about half a diameter at
+  // about half the bulk density) spread over the body; the body holds n particles at it
+  const double side0 = std::pow(double(n) * v / pd.phi, 1.0 / D);
+  const double g0 = pd.phi * (1 - double(D) * 0.5 * 2.0 / side0);
+  const double side = std::pow(double(n) * v / g0, 1.0 / D);
+  const double margin = core_margin * 2.0;  // mean radius 1
+  if (side < 4 * margin + 4) beamdem::detail::fail("calibration::make_sample: n = ", n, " particles make a cube too small for a core");
+  sample<D> s;
+  s.lo = Sp::vector::Zero();
+  s.hi = Sp::vector::Constant(side);
+  const box<Sp> body(s.lo, s.hi);
+  pack_options<double> po;
+  po.seed = seed;
+  double g_prev = 0, c_prev = 0;
+  double g = pd.phi * (1 - double(D) * 0.5 * 2.0 / side);
+  for (int it = 0;; ++it) {
+    po.target_phi = g;
+    s.p = pack(body, sizes, po);
+    s.packings = it + 1;
+    const double c = detail::core_phi<D>(s.p, s.lo, s.hi, margin);
+    if (std::abs(c - pd.phi) <= 0.002 || it == 3) {
+      if (std::abs(c - pd.phi) > 0.005)
+        beamdem::detail::fail("calibration::make_sample: core fraction ", c, " after 4 packings, target ", pd.phi);
+      s.phi = c;
+      break;
+    }
+    const double slope = it == 0 ? 1.0 : (c - c_prev) / (g - g_prev);
+    g_prev = g, c_prev = c;
+    g = g + (pd.phi - c) / (slope > 0.3 ? slope : 1.0);
+  }
+  // bonds: candidates from bond_network at a generous Z, kept in increasing gap order
+  bond_network_options<double> bo;
+  bo.target_Z = pd.Z + 3;
+  const auto net = bond_network(s.p, body, bo);
+  const auto in = detail::core_mask<D>(s.p, s.lo, s.hi, margin);
+  index n_core = 0;
+  for (char c : in) n_core += c;
+  struct cand {
+    double g;
+    bond_pair b;
+  };
+  std::vector<cand> cs;
+  cs.reserve(net.pairs.size());
+  for (const auto& b : net.pairs)
+    cs.push_back({(s.p.x.col(b[1]) - s.p.x.col(b[0])).norm() / (s.p.radius(b[0]) + s.p.radius(b[1])) - 1, b});
+  std::sort(cs.begin(), cs.end(), [](const cand& x, const cand& y) { return x.g != y.g ? x.g < y.g : x.b < y.b; });
+  double ends_in_core = 0;
+  std::size_t keep = 0;
+  const double need = pd.Z * double(n_core);
+  while (keep < cs.size() && ends_in_core < need) {
+    ends_in_core += in[cs[keep].b[0]] + in[cs[keep].b[1]];
+    ++keep;
+  }
+  if (ends_in_core < need) beamdem::detail::fail("calibration::make_sample: core Z = ", pd.Z, " not reached");
+  s.pairs.clear();
+  for (std::size_t k = 0; k < keep; ++k) s.pairs.push_back(cs[k].b);
+  std::sort(s.pairs.begin(), s.pairs.end());
+  s.Z = ends_in_core / double(n_core);
+  s.Z_global = 2.0 * double(s.pairs.size()) / double(s.p.size());
+  s.phi_global = volume_fraction(s.p, body);
+  s.seed = seed;
+  s.packing = pd;
+  s.mean_radius = size_statistics(s.p).mean;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+// ------------------------------------------------------------------------- the test
+
+struct elastic_options {
+  int axis = 0;                    ///< tension along x (0), y (1) or z (2)
+  double strain = 1e-4;            ///< imposed nominal strain (> 0 tension, < 0 compression)
+  double end_layer = 1.0;          ///< platen thickness, mean diameters
+  double interior_margin = 2.0;    ///< fit region: farther than this many mean diameters from every face (the core of make_sample)
+  double tolerance = 1e-5;         ///< relax residual / |F| (1e-5: E_M, nu_M converged to ~1e-4)
+  double nu_mu = 0.3;              ///< beam Poisson ratio (torsion only)
+  double thickness_2d = 0;         ///< 2D stress thickness (m); 0: one mean diameter
+  bool stress_from_reaction = false; ///< E_M from F / A instead of the interior Love-Weber stress (docs/calibration.md)
+  std::int64_t max_steps = 400000;
+};
+
+struct elastic_result {
+  double E_M = 0, nu_M = 0;      ///< Pa, 1
+  double E_ratio = 0;            ///< E_M / E_mu
+  double stress = 0;             ///< sigma = F / A (Pa)
+  double stress_interior = 0;    ///< sigma_aa = -1/V sum f_a l_a over bonds with midpoint in the fit region (Pa)
+  double E_M_reaction = 0;       ///< F / A / eps_a
+  double E_M_interior = 0;       ///< stress_interior / eps_a
+  double strain_axial = 0;       ///< fitted G_aa
+  double strain_nominal = 0;     ///< imposed
+  double strain_lateral[2] = {0, 0};
+  double nu_lateral[2] = {0, 0}; ///< -G_bb / G_aa for each lateral axis (2D: one)
+  double reaction = 0;           ///< |F| (N), mean of the two platens
+  double reaction_balance = 0;   ///< |F_lo + F_hi| / |F|
+  double residual = 0;           ///< final relax residual / |F|
+  double energy_balance = 0;     ///< U / W - 1
+  std::int64_t steps = 0;
+  index interior = 0;            ///< particles in the fit
+  index platen = 0;              ///< particles in the two platens
+  double seconds = 0;
+  bool converged = false;
+};
+
+namespace detail {
+
+/// Smooth platens: after the bonds, records the bond force along `axis` on every platen
+/// particle and removes it, so the platens keep their coordinate along the axis but move
+/// and turn freely otherwise. Must be the last effect of the scene.
+template <class Sp>
+struct smooth_platens {
+  using space_type = Sp;
+  int axis = 0;
+  std::vector<index> lo, hi;
+  std::vector<double> f_lo, f_hi;  ///< recorded axial bond force per member (N)
+  double F_lo = 0, F_hi = 0;
+
+  template <class Scene>
+  void accumulate(Scene& s) {
+    auto take = [&](const std::vector<index>& m, std::vector<double>& f, double& F) {
+      f.resize(m.size());
+      F = 0;
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        f[k] = s.p.f(axis, m[k]);
+        F += f[k];
+        s.p.f(axis, m[k]) = 0;
+      }
+    };
+    take(lo, f_lo, F_lo);
+    take(hi, f_hi, F_hi);
+  }
+};
+
+inline void check_options(const elastic_options& o, int D) {
+  if (o.axis < 0 || o.axis >= D) beamdem::detail::fail("calibration: axis = ", o.axis, " must lie in [0, ", D, ")");
+  if (!(std::abs(o.strain) > 0 && std::abs(o.strain) <= 1e-2))
+    beamdem::detail::fail("calibration: strain = ", o.strain, " must be nonzero with |strain| <= 0.01 (linear elasticity)");
+  require_positive("calibration: end_layer (mean diameters)", o.end_layer);
+  if (!(o.interior_margin >= 0)) beamdem::detail::fail("calibration: interior_margin = ", o.interior_margin, " must be >= 0");
+  require_positive("calibration: tolerance", o.tolerance);
+}
+
+}  // namespace detail
+
+/// Quasi-static uniaxial test of the sample with beams (E_mu, r_mu); see the file comment.
+template <int D>
+elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, const elastic_options& o = {}) {
+  using Sp = space<D, double>;
+  using vector = typename Sp::vector;
+  using law = cohesive_beam<Sp>;
+  using platens = detail::smooth_platens<Sp>;
+  using sc = scene<Sp, bond_forces<law>, platens>;
+  detail::check_options(o, D);
+  const auto t0 = std::chrono::steady_clock::now();
+  const int a = o.axis;
+  const index n = smp.p.size();
+  const double Rm = smp.mean_radius;
+  const vector c = (smp.lo + smp.hi) / 2;
+  const vector edge = smp.hi - smp.lo;
+
+  sc s{smp.p, bond_forces<law>(law(E_mu, r_mu, o.nu_mu)), platens{}};
+  auto& bf = s.template get<bond_forces<law>>();
+  bf.connect(s.p, smp.pairs);
+  auto& pl = s.template get<platens>();
+  pl.axis = a;
+  const double layer = o.end_layer * 2 * Rm;
+  for (index i = 0; i < n; ++i) {
+    // mass scaling for the relaxation (file comment)
+    const double R = s.p.radius(i), m = 1500.0 * 4.0 / 3.0 * std::numbers::pi * Rm * Rm * R;
+    s.p.set_mass(i, m, 0.4 * m * R * R);
+    if (smp.p.x(a, i) - smp.lo(a) < layer) pl.lo.push_back(i);
+    else if (smp.hi(a) - smp.p.x(a, i) < layer) pl.hi.push_back(i);
+  }
+  if (pl.lo.empty() || pl.hi.empty()) beamdem::detail::fail("calibration: a platen layer holds no particle");
+  // affine start: eps along a, -0.25 eps laterally
+  const double eps = o.strain;
+  for (index i = 0; i < n; ++i)
+    for (int d = 0; d < D; ++d) {
+      const double X = smp.p.x(d, i) - c(d);
+      s.p.x(d, i) = smp.p.x(d, i) + (d == a ? eps : -0.25 * eps) * X;
+    }
+  s.prepare();
+  s.compute_forces();
+  const double F0 = 0.5 * (std::abs(pl.F_lo) + std::abs(pl.F_hi));
+  relax_options<double> ro;
+  ro.force_scale = F0 > 0 ? F0 : 1.0;
+  ro.tolerance = o.tolerance;
+  ro.max_steps = o.max_steps;
+  ro.throw_if_not_converged = false;
+  const auto rr = relax(s, ro);
+  s.compute_forces();
+
+  elastic_result r;
+  r.steps = rr.steps;
+  r.converged = rr.converged;
+  r.strain_nominal = eps;
+  const double F = 0.5 * (pl.F_lo - pl.F_hi);  // > 0 in tension: bonds pull the hi platen back (-) and lo forward (+)
+  r.reaction = std::abs(F);
+  r.reaction_balance = std::abs(pl.F_lo + pl.F_hi) / r.reaction;
+  r.residual = residual_force(s) / r.reaction;
+  r.platen = index(pl.lo.size() + pl.hi.size());
+  // the bonds pull the hi platen towards -a in tension: the applied (external) force is -f
+  double W = 0;
+  for (std::size_t k = 0; k < pl.lo.size(); ++k) W -= 0.5 * pl.f_lo[k] * (s.p.x(a, pl.lo[k]) - smp.p.x(a, pl.lo[k]));
+  for (std::size_t k = 0; k < pl.hi.size(); ++k) W -= 0.5 * pl.f_hi[k] * (s.p.x(a, pl.hi[k]) - smp.p.x(a, pl.hi[k]));
+  const double U = bf.energy(s);
+  r.energy_balance = U / W - 1;
+
+  // least-squares affine fit of the interior displacements
+  Eigen::Matrix<double, D + 1, D + 1> AtA = Eigen::Matrix<double, D + 1, D + 1>::Zero();
+  Eigen::Matrix<double, D + 1, D> AtU = Eigen::Matrix<double, D + 1, D>::Zero();
+  for (index i = 0; i < n; ++i) {
+    bool inside = true;
+    for (int d = 0; d < D; ++d) {
+      const double m = o.interior_margin * 2 * Rm;
+      inside = inside && smp.p.x(d, i) - smp.lo(d) >= m && smp.hi(d) - smp.p.x(d, i) >= m;
+    }
+    if (!inside) continue;
+    Eigen::Matrix<double, D + 1, 1> row;
+    row(0) = 1;
+    for (int d = 0; d < D; ++d) row(d + 1) = (smp.p.x(d, i) - c(d)) / edge(d);  // scaled: well conditioned
+    const vector u = s.p.x.col(i) - smp.p.x.col(i);
+    AtA += row * row.transpose();
+    AtU += row * u.transpose();
+    ++r.interior;
+  }
+  if (r.interior < 4 * (D + 1))
+    beamdem::detail::fail("calibration: only ", r.interior, " interior particles for the strain fit; use a larger sample or a smaller interior_margin");
+  const Eigen::Matrix<double, D + 1, D> coef = AtA.ldlt().solve(AtU);  // coef(1 + d, k) = du_k / dX_d * edge(d)
+  auto grad = [&](int k, int d) { return coef(1 + d, k) / edge(d); };
+  r.strain_axial = grad(a, a);
+  double lat = 0;
+  int nl = 0;
+  for (int b = 0; b < D; ++b) {
+    if (b == a) continue;
+    r.strain_lateral[nl] = grad(b, b);
+    r.nu_lateral[nl] = -grad(b, b) / r.strain_axial;
+    lat += grad(b, b);
+    ++nl;
+  }
+  r.nu_M = -(lat / nl) / r.strain_axial;
+  double A = 1;
+  for (int b = 0; b < D; ++b)
+    if (b != a) A *= edge(b);
+  if constexpr (D == 2) A *= o.thickness_2d > 0 ? o.thickness_2d : 2 * Rm;
+  r.stress = F / A;
+  r.E_M_reaction = r.stress / r.strain_axial;
+  {
+    // Love-Weber stress of the fit region: bonds whose midpoint lies in it
+    double sum = 0, V = 1;
+    for (int d = 0; d < D; ++d) V *= edge(d) - 4 * o.interior_margin * Rm;
+    if constexpr (D == 2) V *= o.thickness_2d > 0 ? o.thickness_2d : 2 * Rm;
+    for (index k = 0; k < bf.b.size(); ++k) {
+      const auto [i, j] = bf.b.ends[k];
+      const vector mid = (s.p.x.col(i) + s.p.x.col(j)) / 2;
+      bool inside = true;
+      for (int d = 0; d < D; ++d) {
+        const double m = o.interior_margin * 2 * Rm;
+        inside = inside && mid(d) - smp.lo(d) >= m && smp.hi(d) - mid(d) >= m;
+      }
+      if (inside) sum -= bf.b.load[k].f(a) * (s.p.x(a, j) - s.p.x(a, i));
+    }
+    r.stress_interior = sum / V;
+    r.E_M_interior = r.stress_interior / r.strain_axial;
+  }
+  r.E_M = o.stress_from_reaction ? r.E_M_reaction : r.E_M_interior;
+  r.E_ratio = r.E_M / E_mu;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+// --------------------------------------------------------------------- table and fits
+
+/// One row of a calibration table: mean and standard deviation over seeds.
+struct table_point {
+  double r_mu;
+  double nu_M, nu_M_sd;
+  double E_ratio, E_ratio_sd;  ///< E_M / E_mu
+};
+
+/// A calibration table of one packing description, with its provenance.
+struct table {
+  packing_description packing;
+  index particles = 0;               ///< particles per sample
+  std::vector<std::uint64_t> seeds;  ///< one sample per seed
+  double strain = 1e-4, nu_mu = 0.3, interior_margin = 2.0, end_layer = 1.0, tolerance = 1e-5;
+  std::string command;               ///< the command that regenerates it
+  std::vector<table_point> points;   ///< increasing r_mu
+};
+
+/// Least-squares polynomial sum_k c_k x^(p0 + k), k < terms; returns c.
+inline std::vector<double> polyfit(const std::vector<double>& x, const std::vector<double>& y, int terms, int p0 = 0) {
+  if (x.size() != y.size() || int(x.size()) < terms)
+    beamdem::detail::fail("calibration::polyfit: ", x.size(), " points for ", terms, " coefficients");
+  Eigen::MatrixXd A(x.size(), terms);
+  Eigen::VectorXd b(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (int k = 0; k < terms; ++k) A(i, k) = std::pow(x[i], p0 + k);
+    b(i) = y[i];
+  }
+  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+  return {c.data(), c.data() + c.size()};
+}
+inline double polyval(const std::vector<double>& c, double x, int p0 = 0) {
+  double y = 0;
+  for (std::size_t k = c.size(); k-- > 0;) y = y * x + c[k];
+  return y * std::pow(x, p0);
+}
+
+/// The fitted relations of one table (paper eqs. 4, 5):
+///   r_mu = f(nu_M)          = sum_k f_k nu_M^k             (cubic)
+///   E_mu = g(r_mu) E_M,  g = 1 / h,  h(r) = E_M / E_mu = r^2 (h_0 + h_1 r + h_2 r^2)
+/// h is fitted rather than g because E_M / E_mu is a polynomial in r by construction of
+/// the beam: the axial stiffness grows as r^2 and the bending one as r^4; g itself spans
+/// a factor of ~60 over [0.2, 1] and a polynomial in r fits it poorly. Residuals are over
+/// the table points: f in r_mu, h relative, and the round trip nu_M -> f -> nu(r).
+struct fit {
+  std::vector<double> f, h;
+  double nu_min = 0, nu_max = 0;  ///< achievable range (the table's nu_M at its r_mu ends)
+  double r_min = 0, r_max = 0;
+  double f_rms = 0, f_max = 0;    ///< |r_fit - r| over the points
+  double h_rms = 0, h_max = 0;    ///< |h_fit / h - 1|
+  packing_description packing;
+
+  double r_of_nu(double nu) const { return polyval(f, nu); }
+  double E_ratio_of_r(double r) const { return polyval(h, r, 2); }
+  double g(double r) const { return 1.0 / E_ratio_of_r(r); }
+};
+
+inline fit fit_table(const table& t) {
+  if (t.points.size() < 5) beamdem::detail::fail("calibration::fit_table: ", t.points.size(), " points; needs >= 5");
+  std::vector<double> r, nu, h;
+  for (const auto& pnt : t.points) r.push_back(pnt.r_mu), nu.push_back(pnt.nu_M), h.push_back(pnt.E_ratio);
+  fit F;
+  F.packing = t.packing;
+  F.f = polyfit(nu, r, 4);
+  F.h = polyfit(r, h, 3, 2);
+  F.nu_min = *std::min_element(nu.begin(), nu.end());
+  F.nu_max = *std::max_element(nu.begin(), nu.end());
+  F.r_min = *std::min_element(r.begin(), r.end());
+  F.r_max = *std::max_element(r.begin(), r.end());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double ef = std::abs(F.r_of_nu(nu[i]) - r[i]), eh = std::abs(F.E_ratio_of_r(r[i]) / h[i] - 1);
+    F.f_rms += ef * ef, F.h_rms += eh * eh;
+    F.f_max = std::max(F.f_max, ef), F.h_max = std::max(F.h_max, eh);
+  }
+  F.f_rms = std::sqrt(F.f_rms / r.size());
+  F.h_rms = std::sqrt(F.h_rms / r.size());
+  return F;
+}
+
+struct beam_parameters {
+  double E_mu = 0;  ///< Pa
+  double r_mu = 0;
+};
+
+/// (E_mu, r_mu) for a target (E_M, nu_M) with the fitted relations; a nu_M outside the
+/// table's range is an error that states the range.
+inline beam_parameters calibrate(double E_M, double nu_M, const fit& F) {
+  require_positive("calibrate: E_M (Pa)", E_M);
+  require_finite("calibrate: nu_M", nu_M);
+  if (!(nu_M >= F.nu_min && nu_M <= F.nu_max))
+    beamdem::detail::fail("calibrate: nu_M = ", nu_M, " is outside the achievable range [", F.nu_min, ", ", F.nu_max,
+                          "] of the packing (", F.packing.str(), ") with r_mu in [", F.r_min, ", ", F.r_max,
+                          "]; a beam lattice of this packing cannot reach it");
+  beam_parameters b;
+  b.r_mu = F.r_of_nu(nu_M);
+  b.E_mu = F.g(b.r_mu) * E_M;
+  return b;
+}
+inline beam_parameters calibrate(double E_M, double nu_M, const table& t) { return calibrate(E_M, nu_M, fit_table(t)); }
+
+}  // namespace beamdem::calibration
