@@ -13,6 +13,8 @@
 // docs/diametral-compression.md explains the test, the quasi-static path and the results.
 #include "common/cli.hpp"
 
+#include <beamdem/calibration/reference_table.hpp>
+
 #include <beamdem/analytic/brazilian_disc.hpp>
 #include <beamdem/analytic/ring.hpp>
 #include <beamdem/io/csv.hpp>
@@ -52,8 +54,10 @@ const char* usage =
     "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
-    "  --E_mu E         beam Young's modulus in Pa (default 2.469e9)\n"
-    "  --r_mu r         beam radius ratio (default 0.5)\n"
+    "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
+    "  --nu_M nu        material Poisson ratio (default 0.24)\n"
+    "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
+    "  --r_mu r         beam radius ratio (default: calibrated from nu_M)\n"
     "  --seed S         packing seed (default 1)\n"
     "  --full           the reference tablet of the paper: 3D, R = 2 cm, h = 1.6 cm, mean\n"
     "                   diameter 240 um (about 2 million particles; hours on 2 cores)\n"
@@ -318,8 +322,23 @@ int main(int argc, char** argv) {
   if (a.o.phi == 0 && a.dim == 3 && a.o.particles > 0 && a.o.particles < 500000) a.o.phi = 0.60;
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
-  a.o.E_mu = cl.get("E_mu", 2.469e9);
-  a.o.r_mu = cl.get("r_mu", 0.5);
+  // beam parameters from the shipped calibration of the reference packing
+  // (calibration/reference_table.hpp, docs/calibration.md) unless given explicitly
+  const double E_M = cl.get("E_M", 5.1e9), nu_M = cl.get("nu_M", 0.24);
+  const bool explicit_beam = cl.has("E_mu") || cl.has("r_mu");
+  double E_mu_cal = 0, r_mu_cal = 0;
+  try {
+    const auto bp = beamdem::calibration::calibrate(E_M, nu_M, beamdem::calibration::reference_table(a.dim));
+    E_mu_cal = bp.E_mu;
+    r_mu_cal = bp.r_mu;
+  } catch (const beamdem::error& e) {
+    if (!explicit_beam) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
+  }
+  a.o.E_mu = cl.get("E_mu", E_mu_cal);
+  a.o.r_mu = cl.get("r_mu", r_mu_cal);
   a.o.seed = static_cast<std::uint64_t>(cl.get_int("seed", 1));
   a.out = cl.get("out", a.out);
   a.json = cl.get("json", std::string());
