@@ -122,6 +122,22 @@ struct particles {
   }
   bool is_prescribed(index i) const { return inv_mass(i) == S(0); }
 
+  /// Kick: v += dt f/m, w += dt t/I for particle i (prescribed particles keep theirs).
+  void kick(index i, S dt) {
+    v.col(i) += (dt * inv_mass(i)) * f.col(i);
+    w.col(i) += (dt * inv_inertia(i)) * t.col(i);
+  }
+
+  /// Drift: x += dt v, and the orientation turned at w for dt, exactly (2D: angle
+  /// wrapped; 3D: exponential map, renormalised; core/space.hpp advance()).
+  void drift(index i, S dt) {
+    x.col(i) += dt * v.col(i);
+    if constexpr (D == 2)
+      q(0, i) = wrap_angle(q(0, i) + w(0, i) * dt);
+    else
+      q.col(i) = advance(orientation(q(3, i), q(0, i), q(1, i), q(2, i)), angular(w.col(i)), dt).coeffs();
+  }
+
   void clear_loads() {
     f.setZero();
     t.setZero();

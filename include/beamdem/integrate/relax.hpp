@@ -109,15 +109,8 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
     }
     // semi-implicit Euler step (the MD part of FIRE)
     detail::parallel_for(p.size(), [&](std::int64_t i) {
-      p.v.col(i) += (dt * p.inv_mass(i)) * p.f.col(i);
-      p.w.col(i) += (dt * p.inv_inertia(i)) * p.t.col(i);
-      p.x.col(i) += dt * p.v.col(i);
-      if constexpr (Scene::D == 2)
-        p.q(0, i) = wrap_angle(p.q(0, i) + p.w(0, i) * dt);
-      else {
-        const Eigen::Quaternion<S> q(p.q(3, i), p.q(0, i), p.q(1, i), p.q(2, i));
-        p.q.col(i) = advance(q, typename Scene::space_type::angular(p.w.col(i)), dt).coeffs();
-      }
+      p.kick(static_cast<index>(i), dt);
+      p.drift(static_cast<index>(i), dt);
     });
     s.compute_forces();
   }

@@ -50,20 +50,12 @@ public:
     const S h = dt_ / S(2);
     s_.before_step(dt_);
     detail::parallel_for(p.size(), [&](std::int64_t i) {
-      p.v.col(i) += (h * p.inv_mass(i)) * p.f.col(i);
-      p.w.col(i) += (h * p.inv_inertia(i)) * p.t.col(i);
-      p.x.col(i) += dt_ * p.v.col(i);
-      if constexpr (Scene::D == 2)
-        p.q(0, i) = wrap_angle(p.q(0, i) + p.w(0, i) * dt_);
-      else {
-        const Eigen::Quaternion<S> q(p.q(3, i), p.q(0, i), p.q(1, i), p.q(2, i));
-        p.q.col(i) = advance(q, typename Scene::space_type::angular(p.w.col(i)), dt_).coeffs();
-      }
+      p.kick(static_cast<index>(i), h);
+      p.drift(static_cast<index>(i), dt_);
     });
     s_.compute_forces();
     const bool bad = detail::parallel_any(p.size(), [&](std::int64_t i) {
-      p.v.col(i) += (h * p.inv_mass(i)) * p.f.col(i);
-      p.w.col(i) += (h * p.inv_inertia(i)) * p.t.col(i);
+      p.kick(static_cast<index>(i), h);
       return !std::isfinite(p.v.col(i).squaredNorm() + p.w.col(i).squaredNorm() + p.x.col(i).squaredNorm());
     });
     s_.time += dt_;
