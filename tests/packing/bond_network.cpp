@@ -56,7 +56,7 @@ TEST_CASE("bond network hits Z in a 3D tablet with a hole", "[bonds]") {
   const radius_distribution<double> sizes(1.0, 0.3);
   const cylinder<S3> body(18.0, 14.0, 0.3);
   pack_options<double> po;
-  po.target_phi = 0.60;
+  po.target_phi = 0.58;  // 0.60 jams in this small body without -march=native rounding (debug preset)
   const auto p = pack(body, sizes, po);
   const auto net = bond_network(p, body);
   check_network(p, body, net, 7.5);

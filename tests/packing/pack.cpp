@@ -37,7 +37,7 @@ void check_packing(const particles<typename Dom::space_type>& p, const Dom& body
 }  // namespace
 
 TEST_CASE("2D disc packings with and without hole", "[pack]") {
-  const double n = 3000 * std::max(0.2, test::scale());
+  const double n = 3000 * std::max(0.5, test::scale());
   const radius_distribution<double> sizes(1e-4, 0.3);
   for (const double lambda : {0.0, 0.3}) {
     const disc<double> body(disc_radius(n, sizes, 0.82, lambda), lambda);
@@ -55,7 +55,7 @@ TEST_CASE("2D disc packings with and without hole", "[pack]") {
 TEST_CASE("3D tablet packings with and without hole", "[pack]") {
   // Small tablets have a large wall share, where the packing is looser, so the global
   // fraction reachable at N = 6000 is below the 0.64 of the reference tablet.
-  const double n = 6000 * std::max(0.2, test::scale());
+  const double n = 6000 * std::max(0.5, test::scale());
   const radius_distribution<double> sizes(1e-4, 0.3);
   for (const double lambda : {0.0, 0.25}) {
     const double R = tablet_radius(n, sizes, 0.60, lambda, 0.8);
@@ -103,7 +103,7 @@ TEST_CASE("packing in float and in a polygon prism", "[pack]") {
 TEST_CASE("hard cases stay in tolerance or fail clearly", "[pack][hard]") {
   SECTION("CV 0.5") {
     const radius_distribution<double> sizes(1.0, 0.5);
-    const disc<double> body(disc_radius(3000 * std::max(0.2, test::scale()), sizes, 0.82, 0.2), 0.2);
+    const disc<double> body(disc_radius(3000 * std::max(0.5, test::scale()), sizes, 0.82, 0.2), 0.2);
     const auto p = pack(body, sizes);
     check_packing(p, body, 0.82, 0.5);
   }

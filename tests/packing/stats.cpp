@@ -45,7 +45,7 @@ TEST_CASE("size and overlap statistics, wall profile", "[stats]") {
 TEST_CASE("a large 3D packing is isotropic", "[stats][slow]") {
   // >= 100,000 particles (fewer under sanitizers). phi 0.58 keeps the test fast; the
   // structure is the same random packing (the example measures 0.64).
-  const double n = 100000 * test::scale();
+  const double n = 100000 * std::max(0.2, test::scale());
   const radius_distribution<double> sizes(1.0, 0.3);
   const double R = std::cbrt(n * 4.0 / 3.0 * sizes.moment(3) / 0.58 / 0.8);
   const cylinder<S3> body(R, 0.8 * R);

@@ -19,7 +19,9 @@ using Sp = space<2, double>;
 namespace {
 diametral_compression_options small(long n, double lambda = 0) {
   diametral_compression_options o;
-  o.particles = static_cast<long>(n * test::scale()) + 300;
+  // not below half size under sanitizers: the platens sit one particle radius inside
+  // the rim, which biases the whole-disc mean by about r/R
+  o.particles = static_cast<long>(n * std::max(0.5, test::scale())) + 300;
   o.lambda = lambda;
   o.tolerance = 1e-5;
   return o;

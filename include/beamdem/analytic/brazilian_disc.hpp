@@ -93,9 +93,9 @@ namespace detail {
 /// Checked geometry and load of the disc test, shared by the disc and ring solutions.
 template <class S>
 void check_disc_load(const char* who, S R, S h, S F) {
-  if (!(R > S(0)) || !std::isfinite(static_cast<double>(R)))
+  if (!std::isfinite(static_cast<double>(R)) || !(R > S(0)))
     beamdem::detail::fail(who, ": disc radius R = ", R, " must be finite and > 0");
-  if (!(h > S(0)) || !std::isfinite(static_cast<double>(h)))
+  if (!std::isfinite(static_cast<double>(h)) || !(h > S(0)))
     beamdem::detail::fail(who, ": thickness h = ", h, " must be finite and > 0");
   if (!std::isfinite(static_cast<double>(F))) beamdem::detail::fail(who, ": load F = ", F, " must be finite");
 }
@@ -391,7 +391,7 @@ public:
   /// R [m] radius, h [m] thickness, F [N] diametral load (F > 0 compresses), alpha [rad].
   brazilian_disc(S R, S h, S F, S alpha = S(0)) : R_(R), h_(h), F_(F), alpha_(alpha) {
     detail::check_disc_load("analytic::brazilian_disc", R, h, F);
-    if (alpha != S(0) && !(alpha > S(0) && alpha < std::numbers::pi_v<S> / S(2)))
+    if (std::isnan(static_cast<double>(alpha)) || (alpha != S(0) && !(alpha > S(0) && alpha < std::numbers::pi_v<S> / S(2))))
       beamdem::detail::fail("analytic::brazilian_disc: contact half-angle alpha = ", alpha,
                             " rad must be 0 (point loads) or lie in (0, pi/2)");
   }

@@ -107,7 +107,7 @@ public:
 
 private:
   static void check_lambda(S lambda) {
-    if (!(lambda > S(0) && lambda < S(1)))
+    if (std::isnan(static_cast<double>(lambda)) || !(lambda > S(0) && lambda < S(1)))
       beamdem::detail::fail("analytic::ring: hole ratio lambda = a / R = ", lambda, " must lie in (0, 1)");
   }
 

@@ -48,7 +48,7 @@ template <class... Parts>
 /// `what` = value must be > 0 (and finite).
 template <class T>
 void require_positive(const char* what, T value) {
-  if (!(value > T(0)) || !std::isfinite(static_cast<double>(value)))
+  if (!std::isfinite(static_cast<double>(value)) || !(value > T(0)))
     detail::fail(what, " = ", value, " must be finite and > 0");
 }
 
@@ -61,7 +61,7 @@ void require_finite(const char* what, T value) {
 /// `what` = value must lie in [lo, hi) (half-open, as for a hole ratio lambda).
 template <class T>
 void require_in_half_open(const char* what, T value, T lo, T hi) {
-  if (!(value >= lo && value < hi)) detail::fail(what, " = ", value, " must lie in [", lo, ", ", hi, ")");
+  if (std::isnan(static_cast<double>(value)) || !(value >= lo && value < hi)) detail::fail(what, " = ", value, " must lie in [", lo, ", ", hi, ")");
 }
 
 /// Index in [0, n).
