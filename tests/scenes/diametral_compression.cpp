@@ -44,13 +44,23 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
                         << th.stress.yy / p << " (" << c.count << " particles)");
   CHECK(c.stress(0, 0) / p == Approx(th.stress.xx / p).epsilon(0.1));
   CHECK(c.stress(1, 1) / p == Approx(th.stress.yy / p).epsilon(0.2));
-  // the whole disc: mean sigma_xx* = -2 exactly for any load distribution on the rim
-  // (average-stress theorem; the two platen forces are -+F at x = -+R)
+  // the whole disc, average-stress theorem: at equilibrium the Zhou tensors sum to the
+  // virial of the external forces, sum_i M_i = sum_i x_i (x) f_ext_i, whatever the bond
+  // law. The platen forces act on the driven particle centres (f_ext = -f, f the bond
+  // force they carry); the free particles carry only the relaxation residual.
   const auto M = t.zhou();
-  double sxx = 0;
+  const auto& q = t.get_scene().p;
+  double sxx = 0, virial = 0;
   for (const auto& m : M) sxx += m(0, 0);
-  const double V = t.body().volume() * t.options().h;
-  CHECK(sxx / V / p == Approx(-2).epsilon(0.02));
+  for (beamdem::index i = 0; i < q.size(); ++i) virial -= q.x(0, i) * q.f(0, i);
+  CHECK(sxx == Approx(virial).epsilon(1e-3));
+  // and with point forces -+F on the rim at x = -+R the mean would be sigma_xx* = -2
+  // exactly; the driven centres sit about one mean radius inside the rim, which lowers
+  // the lever arm 2R by about a diameter
+  const double V = t.body().volume() * t.options().h, bias = t.mean_diameter() / t.options().R;
+  INFO("mean sigma_xx* " << sxx / V / p << ", d/R " << bias);
+  CHECK(sxx / V / p <= -2 * (1 - 1.5 * bias));
+  CHECK(sxx / V / p >= -2 * (1 + 0.01));
 }
 
 TEST_CASE("diametral_compression: the normalised field does not depend on the displacement", "[scenes][diametral]") {

@@ -146,8 +146,8 @@ double core_phi(const particles<space<D, double>>& p, const typename space<D, do
 /// Packs about n particles of the description into a cube and bonds them so that the
 /// description holds in the core of the sample (farther than core_margin mean diameters
 /// from every face), the part that the strain fit reads:
-///   * phi: the packer's global target is set (secant iterations, at most 4 packings)
-///     so that the core fraction is pd.phi within 0.002. A small box needs a denser core
+///   * phi: the packer's global target is set (secant iterations, at most 8 packings,
+///     the closest kept) so that the core fraction is pd.phi within 0.002. A small box needs a denser core
 ///     than its global fraction (the wall layers are loose: docs/packing.md), and a
 ///     5,000-particle cube cannot even be packed at a global 0.64. The reference
 ///     tablet (2 million particles) has a global 0.64 and a bulk about 0.647;
@@ -177,22 +177,30 @@ sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed
   const box<Sp> body(s.lo, s.hi);
   pack_options<double> po;
   po.seed = seed;
-  double g_prev = 0, c_prev = 0;
+  // the core fraction of a small cube scatters by a few 1e-3 between packings (its core
+  // holds only about a thousand particles), so a secant step can chase noise: keep the
+  // packing closest to the target, and try up to max_packings
+  constexpr int max_packings = 8;
+  double g_prev = 0, c_prev = 0, best = 1;
+  particles<Sp> best_p;
   double g = pd.phi * (1 - double(D) * 0.5 * 2.0 / side);
   for (int it = 0;; ++it) {
     po.target_phi = g;
-    s.p = pack(body, sizes, po);
+    auto p = pack(body, sizes, po);
+    const double c = detail::core_phi<D>(p, s.lo, s.hi, margin);
+    if (std::abs(c - pd.phi) < std::abs(best - pd.phi)) best = c, best_p = std::move(p);
     s.packings = it + 1;
-    const double c = detail::core_phi<D>(s.p, s.lo, s.hi, margin);
-    if (std::abs(c - pd.phi) <= 0.002 || it == 3) {
-      if (std::abs(c - pd.phi) > 0.005)
-        beamdem::detail::fail("calibration::make_sample: core fraction ", c, " after 4 packings, target ", pd.phi);
-      s.phi = c;
+    if (std::abs(best - pd.phi) <= 0.002 || it + 1 == max_packings) {
+      if (std::abs(best - pd.phi) > 0.002)
+        beamdem::detail::fail("calibration::make_sample: core fraction ", best, " after ", max_packings,
+                              " packings, target ", pd.phi, " +- 0.002 (n = ", n, " particles; a larger sample packs more evenly)");
+      s.phi = best;
+      s.p = std::move(best_p);
       break;
     }
     const double slope = it == 0 ? 1.0 : (c - c_prev) / (g - g_prev);
     g_prev = g, c_prev = c;
-    g = g + (pd.phi - c) / (slope > 0.3 ? slope : 1.0);
+    g = g + (pd.phi - c) / (slope > 0.3 && slope < 3 ? slope : 1.0);
   }
   // bonds: candidates from bond_network at a generous Z, kept in increasing gap order
   bond_network_options<double> bo;
