@@ -63,7 +63,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 struct measured {
-  double E_M = 0, nu_M = 0, E_reaction = 0, residual = 0, energy = 0, seconds = 0;
+  double E_M = 0, nu_M = 0, E_reaction = 0, residual = 0, energy = 0, kinetic = 0, seconds = 0;
   std::vector<double> E_axes, nu_axes;
   long long steps = 0;
 };
@@ -77,9 +77,9 @@ measured measure(const cal::sample<D>& s, double E_mu, double r_mu, int axes, do
     o.tolerance = tol;
     const auto r = cal::elastic_test(s, E_mu, r_mu, o);
     std::printf("    axis %d: E_M = %.6g Pa (E_M/E_mu %.5f; from the reaction F/A %.5f), nu_M = %.5f (lateral %.5f %.5f), relax %lld steps, residual %.2g, "
-                "U/W-1 %.2g, reactions balance %.2g, %d interior, %.1f s\n",
+                "U/W-1 %.2g, K/U %.2g, reactions balance %.2g, %d interior, %.1f s\n",
                 a, r.E_M, r.E_ratio, r.E_M_reaction / E_mu, r.nu_M, r.nu_lateral[0], r.nu_lateral[1], (long long)r.steps, r.residual,
-                r.energy_balance, r.reaction_balance, int(r.interior), r.seconds);
+                r.energy_balance, r.kinetic_ratio, r.reaction_balance, int(r.interior), r.seconds);
     std::fflush(stdout);
     if (!r.converged) throw beamdem::error("calibration: relax did not converge");
     m.E_axes.push_back(r.E_M);
@@ -89,6 +89,7 @@ measured measure(const cal::sample<D>& s, double E_mu, double r_mu, int axes, do
     m.nu_M += r.nu_M / axes;
     m.residual = std::max(m.residual, r.residual);
     m.energy = std::max(m.energy, std::abs(r.energy_balance));
+    m.kinetic = std::max(m.kinetic, r.kinetic_ratio);
     m.steps += r.steps;
     m.seconds += r.seconds;
   }
@@ -190,7 +191,7 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
   if (!forward) out.set("E_M_error", m.E_M / E_M_target - 1).set("nu_M_error", m.nu_M / nu_M_target - 1);
   out.set("particles", int(s.p.size())).set("bonds", (long long)s.pairs.size()).set("phi", s.phi).set("Z", s.Z);
   out.set("seed", (long long)seed).set("relax_steps", m.steps).set("relax_residual", m.residual);
-  out.set("energy_balance", m.energy).set("packings", s.packings).set("pack_seconds", s.seconds).set("test_seconds", m.seconds);
+  out.set("energy_balance", m.energy).set("kinetic_ratio", m.kinetic).set("packings", s.packings).set("pack_seconds", s.seconds).set("test_seconds", m.seconds);
   out.set("wall_seconds", seconds_since(t0));
   if (!json.empty()) out.write(json);
   std::printf("wall %.1f s\n", seconds_since(t0));

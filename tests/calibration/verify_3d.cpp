@@ -31,6 +31,7 @@ three_axes measure(const cal::sample<3>& s, double E_mu, double r_mu) {
     const auto r = cal::elastic_test(s, E_mu, r_mu, o);
     REQUIRE(r.converged);
     CHECK(std::abs(r.energy_balance) < 1e-3);  // static: strain energy = platen work
+    CHECK(r.kinetic_ratio < 1e-4);             // and no motion left
     CHECK(r.reaction_balance < 1e-3);
     m.E_M += r.E_M / 3;
     m.nu_M += r.nu_M / 3;

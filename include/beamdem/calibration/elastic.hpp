@@ -37,10 +37,11 @@
 // E' = E (1 - nu'^2) (docs/calibration.md).
 //
 // Quasi-static checks reported with every test: the relaxation residual (free-particle
-// force norm / |F|), the balance of the two platen reactions, and the energy balance
+// force norm / |F|), the kinetic over elastic energy K / U left by the relaxation, the
+// balance of the two platen reactions, and the energy balance
 // U / W with U the strain energy of the bonds and W = 1/2 sum F_ext . u the work of the
 // platens, which equals U exactly at equilibrium of a linear elastic body; |U / W - 1|
-// small means the field is static (the kinetic energy is zero after relax()).
+// small means the field is static.
 //
 // Masses are scaled for the relaxation only (m_i proportional to R_i, I_i = 2/5 m_i R_i^2),
 // which equalises the bond frequencies of small and large particles; the equilibrium does
@@ -268,6 +269,7 @@ struct elastic_result {
   double reaction_balance = 0;   ///< |F_lo + F_hi| / |F|
   double residual = 0;           ///< final relax residual / |F|
   double energy_balance = 0;     ///< U / W - 1
+  double kinetic_ratio = 0;      ///< K / U at convergence, before relax() zeroes the velocities (relaxation masses)
   std::int64_t steps = 0;
   index interior = 0;            ///< particles in the fit
   index platen = 0;              ///< particles in the two platens
@@ -378,6 +380,7 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
   for (std::size_t k = 0; k < pl.hi.size(); ++k) W -= 0.5 * pl.f_hi[k] * (s.p.x(a, pl.hi[k]) - smp.p.x(a, pl.hi[k]));
   const double U = bf.energy(s);
   r.energy_balance = U / W - 1;
+  r.kinetic_ratio = double(rr.kinetic) / U;
 
   // least-squares affine fit of the interior displacements
   Eigen::Matrix<double, D + 1, D + 1> AtA = Eigen::Matrix<double, D + 1, D + 1>::Zero();

@@ -33,6 +33,7 @@ template <class S>
 struct relax_result {
   std::int64_t steps = 0;
   S residual = S(0);  ///< final relative residual r / force_scale
+  S kinetic = S(0);   ///< kinetic energy (J, relaxation masses) at exit, before velocities are zeroed
   bool converged = false;
 };
 
@@ -114,6 +115,7 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
     });
     s.compute_forces();
   }
+  r.kinetic = s.kinetic_energy();
   p.v.setZero();
   p.w.setZero();
   if (!r.converged && o.throw_if_not_converged)
