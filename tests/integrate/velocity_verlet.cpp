@@ -169,6 +169,43 @@ TEST_CASE("rayleigh_damping: logarithmic decrement of a damped beam", "[integrat
   }
 }
 
+TEST_CASE("rayleigh_damping: the tracked dissipation closes the energy balance", "[integrate][damping]") {
+  // a free axial oscillation decays: E(0) = K + U + dissipated at every step, to O(dt^2)
+  using Sp = space<3, double>;
+  using V = Sp::vector;
+  using sc = beam_scene<Sp, rayleigh_damping<Sp>>;
+  using law = cohesive_beam<Sp>;
+  sc s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), rayleigh_damping<Sp>{}};
+  s.p.add(V(0, 0, 0), 1e-3, 1500);
+  s.p.add(V(2e-3, 0, 0), 1e-3, 1500);
+  s.p.prescribe(0);
+  auto& bf = s.get<bond_forces<law>>();
+  bf.connect(s.p, {{0, 1}});
+  const double omega = std::sqrt(bf.b.state[0].k_n / s.p.mass(1));
+  auto& rd = s.get<rayleigh_damping<Sp>>();
+  rd = rayleigh_damping<Sp>::mass_proportional(0.05, omega);
+  rd.track_dissipation = true;
+  s.p.x(0, 1) += 1e-6;
+  s.p.v(1, 1) = 1e-6 * omega;  // a transverse velocity too: the rotation is damped as well
+  velocity_verlet vv(s, 2 * std::numbers::pi / omega / 400);
+  const double E0 = s.total_energy();
+  double worst = 0;
+  for (int k = 0; k < 4000; ++k) {
+    vv.step();
+    worst = std::max(worst, std::abs(s.total_energy() + rd.dissipated - E0) / E0);
+  }
+  INFO("dissipated " << rd.dissipated / E0 << " of E0, worst balance error " << worst);
+  CHECK(rd.dissipated / E0 > 0.9);  // ten periods at zeta 0.05 remove almost all of it
+  CHECK(worst < 1e-3);
+  // a prescribed particle gets no damping force (its motion is imposed)
+  s.p.v.col(0) = V(1, 0, 0);
+  s.compute_forces();
+  const V f0 = s.p.f.col(0);
+  rd.alpha = 0;
+  s.compute_forces();
+  CHECK((s.p.f.col(0) - f0).norm() == 0);
+}
+
 TEST_CASE("rayleigh_damping: bad ratios are errors", "[damping][errors]") {
   using R = rayleigh_damping<space<2, double>>;
   CHECK_THROWS_WITH(R::from_ratio(-0.1, 1, 2), Catch::Contains("zeta = -0.1") && Catch::Contains("[0, 1)"));

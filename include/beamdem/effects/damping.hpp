@@ -50,13 +50,45 @@ struct rayleigh_damping {
 
   S ratio(S omega) const { return alpha / (S(2) * omega) + beta * omega / S(2); }
 
+  /// -alpha m v and -alpha I w on the free particles. A prescribed particle (inverse mass
+  /// or inertia 0) gets none: its motion is imposed, and a drag on it would only show up
+  /// in the reaction that driven_groups reads.
   template <class Scene>
   void accumulate(Scene& s) const {
     if (alpha == S(0)) return;
     auto& p = s.p;
     detail::parallel_for(p.size(), [&](std::int64_t i) {
-      p.f.col(i) -= alpha * p.mass(i) * p.v.col(i);
-      p.t.col(i) -= alpha * p.inertia(i) * p.w.col(i);
+      if (p.inv_mass(i) > S(0)) p.f.col(i) -= alpha * p.mass(i) * p.v.col(i);
+      if (p.inv_inertia(i) > S(0)) p.t.col(i) -= alpha * p.inertia(i) * p.w.col(i);
+    });
+  }
+
+  /// Energy balance (opt in with track_dissipation): `dissipated` (J) accumulates the work
+  /// of the mass-proportional forces, alpha sum (m v^2 + I w^2) over the free particles,
+  /// by the trapezoid rule on the velocities at the ends of each step. The stiffness-
+  /// proportional part (in bond_forces) is not counted: balances that need `dissipated`
+  /// use beta = 0.
+  bool track_dissipation = false;
+  S dissipated = S(0);
+
+  template <class Scene>
+  void prepare(Scene& s) {
+    power_ = track_dissipation ? power(s) : S(0);
+  }
+  template <class Scene>
+  void after_step(Scene& s, S dt) {
+    if (!track_dissipation || alpha == S(0)) return;
+    const S P = power(s);
+    dissipated += dt * (power_ + P) / S(2);
+    power_ = P;
+  }
+  /// Dissipated power alpha sum (m v^2 + I w^2) over the free particles (W).
+  template <class Scene>
+  S power(const Scene& s) const {
+    const auto& p = s.p;
+    return alpha * detail::ordered_sum<S>(p.size(), S(0), [&](std::int64_t i) {
+      return (p.inv_mass(i) > S(0) ? p.mass(i) * p.v.col(i).squaredNorm() : S(0)) +
+             (p.inv_inertia(i) > S(0) ? p.inertia(i) * p.w.col(i).squaredNorm() : S(0));
     });
   }
 
@@ -71,6 +103,7 @@ struct rayleigh_damping {
   }
 
 private:
+  S power_ = S(0);
   static void require_zeta(S zeta) {
     if (!(zeta >= S(0) && zeta < S(1))) detail::fail("rayleigh_damping: damping ratio zeta = ", zeta, " must lie in [0, 1)");
   }

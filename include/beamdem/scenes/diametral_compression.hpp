@@ -51,7 +51,8 @@
 namespace beamdem {
 
 /// Parameters of the test. Defaults: the reference tablet of the paper (section 3.1), with
-/// E_mu, r_mu of its section 3.1 (TODO: from calibration/ once it lands).
+/// the paper's E_mu, r_mu; the main job (examples/05_diametral_compression) replaces them
+/// by calibrate(E_M, nu_M) from calibration/.
 struct diametral_compression_options {
   double R = 0.02;           ///< tablet radius (m)
   double h = 0.016;          ///< tablet height (m); 2D: thickness for normalisation only
@@ -221,6 +222,19 @@ public:
       detail::fail("diametral_compression: the platen reactions do not balance: |F_left + F_right| / F = ", out.balance,
                    " must be <= ", o_.balance_tolerance, " (F_left = ", out.F_left, " N, F_right = ", out.F_right, " N)");
     return out;
+  }
+
+  /// The particles in the stress-free state the bonds were made in (as packed, at rest,
+  /// unrotated; contact zones marked by group), e.g. to start another scene on them.
+  particles<Sp> reference_particles() const {
+    particles<Sp> p = s_->p;
+    p.x = x0_;
+    for (index i = 0; i < p.size(); ++i) p.set_orientation(i, particles<Sp>::identity());
+    p.v.setZero();
+    p.w.setZero();
+    p.f.setZero();
+    p.t.setZero();
+    return p;
   }
 
   /// Per-particle Zhou tensors at the current state.

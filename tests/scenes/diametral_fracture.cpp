@@ -1,0 +1,102 @@
+// The diametral compression test driven to failure (scenes/diametral_fracture.hpp) on a
+// small 2D disc: the energy balance W = U + K + D + E_b closes at every output point, the
+// run ends with a load drop and never produces NaN, the peak load is proportional to the
+// beam strength (linear elastic up to the first failures, quasi-static loading), runs are
+// reproducible, and bad options are errors.
+#include "test_support.hpp"
+
+#include <beamdem/scenes/diametral_fracture.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace beamdem;
+using Sp = space<2, double>;
+
+namespace {
+diametral_compression_options tablet_2d(long n) {
+  diametral_compression_options o;
+  o.particles = static_cast<long>(n * std::max(0.5, test::scale()));
+  o.E_mu = 37e9;  // about the calibrated lactose beams (docs/calibration.md)
+  o.r_mu = 0.45;
+  return o;
+}
+}  // namespace
+
+TEST_CASE("diametral_fracture: energy balance at every output point of a run to failure", "[scenes][fracture]") {
+  const diametral_compression<Sp> t(tablet_2d(2000));
+  diametral_fracture<Sp> f(t, max_tensile_stress<double>(20e6));
+  const auto r = f.run();
+  INFO("F_max " << r.F_max << " N, broken " << r.broken_bonds << ", steps " << r.steps << ", error " << r.energy_balance_error);
+  REQUIRE(r.failed);
+  CHECK(r.broken_bonds > 0);
+  CHECK(r.curve.size() > 20);
+  for (const auto& q : r.curve) {
+    CHECK(q.balance_error() < 0.02);
+    CHECK(std::isfinite(q.F));
+  }
+  CHECK(r.energy_balance_error < 0.02);
+  // the load dropped: the last point is below half the peak, after the peak
+  CHECK(r.curve.back().F < 0.5 * r.F_max);
+  CHECK(r.sigma_t == Approx(r.F_max / (std::numbers::pi * t.options().R * t.options().h)));
+  const auto& p = f.get_scene().p;
+  CHECK(p.size() == t.reference_particles().size());
+  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
+  // the platens pushed: their work is positive and the elastic energy peaked before failure
+  CHECK(r.curve.back().W > 0);
+}
+
+TEST_CASE("diametral_fracture: the first-failure load is proportional to the beam strength", "[scenes][fracture]") {
+  // Up to the first failure the response is linear in the platen displacement; with
+  // quasi-static loading (rate << 1 per transit) doubling every strength doubles the
+  // displacement and the load at which the same beam breaks first. (The peak after it
+  // is not exactly proportional: the damage then grows dynamically.)
+  const diametral_compression<Sp> t(tablet_2d(1500));
+  // The lag of the damped dynamics behind the static response makes the ratio 2.04 at
+  // rate 1e-5, 2.010 at 3e-6 and 2.003 at 1e-6 (1,500 discs).
+  fracture_options o;
+  o.rate = 3e-6;
+  o.stop_after_broken = 1;
+  diametral_fracture<Sp> a(t, max_tensile_stress<double>(10e6), o), b(t, max_tensile_stress<double>(20e6), o);
+  const auto ra = a.run(), rb = b.run();
+  INFO("first failure at F " << ra.F_first << " and " << rb.F_first << " N, delta " << ra.delta_first << ", " << rb.delta_first
+                               << "; F_max " << ra.F_max << ", " << rb.F_max);
+  CHECK(rb.F_first / ra.F_first == Approx(2).epsilon(0.02));
+  CHECK(rb.delta_first / ra.delta_first == Approx(2).epsilon(0.02));
+  CHECK(ra.F_max >= ra.F_first);
+  CHECK(ra.broken_bonds == 1);
+  REQUIRE(!a.bonds_effect().broken_log.empty());
+  REQUIRE(!b.bonds_effect().broken_log.empty());
+  CHECK(a.bonds_effect().broken_log.front().bond == b.bonds_effect().broken_log.front().bond);
+}
+
+TEST_CASE("diametral_fracture: runs are reproducible", "[scenes][fracture]") {
+  const diametral_compression<Sp> t(tablet_2d(800));
+  diametral_fracture<Sp> a(t, max_tensile_stress<double>(20e6)), b(t, max_tensile_stress<double>(20e6));
+  const auto ra = a.run(), rb = b.run();
+  CHECK(ra.F_max == rb.F_max);
+  CHECK(ra.broken_bonds == rb.broken_bonds);
+  CHECK(ra.steps == rb.steps);
+}
+
+TEST_CASE("diametral_fracture: bad options are errors naming the value", "[scenes][fracture][errors]") {
+  const diametral_compression<Sp> t(tablet_2d(800));
+  const max_tensile_stress<double> c(20e6);
+  fracture_options o;
+  o.rate = 0;
+  CHECK_THROWS_WITH((diametral_fracture<Sp>(t, c, o)), Catch::Contains("rate") && Catch::Contains("= 0"));
+  o = {};
+  o.zeta = 1;
+  CHECK_THROWS_WITH((diametral_fracture<Sp>(t, c, o)), Catch::Contains("zeta = 1 must lie in [0, 1)"));
+  o = {};
+  o.dt_fraction = 1.5;
+  CHECK_THROWS_WITH((diametral_fracture<Sp>(t, c, o)), Catch::Contains("dt_fraction = 1.5 must be <= 1"));
+  o = {};
+  o.stop_after_broken = -1;
+  CHECK_THROWS_WITH((diametral_fracture<Sp>(t, c, o)), Catch::Contains("stop_after_broken = -1 must be >= 0"));
+  o = {};
+  o.drop = 1;
+  CHECK_THROWS_WITH((diametral_fracture<Sp>(t, c, o)), Catch::Contains("drop = 1 must lie in (0, 1)"));
+  CHECK_THROWS_WITH(max_tensile_stress<double>(-1e6), Catch::Contains("sigma_f (Pa) = -1000000") || Catch::Contains("sigma_f (Pa) = -1e+06"));
+}
