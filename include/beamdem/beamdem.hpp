@@ -7,6 +7,7 @@
 #include <beamdem/core/space.hpp>
 #include <beamdem/effects/bond_forces.hpp>
 #include <beamdem/effects/damping.hpp>
+#include <beamdem/effects/contacts.hpp>
 #include <beamdem/effects/driven_groups.hpp>
 #include <beamdem/effects/external_loads.hpp>
 #include <beamdem/effects/gravity.hpp>

@@ -36,12 +36,17 @@ template <class T, class Term>
 inline T ordered_sum(std::int64_t n, T zero, Term&& term) {
   const std::int64_t chunks = (n + reduction_chunk - 1) / reduction_chunk;
   std::vector<T> partial(static_cast<std::size_t>(chunks), zero);
-  parallel_for(chunks, [&](std::int64_t c) {
+  // forked on the item count, not the chunk count (which stays below the threshold up
+  // to millions of items)
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#endif
+  for (std::int64_t c = 0; c < chunks; ++c) {
     T acc = zero;
     const std::int64_t end = std::min(n, (c + 1) * reduction_chunk);
     for (std::int64_t k = c * reduction_chunk; k < end; ++k) acc += term(k);
     partial[static_cast<std::size_t>(c)] = acc;
-  });
+  }
   T total = zero;
   for (const T& v : partial) total += v;
   return total;
