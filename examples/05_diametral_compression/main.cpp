@@ -19,6 +19,8 @@
 #include <beamdem/analytic/ring.hpp>
 #include <beamdem/io/csv.hpp>
 #include <beamdem/io/json.hpp>
+#include <beamdem/effects/contacts.hpp>
+#include <beamdem/scenes/diametral_fracture.hpp>
 #include <beamdem/io/vtk.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
 
@@ -65,6 +67,16 @@ const char* usage =
     "  --json FILE      also write the summary to FILE\n"
     "  --no-plot        do not run scripts/plot_diametral.py\n"
     "  --no-vtk         do not write stress.vtk\n"
+    "  --to-failure     then load the tablet dynamically until it breaks (docs/strength.md):\n"
+    "                   F_max, sigma_t = F_max / (pi R h), the loading curve\n"
+    "                   (fracture_curve.csv) and the broken beams (broken_bonds.csv)\n"
+    "  --sigma-f S      beam tensile strength in Pa for --to-failure (default 2e7;\n"
+    "                   illustrative, not calibrated)\n"
+    "  --weibull-m M    per-beam strengths from a unit-mean Weibull law of modulus M\n"
+    "                   (default 0: all beams equal)\n"
+    "  --rate X         platen displacement / R per wave transit (default 2e-5)\n"
+    "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
+    "                   k_t = 0.5 k_n, friction mu = 0.5)"
     "  --help";
 
 struct args {
@@ -72,6 +84,8 @@ struct args {
   bd::diametral_compression_options o;
   double halo = 0, halo_height = 0.8;
   bool full = false, plot = true, vtk = true;
+  bool to_failure = false, contacts = false;
+  double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
   std::string out = "out/diametral_compression", json;
 };
 
@@ -116,6 +130,65 @@ void append_vtk_scalars(const std::string& path, const std::vector<std::pair<std
     f << '\n';
   }
   if (!f) bd::detail::fail("writing ", path, " failed");
+}
+
+/// The run to failure of the same tablet (scenes/diametral_fracture.hpp).
+template <int D, class... Extra>
+void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+                   Extra... extra) {
+  using Sp = bd::space<D, double>;
+  bd::max_tensile_stress<double> crit(a.sigma_f);
+  if (a.weibull_m != 0) crit.factor = bd::weibull_factors<double>(test.network().pairs.size(), a.weibull_m, a.o.seed);
+  bd::fracture_options fo;
+  fo.rate = a.rate;
+  bd::diametral_fracture<Sp, bd::max_tensile_stress<double>, Extra...> f(test, std::move(crit), fo, std::move(extra)...);
+  std::printf("\n  to failure   beam strength sigma_f = %.4g Pa%s, platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
+              a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "", f.platen_speed(), a.rate, f.transit_time());
+  progress_bar bar("loading");
+  const auto r = f.run([&](const bd::fracture_point& q) {
+    char extra_s[96];
+    std::snprintf(extra_s, sizeof extra_s, "F %.4g N, %ld broken, balance %.1e", q.F, q.broken, q.balance_error());
+    bar.update(std::min(1.0, q.delta / (a.o.R * fo.max_strain)), 0.0, extra_s);
+  });
+  bar.done();
+  std::printf("               F_max = %.6g N at delta = %.4g m (first failure at F = %.6g N), sigma_t = F_max / (pi R h) = %.6g Pa\n",
+              r.F_max, r.delta_at_peak, r.F_first, r.sigma_t);
+  std::printf("               %ld broken beams (%.2f %%), %s; energy balance |W - (U + K + D + E_b)| / W <= %.2e at every output\n",
+              r.broken_bonds, 100 * r.broken_fraction, r.failed ? "load dropped below half the peak" : "no failure up to max_strain",
+              r.energy_balance_error);
+  std::printf("               %ld steps of %.3g s (dt_crit %.3g s), %.1f s\n", r.steps, r.dt, r.dt_crit, r.seconds);
+  bd::io::csv_table curve({"time", "delta", "F", "W", "U", "K", "D", "E_broken", "broken", "balance_error"});
+  for (const auto& q : r.curve)
+    curve.add({q.time, q.delta, q.F, q.W, q.U, q.K, q.D, q.E_broken, double(q.broken), q.balance_error()});
+  curve.write(a.out + "/fracture_curve.csv");
+  std::vector<std::string> cols{"time", "x", "y"};
+  if (D == 3) cols.push_back("z");
+  cols.push_back("mode");
+  bd::io::csv_table broken(cols);
+  for (const auto& b : f.bonds_effect().broken_log) {
+    std::vector<double> row{double(b.time), double(b.position(0)), double(b.position(1))};
+    if (D == 3) row.push_back(double(b.position(D - 1)));
+    row.push_back(double(static_cast<int>(b.mode)));
+    broken.add(row);
+  }
+  broken.write(a.out + "/broken_bonds.csv");
+  js.set("F_max", r.F_max).set("sigma_t", r.sigma_t).set("broken_bonds", static_cast<long long>(r.broken_bonds));
+  js.set("energy_balance_error", r.energy_balance_error).set("F_first", r.F_first).set("failed", r.failed);
+  js.set("delta_at_peak", r.delta_at_peak).set("sigma_f", a.sigma_f).set("weibull_m", a.weibull_m).set("rate", a.rate);
+  js.set("contacts", a.contacts).set("fracture_steps", static_cast<long long>(r.steps)).set("fracture_seconds", r.seconds);
+}
+
+template <int D>
+void fracture(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js) {
+  using Sp = bd::space<D, double>;
+  if (!a.contacts) return fracture_with<D>(a, test, js);
+  // contact stiffness of a beam of the mean size: k_n = E_mu pi a^2 / L, a = r_mu d / 2, L = d
+  const double d = test.mean_diameter(), ab = a.o.r_mu * d / 2;
+  bd::contact_parameters<double> cp;
+  cp.k_n = a.o.E_mu * std::numbers::pi * ab * ab / d;
+  cp.kt_ratio = 0.5;  // friction mu = 0.5, an illustrative powder value
+  cp.mu = 0.5;
+  return fracture_with<D>(a, test, js, bd::contacts<Sp>(cp));
 }
 
 template <int D>
@@ -280,6 +353,7 @@ int run(const args& a) {
     append_vtk_scalars(a.out + "/stress.vtk", fields);
   }
   const double stress_seconds = seconds_since(t_stress);
+  if (a.to_failure) fracture<D>(a, test, js);
   const double wall = seconds_since(t_start);
   js.set("pack_seconds", double(rep.seconds)).set("relax_seconds", res.seconds).set("stress_seconds", stress_seconds);
   js.set("wall_seconds", wall).set("threads", bd::detail::max_threads());
@@ -344,6 +418,11 @@ int main(int argc, char** argv) {
   a.json = cl.get("json", std::string());
   a.plot = !cl.has("no-plot");
   a.vtk = !cl.has("no-vtk");
+  a.to_failure = cl.has("to-failure");
+  a.sigma_f = cl.get("sigma-f", a.sigma_f);
+  a.weibull_m = cl.get("weibull-m", a.weibull_m);
+  a.rate = cl.get("rate", a.rate);
+  a.contacts = cl.has("contacts");
   cl.check_unknown();
   try {
     if (a.dim == 2) return run<2>(a);

@@ -66,7 +66,7 @@ struct fracture_point {
   double F = 0;             ///< diametral load (N), mean of the two reactions
   double F_left = 0, F_right = 0;  ///< x reactions (N)
   double W = 0;             ///< work of the platens (J)
-  double U = 0;             ///< stored (elastic) energy (J)
+  double U = 0;             ///< stored (elastic) energy gained since the start (J; contacts of the packing may hold some at t = 0)
   double K = 0;             ///< kinetic energy (J)
   double D = 0;             ///< dissipated energy (J)
   double E_broken = 0;      ///< strain energy of the broken beams (J)
@@ -160,6 +160,7 @@ public:
     auto& dg = s.template get<driven_groups<Sp>>();
     const auto& bf = s.template get<bond_forces<law>>();
     dg.measure_all(s);
+    const double U0 = double(s.stored_energy());
     const long every = std::max(1L, std::lround(T_ / (o_.outputs_per_transit * r.dt)));
     const auto load = [&] { return 0.5 * (double(dg[right_group].reaction(0)) - double(dg[left_group].reaction(0))); };
     const auto point = [&] {
@@ -170,7 +171,7 @@ public:
       q.F_right = double(dg[right_group].reaction(0));
       q.F = 0.5 * (q.F_right - q.F_left);
       q.W = double(dg[left_group].work + dg[right_group].work);
-      q.U = double(s.stored_energy());
+      q.U = double(s.stored_energy()) - U0;
       q.K = double(s.kinetic_energy());
       s.for_each([&](const auto& e) {
         if constexpr (requires { e.dissipated; }) q.D += double(e.dissipated);
