@@ -363,7 +363,7 @@ TEMPLATE_TEST_CASE_SIG("contacts: granular collisions close the energy balance",
     double pscale = 0;
     for (beamdem::index i = 0; i < s.p.size(); ++i) pscale += double(s.p.mass(i) * s.p.v.col(i).norm());
     const auto P0 = momentum();
-    const std::int64_t steps = std::int64_t(std::max(500.0, 12000 * test::scale()));
+    const std::int64_t steps = 12000;  // not scaled: fewer steps see no collisions (a small cluster, so cheap under sanitizers)
     double worst = 0;
     std::int64_t contact_steps = 0;
     beamdem::index oracle_mismatch = 0;
@@ -550,7 +550,7 @@ TEMPLATE_TEST_CASE_SIG("contacts: 1 and 2 threads give bit-identical states", "[
     // above detail::parallel_threshold particles and pairs, so the loops really run on 2 threads
     contact_scene<Sp> s{gas<Sp>(D == 2 ? 70 : 17, 3, 2.0), contacts<Sp>(params<Sp>(k_n0, 0.5, 0.5, 0.2))};
     velocity_verlet vv(s, S(0.2) * s.critical_dt());
-    vv.run(std::int64_t(std::max(20.0, 150 * test::scale())));
+    vv.run(150);  // not scaled: fewer steps bring no contacts
     return std::tuple{s.p, s.total_energy(), cont(s).dissipated, cont(s).contact_count()};
   };
   const auto [a, ea, da, ca] = run(1);
