@@ -73,8 +73,8 @@ struct tensile_shear {
 };
 
 /// Per-bond strength factors drawn from a Weibull distribution of modulus m and unit
-/// mean, reproducible from the seed (inverse transform of a 64-bit Mersenne twister, so
-/// the sequence does not depend on the standard library's distributions).
+/// mean, reproducible from the seed (inverse transform of splitmix64 draws, so the
+/// sequence does not depend on the standard library's distributions).
 template <class S>
 std::vector<S> weibull_factors(std::size_t n, S m, std::uint64_t seed) {
   require_positive("weibull_factors: Weibull modulus m", m);

@@ -1,0 +1,38 @@
+#!/bin/sh
+# Regenerates docs/accuracy-vs-cost.md and docs/img/accuracy_*.png: the errors of the
+# normalised centre stresses (no hole) and of K0, K1 (lambda = 0.4) of the 2D main job
+# against particle count, halo size and relaxation tolerance, each against wall time.
+#
+#   scripts/accuracy_vs_cost.sh [BUILD_DIR] [OUT_DIR] [--quick]
+#
+# BUILD_DIR holds a Release build with the `diametral_compression` example (default
+# build/release); OUT_DIR receives one JSON summary per run (default BUILD_DIR/accuracy).
+# About 15 minutes on 2 cores; --quick stops the particle sweep at 30,000.
+set -eu
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+out=${2:-$build/accuracy}
+quick=${3:-}
+exe="$build/examples/diametral_compression"
+mkdir -p "$out"
+run() {  # name, options...; a run whose JSON exists is kept (delete OUT_DIR to redo all)
+  name=$1; shift
+  [ -f "$out/$name.json" ] && return 0
+  "$exe" --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" "$@" > "$out/$name.log" 2>&1 ||
+    echo "run $name failed: see $out/$name.log" >&2
+}
+sizes="1000 3000 10000 30000 100000"
+[ "$quick" = "--quick" ] && sizes="1000 3000 10000 30000"
+for n in $sizes; do
+  seeds="1 2 3"
+  [ "$n" -ge 100000 ] && seeds="1"
+  for s in $seeds; do
+    run "n_${n}_s${s}" --particles "$n" --seed "$s"
+    run "hole_n_${n}_s${s}" --particles "$n" --seed "$s" --lambda 0.4
+  done
+done
+# (1e-2 fails the platen balance check: 1.8 %)
+for t in 1e-3 1e-4 1e-5 1e-6; do run "tol_${t}" --particles 10000 --tol "$t"; done
+for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --halo "$x"; done
+for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done
+/usr/bin/python3 scripts/accuracy_table.py "$out" docs/accuracy-vs-cost.md docs/img
