@@ -125,20 +125,30 @@ TEMPLATE_TEST_CASE_SIG("velocity_verlet: a rigidly spinning cluster keeps its sh
   CHECK(s.p.x.allFinite());
 }
 
+namespace {
+/// One beam between two 1 mm spheres 2 mm apart, end 0 clamped, in a damped scene.
+using damped_beam = beam_scene<space<3, double>, rayleigh_damping<space<3, double>>>;
+/// Builds it, undamped; omega receives the axial angular frequency (rad/s).
+damped_beam make_damped_beam(double& omega) {
+  using Sp = space<3, double>;
+  using law = cohesive_beam<Sp>;
+  damped_beam s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), rayleigh_damping<Sp>{}};
+  s.p.add(Sp::vector(0, 0, 0), 1e-3, 1500);
+  s.p.add(Sp::vector(2e-3, 0, 0), 1e-3, 1500);
+  s.p.prescribe(0);
+  auto& bf = s.get<bond_forces<law>>();
+  bf.connect(s.p, {{0, 1}});
+  omega = std::sqrt(bf.b.state[0].k_n / s.p.mass(1));
+  return s;
+}
+}  // namespace
+
 TEST_CASE("rayleigh_damping: logarithmic decrement of a damped beam", "[integrate][damping]") {
   using Sp = space<3, double>;
-  using V = Sp::vector;
   for (int mode = 0; mode < 3; ++mode) {  // mass-proportional, stiffness-proportional, both
     for (double zeta : {0.02, 0.1}) {
-      using sc = beam_scene<Sp, rayleigh_damping<Sp>>;
-      using law = cohesive_beam<Sp>;
-      sc s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), rayleigh_damping<Sp>{}};
-      s.p.add(V(0, 0, 0), 1e-3, 1500);
-      s.p.add(V(2e-3, 0, 0), 1e-3, 1500);
-      s.p.prescribe(0);
-      auto& bf = s.get<bond_forces<law>>();
-      bf.connect(s.p, {{0, 1}});
-      const double omega = std::sqrt(bf.b.state[0].k_n / s.p.mass(1));  // axial mode, end 0 clamped
+      double omega = 0;
+      damped_beam s = make_damped_beam(omega);
       auto& rd = s.get<rayleigh_damping<Sp>>();
       rd = mode == 0   ? rayleigh_damping<Sp>::mass_proportional(zeta, omega)
            : mode == 1 ? rayleigh_damping<Sp>::stiffness_proportional(zeta, omega)
@@ -173,15 +183,8 @@ TEST_CASE("rayleigh_damping: the tracked dissipation closes the energy balance",
   // a free axial oscillation decays: E(0) = K + U + dissipated at every step, to O(dt^2)
   using Sp = space<3, double>;
   using V = Sp::vector;
-  using sc = beam_scene<Sp, rayleigh_damping<Sp>>;
-  using law = cohesive_beam<Sp>;
-  sc s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), rayleigh_damping<Sp>{}};
-  s.p.add(V(0, 0, 0), 1e-3, 1500);
-  s.p.add(V(2e-3, 0, 0), 1e-3, 1500);
-  s.p.prescribe(0);
-  auto& bf = s.get<bond_forces<law>>();
-  bf.connect(s.p, {{0, 1}});
-  const double omega = std::sqrt(bf.b.state[0].k_n / s.p.mass(1));
+  double omega = 0;
+  damped_beam s = make_damped_beam(omega);
   auto& rd = s.get<rayleigh_damping<Sp>>();
   rd = rayleigh_damping<Sp>::mass_proportional(0.05, omega);
   rd.track_dissipation = true;

@@ -9,6 +9,7 @@
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
+#include <beamdem/detail/parallel.hpp>
 
 #include <array>
 #include <vector>
@@ -26,6 +27,32 @@ struct bond_load {
 
 /// A pair of particle indices (i, j), i != j.
 using bond_pair = std::array<index, 2>;
+
+/// Adds pair loads to the particles through a CSR adjacency: the entries of particle p
+/// are [offset[p], offset[p+1]), each 2 * pair + side (side 0: p is i, 1: p is j). Every
+/// particle sums its own entries in order: no atomics, the same sums for any thread
+/// count. Shared by bond_forces and contacts.
+template <Space Sp>
+void gather_pair_loads(particles<Sp>& p, const std::vector<index>& offset, const std::vector<index>& entry,
+                       const std::vector<bond_load<Sp>>& load) {
+  detail::parallel_for(p.size(), [&](std::int64_t pi) {
+    typename Sp::vector f = Sp::vector::Zero();
+    typename Sp::angular t = Sp::angular::Zero();
+    for (index e = offset[static_cast<std::size_t>(pi)]; e < offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+      const index code = entry[static_cast<std::size_t>(e)];
+      const bond_load<Sp>& l = load[static_cast<std::size_t>(code >> 1)];
+      if (code & 1) {
+        f += l.f;
+        t += l.mj;
+      } else {
+        f -= l.f;
+        t += l.mi;
+      }
+    }
+    p.f.col(pi) += f;
+    p.t.col(pi) += t;
+  });
+}
 
 template <Space Sp, class Law>
 struct bonds {

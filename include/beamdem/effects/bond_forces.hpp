@@ -132,25 +132,7 @@ struct bond_forces {
   }
 
   /// Loop 2: every particle adds its bonds' loads, in CSR (bond) order.
-  void gather(particles<Sp>& p) const {
-    detail::parallel_for(p.size(), [&](std::int64_t pi) {
-      vector f = vector::Zero();
-      angular t = angular::Zero();
-      for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
-        const index code = b.entry[static_cast<std::size_t>(e)];
-        const bond_load<Sp>& l = b.load[static_cast<std::size_t>(code >> 1)];
-        if (code & 1) {
-          f += l.f;
-          t += l.mj;
-        } else {
-          f -= l.f;
-          t += l.mi;
-        }
-      }
-      p.f.col(pi) += f;
-      p.t.col(pi) += t;
-    });
-  }
+  void gather(particles<Sp>& p) const { gather_pair_loads(p, b.offset, b.entry, b.load); }
 
   /// Strain energy of the unbroken bonds (J).
   template <class Scene>

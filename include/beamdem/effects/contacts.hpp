@@ -515,25 +515,7 @@ private:
   }
 
   /// Loop 2: every particle adds its pairs' loads, in pair order.
-  void gather(particles<Sp>& p) const {
-    detail::parallel_for(p.size(), [&](std::int64_t pi) {
-      vector f = vector::Zero();
-      angular t = angular::Zero();
-      for (index e = offset_[static_cast<std::size_t>(pi)]; e < offset_[static_cast<std::size_t>(pi) + 1]; ++e) {
-        const index code = entry_[static_cast<std::size_t>(e)];
-        const bond_load<Sp>& l = load_[static_cast<std::size_t>(code >> 1)];
-        if (code & 1) {
-          f += l.f;
-          t += l.mj;
-        } else {
-          f -= l.f;
-          t += l.mi;
-        }
-      }
-      p.f.col(pi) += f;
-      p.t.col(pi) += t;
-    });
-  }
+  void gather(particles<Sp>& p) const { gather_pair_loads(p, offset_, entry_, load_); }
 
   contact_parameters<S> prm_;
   S k_t_ = S(0);
