@@ -2,8 +2,9 @@
 //
 //   scene_bonds_only_3d_double/threads:<n>         scene<Sp, bond_forces<law>>::compute_forces()
 //   hand_loop_3d_double/threads:<n>                the same work written out by hand: clear
-//                                                  loads, for each bond deform + loads, gather
-//                                                  per particle in CSR order (same data)
+//                                                  loads, bonds in SIMD batches of the law's
+//                                                  batch_loads (scalar deform + loads for the
+//                                                  rest), gather per particle in CSR order
 //   scene_with_unused_effects_3d_double/threads:<n> the bonds-only scene plus effects with no
 //                                                  hooks: must cost nothing
 //
@@ -70,20 +71,32 @@ void hand_loop(particles<Sp>& p, bonds<Sp, law>& b) {
   const bond_pair* ends = b.ends.data();
   bond_load<Sp>* load = b.load.data();
   const std::int64_t nb = b.size(), np = p.size();
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
-#endif
-  for (std::int64_t k = 0; k < nb; ++k) {
+  // one bond, scalar: broken bonds carry no load
+  const auto scalar = [&](std::int64_t k) {
     const auto& st = state[k];
     if (st.broken) {
       load[k] = bond_load<Sp>{};
-      continue;
+      return;
     }
     const beamdem::index i = ends[k][0], j = ends[k][1];
     const auto d = law::deform(st, Eigen::Map<const vector>(x + 3 * i), Eigen::Map<const vector>(x + 3 * j),
                                Eigen::Map<const coeffs>(q + 4 * i), Eigen::Map<const coeffs>(q + 4 * j));
     load[k] = law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+  };
+  // batches of W bonds through the law's SIMD kernel; the lanes it leaves, and the
+  // last nb mod W bonds, scalar
+  constexpr int W = detail::batch_width<S>;
+  const std::int64_t batches = nb / W;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (std::int64_t c = 0; c < batches; ++c) {
+    double nL[W][4];
+    const unsigned rest = law::batch_loads<W>(state + c * W, ends + c * W, x, q, load + c * W, nL);
+    for (int l = 0; l < W; ++l)
+      if (rest >> l & 1u) scalar(c * W + l);
   }
+  for (std::int64_t k = batches * W; k < nb; ++k) scalar(k);
   const beamdem::index* offset = b.offset.data();
   const beamdem::index* entry = b.entry.data();
   double* f = p.f.data();
@@ -150,13 +163,17 @@ void scene_unused(benchmark::State& st, int threads) {
 }
 
 /// The hand loop and the scene must compute the same forces (else the comparison is moot).
+/// Equal to round-off, not bitwise: the same inline SIMD kernel, compiled into two
+/// functions, may contract a different set of a * b + c into fused multiply-adds.
 void check_same_forces() {
   auto& s = base();
   s.compute_forces();
   const Eigen::MatrixXd f_scene = s.p.f, t_scene = s.p.t;
   hand_loop(s.p, s.get<bond_forces<law>>().b);
-  if (!(s.p.f == f_scene) || !(s.p.t == t_scene)) {
-    std::fprintf(stderr, "scene_overhead: hand loop and scene forces differ\n");
+  const double df = (s.p.f - f_scene).cwiseAbs().maxCoeff() / f_scene.cwiseAbs().maxCoeff();
+  const double dt = (s.p.t - t_scene).cwiseAbs().maxCoeff() / t_scene.cwiseAbs().maxCoeff();
+  if (!(df < 1e-12) || !(dt < 1e-12)) {
+    std::fprintf(stderr, "scene_overhead: hand loop and scene forces differ: max |df| / max |f| = %g, torques %g (limit 1e-12)\n", df, dt);
     std::exit(1);
   }
 }

@@ -19,11 +19,12 @@ inline constexpr std::int64_t reduction_chunk = 2048;
 /// work of a few thousand items (and small scenes are common in tests and calibration).
 inline constexpr std::int64_t parallel_threshold = 4096;
 
-/// body(k) for k in [0, n), statically scheduled over the threads.
+/// body(k) for k in [0, n), statically scheduled over the threads; serial below
+/// `threshold` items (lower it when one item is a batch of several).
 template <class Body>
-inline void parallel_for(std::int64_t n, Body&& body) {
+inline void parallel_for(std::int64_t n, Body&& body, std::int64_t threshold = parallel_threshold) {
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+#pragma omp parallel for schedule(static) if (n >= threshold)
   for (std::int64_t k = 0; k < n; ++k) body(k);
 #else
   for (std::int64_t k = 0; k < n; ++k) body(k);

@@ -110,11 +110,50 @@ struct bond_forces {
     };
     if constexpr (Law::can_break) {
       return detail::ordered_sum<std::int64_t>(b.size(), 0, one);
+    } else if constexpr (batched) {
+      // W bonds per SIMD batch; lanes the batch leaves (broken, large angles) and the
+      // last n mod W bonds take the scalar path. Batches are fixed by bond index, not by
+      // thread, so results stay bit-identical for any thread count.
+      constexpr int W = detail::batch_width<S>;
+      const std::int64_t nb = b.size() / W;
+      detail::parallel_for(
+          nb,
+          [&](std::int64_t c) {
+            const std::size_t k0 = static_cast<std::size_t>(c) * W;
+            S nL[W][4];
+            const unsigned rest = Law::template batch_loads<W>(&b.state[k0], &b.ends[k0], x.data(), q.data(),
+                                                               &b.load[k0], nL);
+            for (int l = 0; l < W; ++l) {
+              const std::int64_t k = static_cast<std::int64_t>(k0) + l;
+              if (rest >> l & 1u) {
+                one(k);
+              } else if constexpr (Damped) {
+                const index i = b.ends[k0 + l][0], j = b.ends[k0 + l][1];
+                const end_rates<Sp> r{p.v.col(i), p.v.col(j), p.w.col(i), p.w.col(j)};
+                const bond_load<Sp> dl = Law::damping(b.state[k0 + l], vector(nL[l][0], nL[l][1], nL[l][2]), nL[l][3], r, beta);
+                auto& out = b.load[k0 + l];
+                out.f += dl.f;
+                out.mi += dl.mi;
+                out.mj += dl.mj;
+              }
+            }
+          },
+          detail::parallel_threshold / W);
+      for (std::int64_t k = nb * W; k < b.size(); ++k) one(k);
+      return 0;
     } else {
       detail::parallel_for(b.size(), one);
       return 0;
     }
   }
+
+  /// Whether the bond loop evaluates SIMD batches of bonds: the law has batch_loads
+  /// (laws/cohesive_beam.hpp: 3D) and no failure criterion (which needs the scalar
+  /// deformations of every bond).
+  static constexpr bool batched = !Law::can_break && requires(const typename Law::state* st, const bond_pair* e,
+                                                              const S* v, bond_load<Sp>* o, S (*nl)[4]) {
+    Law::template batch_loads<detail::batch_width<S>>(st, e, v, v, o, nl);
+  };
 
   /// Records the beams flagged in the last evaluation (state.broken in 2..3), in bond
   /// order, with the strain energy they held; marks them recorded (bit 7).

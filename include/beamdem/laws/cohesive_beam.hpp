@@ -35,6 +35,7 @@
 #include <beamdem/core/space.hpp>
 #include <beamdem/laws/failure.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -76,6 +77,28 @@ inline void frame_axes(const Eigen::Quaternion<S>& q, Eigen::Matrix<S, 3, 1>& ex
   ex = Eigen::Matrix<S, 3, 1>(S(1) - ty * y - tz * z, tx * y + tz * w, tx * z - ty * w);
   ey = Eigen::Matrix<S, 3, 1>(tx * y - tz * w, S(1) - tx * x - tz * z, ty * z + tx * w);
 }
+
+/// W lanes of S in one SIMD register (GCC/Clang vector extension): arithmetic,
+/// comparisons and ?: act lane by lane.
+template <class S, int W>
+struct lanes {
+  typedef S type __attribute__((vector_size(W * sizeof(S))));
+};
+
+/// Bytes of the widest vector register the target has: 64 (AVX-512), 32 (AVX), 16
+/// (SSE2, NEON). Wider lanes than the target's would be split into several registers and
+/// change the calling convention of the lane helpers (GCC's -Wpsabi).
+#if defined(__AVX512F__)
+inline constexpr int simd_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr int simd_bytes = 32;
+#else
+inline constexpr int simd_bytes = 16;
+#endif
+
+/// Bonds per SIMD batch: one register of S (8 doubles under AVX-512, 4 under AVX).
+template <class S>
+inline constexpr int batch_width = int(simd_bytes / sizeof(S));
 
 }  // namespace detail
 
@@ -250,6 +273,101 @@ public:
   static bond_load<Sp> evaluate(const state& s, const vector& xi, const vector& xj, const auto& qi, const auto& qj) {
     const deformation d = deform(s, xi, xj, qi, qj);
     return loads(s, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+  }
+
+  /// Elastic loads of W consecutive bonds at once, the lanes of one SIMD register each
+  /// holding one bond (3D). The arithmetic is that of deform() and loads() on the common
+  /// path: every angle (bending at both ends, twist) inside the series range of
+  /// angle_over_sine_sq. Returns the mask of the lanes it left to the scalar path (bit l
+  /// for bond l): broken bonds, an angle outside that range, or a non-finite chord. For
+  /// the other lanes it writes out[l], and the chord n and length L to nL[l] = (n, L)
+  /// (for stiffness-proportional damping).
+  template <int W>
+    requires(D == 3)
+  [[gnu::always_inline]] static unsigned batch_loads(const state* st, const std::array<index, 2>* ends, const S* x,
+                                                     const S* q, bond_load<Sp>* out, S (*nL)[4]) {
+    using V = typename detail::lanes<S, W>::type;
+    V xi[3], xj[3], qi[4], qj[4], ri[4], rj[4], L0, kn, kb, kt;
+    unsigned skip = 0;
+    for (int l = 0; l < W; ++l) {
+      const std::size_t i = static_cast<std::size_t>(ends[l][0]), j = static_cast<std::size_t>(ends[l][1]);
+      for (int c = 0; c < 3; ++c) xi[c][l] = x[3 * i + c], xj[c][l] = x[3 * j + c];
+      for (int c = 0; c < 4; ++c) {
+        qi[c][l] = q[4 * i + c], qj[c][l] = q[4 * j + c];                // x, y, z, w
+        ri[c][l] = st[l].r_i.coeffs()(c), rj[c][l] = st[l].r_j.coeffs()(c);
+      }
+      L0[l] = st[l].L0, kn[l] = st[l].k_n, kb[l] = st[l].k_b, kt[l] = st[l].k_t;
+      if (st[l].broken) skip |= 1u << l;
+    }
+    const auto cross = [](const V* a, const V* b, V* c) {
+      c[0] = a[1] * b[2] - a[2] * b[1], c[1] = a[2] * b[0] - a[0] * b[2], c[2] = a[0] * b[1] - a[1] * b[0];
+    };
+    const auto dot = [](const V* a, const V* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    // chord
+    V dx[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
+    V L;
+    const V L2 = dot(dx, dx);
+    for (int l = 0; l < W; ++l) L[l] = std::sqrt(L2[l]);
+    const V inv_L = S(1) / L, delta = L - L0;
+    const V n[3] = {dx[0] * inv_L, dx[1] * inv_L, dx[2] * inv_L};
+    // end frames F = q r (Hamilton product, coefficients x, y, z, w) and their axes d, e
+    const auto axes = [](const V* a, const V* r, V* d, V* e) {
+      const V w = a[3] * r[3] - a[0] * r[0] - a[1] * r[1] - a[2] * r[2];
+      const V fx = a[3] * r[0] + a[0] * r[3] + a[1] * r[2] - a[2] * r[1];
+      const V fy = a[3] * r[1] + a[1] * r[3] + a[2] * r[0] - a[0] * r[2];
+      const V fz = a[3] * r[2] + a[2] * r[3] + a[0] * r[1] - a[1] * r[0];
+      const V tx = S(2) * fx, ty = S(2) * fy, tz = S(2) * fz;
+      d[0] = S(1) - ty * fy - tz * fz, d[1] = tx * fy + tz * w, d[2] = tx * fz - ty * w;
+      e[0] = tx * fy - tz * w, e[1] = S(1) - tx * fx - tz * fz, e[2] = ty * fz + tx * w;
+    };
+    V di[3], ei[3], dj[3], ej[3];
+    axes(qi, ri, di, ei);
+    axes(qj, rj, dj, ej);
+    // bending: theta = angle_over_sine(k) k with k = n x d; series only (flagged otherwise)
+    V ki[3], kj[3];
+    cross(n, di, ki);
+    cross(n, dj, kj);
+    const V ci = dot(n, di), cj = dot(n, dj), si2 = dot(ki, ki), sj2 = dot(kj, kj);
+    const auto series = [](V s2) {
+      return S(1) + s2 * (S(1) / S(6) + s2 * (S(3) / S(40) + s2 * (S(5) / S(112) + s2 * (S(35) / S(1152)))));
+    };
+    const V gi = series(si2), gj = series(sj2);
+    // twist: e transported onto the plane normal to n, t = c e - k x e + k (k . e) / (1 + c)
+    const auto transport = [&](const V* k, const V c, const V* e, V* t) {
+      V ke[3];
+      cross(k, e, ke);
+      const V h = dot(k, e) / (S(1) + c);
+      for (int a = 0; a < 3; ++a) t[a] = c * e[a] - ke[a] + k[a] * h;
+    };
+    V ti[3], tj[3], tt[3];
+    transport(ki, ci, ei, ti);
+    transport(kj, cj, ej, tj);
+    cross(ti, tj, tt);
+    const V sphi = dot(n, tt), cphi = dot(ti, tj), sphi2 = sphi * sphi;
+    const V phi = series(sphi2) * sphi;
+    const auto inside = [](V c, V s2) { return (c > S(0)) & (s2 < S(2.5e-3)); };  // all-ones lanes: series valid
+    const auto ok = inside(ci, si2) & inside(cj, sj2) & inside(cphi, sphi2) & (L == L);
+    // loads: m_i = -k_b (4 theta_i + 2 theta_j) + k_t phi n, m_j = ..., f = -k_n delta n + n x (m_i + m_j) / L
+    V mi[3], mj[3], ms[3], f[3];
+    const V ktphi = kt * phi, kndelta = kn * delta;
+    for (int a = 0; a < 3; ++a) {
+      const V thi = gi * ki[a], thj = gj * kj[a];
+      mi[a] = -kb * (S(4) * thi + S(2) * thj) + ktphi * n[a];
+      mj[a] = -kb * (S(2) * thi + S(4) * thj) - ktphi * n[a];
+      ms[a] = mi[a] + mj[a];
+    }
+    cross(n, ms, f);
+    for (int a = 0; a < 3; ++a) f[a] = -kndelta * n[a] + f[a] * inv_L;
+    for (int l = 0; l < W; ++l) {
+      if (!ok[l]) skip |= 1u << l;
+      if (skip >> l & 1u) continue;
+      for (int a = 0; a < 3; ++a) {
+        out[l].f(a) = f[a][l], out[l].mi(a) = mi[a][l], out[l].mj(a) = mj[a][l];
+        nL[l][a] = n[a][l];
+      }
+      nL[l][3] = L[l];
+    }
+    return skip;
   }
 
   /// Stiffness-proportional damping loads beta K v: the linearised beam stiffness applied
