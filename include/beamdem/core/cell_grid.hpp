@@ -100,8 +100,22 @@ public:
   /// deterministic order (see the file comment); r2 is the squared distance.
   template <class F>
   void for_each_within(const vector& p, S radius, F&& f) const {
-    if (sorted_.empty() || !(radius >= S(0))) return;
     const S r2max = radius * radius;
+    for_each_run(p, radius, [&](index k0, index k1) {
+      for (index k = k0; k < k1; ++k) {
+        const S r2 = (xs_.col(k) - p).squaredNorm();
+        if (r2 <= r2max) f(sorted_[static_cast<std::size_t>(k)], r2);
+      }
+    });
+  }
+
+  /// Calls f(k0, k1) for every run [k0, k1) of slots (points in cell order) that a query of
+  /// `radius` around p visits, in the order of for_each_within; slot k holds the point
+  /// slot_point(k) at slot_position(k). For callers that filter the candidates themselves
+  /// (without a branch per candidate, say).
+  template <class F>
+  void for_each_run(const vector& p, S radius, F&& f) const {
+    if (sorted_.empty() || !(radius >= S(0))) return;
     std::array<std::int64_t, 3> a{0, 0, 0}, b{0, 0, 0};
     for (int d = 0; d < D; ++d) {
       a[d] = clamp_coord(std::floor((p(d) - radius - origin_(d)) * inv_h_));
@@ -113,14 +127,11 @@ public:
       for (std::int64_t y = a[1]; y <= b[1]; ++y) {
         std::int64_t row = y * stride_[1];
         if constexpr (D == 3) row += z * stride_[2];
-        const index k0 = start_[static_cast<std::size_t>(row + a[0])];
-        const index k1 = start_[static_cast<std::size_t>(row + b[0] + 1)];
-        for (index k = k0; k < k1; ++k) {
-          const S r2 = (xs_.col(k) - p).squaredNorm();
-          if (r2 <= r2max) f(sorted_[static_cast<std::size_t>(k)], r2);
-        }
+        f(start_[static_cast<std::size_t>(row + a[0])], start_[static_cast<std::size_t>(row + b[0] + 1)]);
       }
   }
+  index slot_point(index k) const { return sorted_[static_cast<std::size_t>(k)]; }
+  auto slot_position(index k) const { return xs_.col(k); }
 
   /// The indices of the points within `radius` of p, in the deterministic order.
   std::vector<index> within(const vector& p, S radius) const {

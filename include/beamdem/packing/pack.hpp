@@ -22,6 +22,10 @@
 // transforms (sizes.hpp); forces are gathered per particle from a full neighbour list
 // (each particle writes only its own force) and sums are reduced over fixed blocks of
 // particles in block order, so the result is bit-identical for any number of threads.
+//
+// Speed: the pair loop and the list build have no data-dependent branch (pair_force,
+// build_list); FIRE steps up to dt = 0.6 and the compression steps up to 10 % in phi
+// while stages stay cheap (docs/packing.md, "Measured timings").
 #pragma once
 
 #include <beamdem/core/cell_grid.hpp>
@@ -200,6 +204,10 @@ private:
   void build_list() {
     ++builds_;
     skin_ = S(0.4) * s_ * rmean_;
+    sr_.resize(r_.size());
+    for (index i = 0; i < n_; ++i) sr_[i] = s_ * r_[i];
+    // cells of the largest cutoff: half-size cells visit less volume but in more, shorter
+    // runs, and made the build slower
     grid_.build(x_, S(2) * s_ * rmax_ + skin_);
     const index nb = blocks();
     local_.resize(static_cast<std::size_t>(nb));
@@ -213,13 +221,23 @@ private:
       out.clear();
       for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
         const std::size_t before = out.size();
-        const S ri = s_ * r_[i];
-        grid_.for_each_within(x_.col(i), ri + s_ * rmax_ + skin_, [&](index j, S r2) {
-          const S c = ri + s_ * r_[j] + skin_;
-          if (j != i && r2 < c * c) out.push_back(j);
+        const vector xi = x_.col(i);
+        const S ri = sr_[i];
+        grid_.for_each_run(xi, ri + s_ * rmax_ + skin_, [&](index k0, index k1) {
+          // Every candidate is written and kept only if in reach: no branch per candidate
+          // (a few in ten are kept, unpredictably).
+          std::size_t m = out.size();
+          out.resize(m + static_cast<std::size_t>(k1 - k0));
+          for (index k = k0; k < k1; ++k) {
+            const index j = grid_.slot_point(k);
+            const S c = ri + sr_[j] + skin_;
+            out[m] = j;
+            m += (j != i) & ((grid_.slot_position(k) - xi).squaredNorm() < c * c);
+          }
+          out.resize(m);
         });
         count_[i] = static_cast<index>(out.size() - before);
-        near_[i] = dom_.distance(x_.col(i)) < ri + skin_;
+        near_[i] = dom_.distance(xi) < ri + skin_;
       }
     }
     start_.resize(static_cast<std::size_t>(n_) + 1);
@@ -237,7 +255,40 @@ private:
     if (opt_.verbose && std::getenv("BEAMDEM_PACK_TRACE")) std::fprintf(stderr, "  list: %.1f neighbours per particle\n", double(nb_.size()) / n_);
   }
 
-  // Forces and the block sums of one FIRE iteration.
+  // Overlap sums of one particle's list entries, accumulated in `e` (sum ov^2), `so` (sum ov),
+  // `mo` (max ov), `no` (count ov > 0); returns the pair force on i. The loop has no
+  // data-dependent branch: about half the entries overlap, in no predictable pattern, so a
+  // test per entry would cost a mispredicted branch every other entry, more than the sqrt
+  // and the division done for every entry (an entry with ov = 0 adds exactly zero).
+  // ov = (t + |t|) / 2 is max(t, 0) exactly, without a branch.
+  vector pair_force(index i, double& e, double& so, double& mo, std::int64_t& no) const {
+    const vector xi = x_.col(i);
+    const S ri = sr_[i], dmin = S(1e-9) * rmean_;  // ov / dist stays finite; d = 0 at dist = 0
+    vector fi = vector::Zero();
+    bool coincident = false;
+    for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
+      const index j = nb_[static_cast<std::size_t>(k)];
+      const vector d = xi - x_.col(j);
+      const S dist = std::sqrt(d.squaredNorm());
+      const S t = ri + sr_[j] - dist;
+      const S ov = S(0.5) * (t + std::abs(t));
+      fi += (ov / std::max(dist, dmin)) * d;
+      coincident |= dist == S(0);
+      e += double(ov) * double(ov);
+      so += double(ov);
+      mo = std::max(mo, double(ov));
+      no += t > S(0);
+    }
+    if (coincident) [[unlikely]]  // coincident centres: pushed apart along x
+      for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
+        const index j = nb_[static_cast<std::size_t>(k)];
+        if ((xi - x_.col(j)).squaredNorm() == S(0)) fi(0) += (i < j ? -1 : 1) * (ri + sr_[j]);
+      }
+    return fi;
+  }
+
+  // Forces and the block sums of one FIRE iteration. The list is symmetric and
+  // ov(i, j) == ov(j, i) bit for bit, so the pair sums are the sums over entries halved.
   void forces() {
     const index nb = blocks();
     parts_.assign(static_cast<std::size_t>(nb), partial{});
@@ -246,29 +297,12 @@ private:
 #endif
     for (index b = 0; b < nb; ++b) {
       partial q;
+      double e = 0, so = 0, mo = 0;
+      std::int64_t no = 0;
       for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
-        vector fi = vector::Zero();
+        vector fi = pair_force(i, e, so, mo, no);
         const vector xi = x_.col(i);
-        const S ri = s_ * r_[i];
-        for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
-          const index j = nb_[static_cast<std::size_t>(k)];
-          const vector d = xi - x_.col(j);
-          const S r2 = d.squaredNorm();
-          const S c = ri + s_ * r_[j];
-          if (r2 >= c * c) continue;
-          const S dist = std::sqrt(r2);
-          const S ov = c - dist;
-          if (dist > S(0))
-            fi += (ov / dist) * d;
-          else
-            fi(0) += i < j ? -ov : ov;
-          if (j > i) {
-            q.E += 0.5 * double(ov) * double(ov);
-            q.sum_ov += double(ov);
-            q.max_ov = std::max(q.max_ov, double(ov));
-            ++q.n_ov;
-          }
-        }
+        const S ri = sr_[i];
         if (near_[i])
           dom_.walls(xi, ri, [&](const wall_point<Sp>& w) {  // every surface: corners push twice
             const S ov = ri - w.distance;
@@ -281,6 +315,10 @@ private:
         q.FF += double(fi.squaredNorm());
         q.VV += double(v_.col(i).squaredNorm());
       }
+      q.E += 0.25 * e;  // each pair twice, energy d^2 / 2
+      q.sum_ov = 0.5 * so;
+      q.max_ov = std::max(q.max_ov, mo);
+      q.n_ov = no;  // entries: halved after the block sum (a pair can span two blocks)
       parts_[static_cast<std::size_t>(b)] = q;
     }
     tot_ = partial{};
@@ -289,6 +327,7 @@ private:
       tot_.max_ov = std::max(tot_.max_ov, q.max_ov);
       tot_.n_ov += q.n_ov;
     }
+    tot_.n_ov /= 2;
   }
 
   // One FIRE move: mixing, kick, drift. Returns the largest squared displacement since
@@ -370,7 +409,11 @@ private:
   void relax_all(double phi) {
     const double d_mean = 2 * double(rmean_);
     double eps = 0.02;
-    dt_max_ = D == 3 ? 0.35 : 0.4;
+    // FIRE's largest step (unit stiffness and mass). 3D, 100,000 particles: about 4,000
+    // iterations at 0.35, 3,400 at 0.5, 2,900 at 0.6 and 0.7, and 18,000 at 1.0, beyond
+    // the stability of the stiffest modes, where FIRE keeps restarting; 0.6 keeps a
+    // margin. 2D, 20,000 discs: about 2,100 at 0.4, 1,700 at 0.6.
+    dt_max_ = 0.6;
     for (;;) {
       build_list();
       ++stages_;
@@ -402,7 +445,7 @@ private:
       // Growth in phi: a fraction eps of phi (adapted to the cost of the last stage), but
       // at most half the remaining gap (or 0.004): compression slows down near the target,
       // which keeps jamming (whose fraction falls with the compression rate) away.
-      eps = its < 150 ? std::min(eps * 1.5, 0.05) : its > 600 ? std::max(eps * 0.5, 0.001) : eps;
+      eps = its < 150 ? std::min(eps * 1.5, 0.1) : its > 600 ? std::max(eps * 0.5, 0.001) : eps;
       const double now = phi_now(phi);
       const double step = std::min(eps * now, std::max(0.5 * (phi - now), 0.004));
       const double next = (phi - now - step) < 0.004 ? phi : now + step;
@@ -451,7 +494,7 @@ private:
   const radius_distribution<S>& sizes_;
   const pack_options<S>& opt_;
   index n_ = 0;
-  std::vector<S> r_, minv_;
+  std::vector<S> r_, minv_, sr_;  // sr_ = s r: radii of the current stage
   columns x_, v_, f_, xref_;
   S s_ = 1, skin_ = 0, rmean_ = 0, rmax_ = 0;
   cell_grid<Sp> grid_;
@@ -461,7 +504,7 @@ private:
   std::vector<std::uint8_t> near_;
   std::vector<partial> parts_;
   partial tot_;
-  double alpha_ = 0.1, dt_ = 0.1, dt_max_ = 0.35;
+  double alpha_ = 0.1, dt_ = 0.1, dt_max_ = 0.6;
   S dt_prev_ = S(0.1);
   long iterations_ = 0;
   int stages_ = 0, builds_ = 0;
