@@ -35,22 +35,31 @@ using bond_pair = std::array<index, 2>;
 template <Space Sp>
 void gather_pair_loads(particles<Sp>& p, const std::vector<index>& offset, const std::vector<index>& entry,
                        const std::vector<bond_load<Sp>>& load) {
-  detail::parallel_for(p.size(), [&](std::int64_t pi) {
-    typename Sp::vector f = Sp::vector::Zero();
-    typename Sp::angular t = Sp::angular::Zero();
-    for (index e = offset[static_cast<std::size_t>(pi)]; e < offset[static_cast<std::size_t>(pi) + 1]; ++e) {
-      const index code = entry[static_cast<std::size_t>(e)];
-      const bond_load<Sp>& l = load[static_cast<std::size_t>(code >> 1)];
+  using vector = typename Sp::vector;
+  using angular = typename Sp::angular;
+  constexpr int D = Sp::dim, A = Sp::angular_dim;
+  // raw pointers taken once, as a hand-written loop would (bench/scene_overhead.cpp)
+  const index* off = offset.data();
+  const index* ent = entry.data();
+  const bond_load<Sp>* ld = load.data();
+  typename Sp::scalar* f = p.f.data();
+  typename Sp::scalar* t = p.t.data();
+  detail::parallel_for(p.size(), [=](std::int64_t pi) {
+    vector fi = vector::Zero();
+    angular ti = angular::Zero();
+    for (index e = off[pi]; e < off[pi + 1]; ++e) {
+      const index code = ent[e];
+      const bond_load<Sp>& l = ld[code >> 1];
       if (code & 1) {
-        f += l.f;
-        t += l.mj;
+        fi += l.f;
+        ti += l.mj;
       } else {
-        f -= l.f;
-        t += l.mi;
+        fi -= l.f;
+        ti += l.mi;
       }
     }
-    p.f.col(pi) += f;
-    p.t.col(pi) += t;
+    Eigen::Map<vector>(f + D * pi) += fi;
+    Eigen::Map<angular>(t + A * pi) += ti;
   });
 }
 
