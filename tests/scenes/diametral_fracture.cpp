@@ -54,9 +54,10 @@ TEST_CASE("diametral_fracture: the first-failure load is proportional to the bea
   // is not exactly proportional: the damage then grows dynamically.)
   const diametral_compression<Sp> t(tablet_2d(1500));
   // The lag of the damped dynamics behind the static response makes the ratio 2.04 at
-  // rate 1e-5, 2.010 at 3e-6 and 2.003 at 1e-6 (1,500 discs).
+  // rate 1e-5, 2.010 at 3e-6 and 2.003 at 1e-6 (1,500 discs, packer before 58efe04);
+  // with the faster packer's (equally valid) packing, 1.958 at 3e-6 and 1.985 at 1e-6.
   fracture_options o;
-  o.rate = 3e-6;
+  o.rate = 1e-6;
   o.stop_after_broken = 1;
   diametral_fracture<Sp> a(t, max_tensile_stress<double>(10e6), o), b(t, max_tensile_stress<double>(20e6), o);
   const auto ra = a.run(), rb = b.run();
