@@ -36,6 +36,7 @@ struct args {
   double radius = 0, height = 0;  // body size (m); 0: from --particles
   double thickness = 0;           // 3D height in mean diameters; 0: h = 0.8 R (R = 2 cm, h = 1.6 cm)
   unsigned long long seed = 1;
+  int min_bonds = 0;  // densification: bonds every particle takes first (0: by gap only)
   std::string out = "packing_out", json;
   bool verbose = false;
 };
@@ -53,6 +54,7 @@ void usage() {
                "  --phi F            target volume (area) fraction (default 0.64 in 3D, 0.82 in 2D)\n"
                "  --Z Z              target mean cardinal number (default 7.5 in 3D, 5.0 in 2D)\n"
                "  --seed S           random seed (default 1)\n"
+               "  --min-bonds K      every particle first takes its K nearest candidates (default 0: bonds by gap only)\n"
                "  --out DIR          output folder (default packing_out)\n"
                "  --json FILE        write the statistics as JSON\n"
                "  --verbose          one line per packing stage\n"
@@ -79,6 +81,7 @@ args parse(int argc, char** argv) {
     else if (s == "--phi") a.phi = std::stod(next());
     else if (s == "--Z") a.Z = std::stod(next());
     else if (s == "--seed") a.seed = std::stoull(next());
+    else if (s == "--min-bonds") a.min_bonds = std::stoi(next());
     else if (s == "--out") a.out = next();
     else if (s == "--json") a.json = next();
     else if (s == "--verbose") a.verbose = true;
@@ -103,6 +106,7 @@ int run(const args& a, const Domain& body, double t0) {
   const auto t1 = std::chrono::steady_clock::now();
   bd::bond_network_options<double> bo;
   bo.target_Z = a.Z;
+  bo.min_bonds = a.min_bonds;
   const auto net = bd::bond_network(p, body, bo);
   const double bond_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

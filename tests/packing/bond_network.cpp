@@ -65,3 +65,36 @@ TEST_CASE("bond network hits Z in a 3D tablet with a hole", "[bonds]") {
   CHECK(free.Z == Approx(7.5).margin(0.05));
   CHECK(free.gap <= net.gap);
 }
+
+TEST_CASE("bond network densified with min_bonds: same Z, few particles below 3 bonds", "[bonds]") {
+  const radius_distribution<double> sizes(1.0, 0.3);
+  const cylinder<S3> body(18.0, 14.0);
+  pack_options<double> po;
+  po.target_phi = 0.58;
+  const auto p = pack(body, sizes, po);
+  const auto by_gap = bond_network(p, body);
+  bond_network_options<double> bo;
+  bo.min_bonds = 3;
+  const auto dense = bond_network(p, body, bo);
+  check_network(p, body, dense, 7.5);
+  CHECK(dense.pairs.size() == by_gap.pairs.size());  // the same number of bonds
+  // every particle with 3 candidates within the reach has 3 bonds: count those that could
+  std::vector<int> cand(std::size_t(p.size()), 0);
+  for (beamdem::index i = 0; i < p.size(); ++i)
+    for (beamdem::index j = i + 1; j < p.size(); ++j) {
+      const double g = (p.x.col(j) - p.x.col(i)).norm() / (p.radius(i) + p.radius(j)) - 1;
+      if (g <= bo.reach && body.segment_inside(p.x.col(i), p.x.col(j))) ++cand[std::size_t(i)], ++cand[std::size_t(j)];
+    }
+  std::vector<int> deg(std::size_t(p.size()), 0);
+  for (const auto& [i, j] : dense.pairs) ++deg[std::size_t(i)], ++deg[std::size_t(j)];
+  beamdem::index short_of = 0;
+  for (std::size_t i = 0; i < deg.size(); ++i) short_of += deg[i] < std::min(3, cand[i]);
+  CHECK(short_of == 0);
+  CHECK(dense.fraction_below_3 < by_gap.fraction_below_3);
+  CHECK(dense.fraction_below_3 < 0.01);
+  // asking more than Z allows is an error naming the value
+  bo.min_bonds = 8;
+  CHECK_THROWS_WITH(bond_network(p, body, bo), Catch::Contains("min_bonds = 8"));
+  bo.min_bonds = -1;
+  CHECK_THROWS_WITH(bond_network(p, body, bo), Catch::Contains("min_bonds = -1"));
+}

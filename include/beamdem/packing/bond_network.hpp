@@ -34,6 +34,11 @@ template <std::floating_point S>
 struct bond_network_options {
   S target_Z = S(0);   ///< mean cardinal number; 0: default_target_Z<D>
   S max_gap = S(1.0);  ///< give up (error) if the target needs g > max_gap
+  /// Densification that favours under-bonded particles: before the bonds are filled by
+  /// gap, every particle first takes its nearest candidates (by g, up to `reach`) until it
+  /// has min_bonds; the mean Z is still the target. 0: bonds by gap only.
+  int min_bonds = 0;
+  S reach = S(0.3);  ///< largest g of a bond taken for min_bonds
 };
 
 template <std::floating_point S>
@@ -105,7 +110,9 @@ bond_network_result<typename Sp::scalar> bond_network(const particles<Sp>& p, co
   const index nb = (n + block - 1) / block;
   std::vector<detail::bond_candidate<S>> cand;
   std::vector<index> excluded_in(static_cast<std::size_t>(nb));
-  S gmax = std::min(S(0.1), opt.max_gap);
+  if (opt.min_bonds < 0) detail::fail("bond_network: min_bonds = ", opt.min_bonds, " must be >= 0");
+  if (opt.min_bonds > 0) require_positive("bond_network reach", opt.reach);
+  S gmax = std::min(opt.min_bonds > 0 ? std::max(S(0.1), opt.reach) : S(0.1), opt.max_gap);
   for (;;) {
     cell_grid<Sp> grid(p.x, S(2) * rmax * (S(1) + gmax));
     std::vector<std::vector<detail::bond_candidate<S>>> local(static_cast<std::size_t>(nb));
@@ -147,7 +154,29 @@ bond_network_result<typename Sp::scalar> bond_network(const particles<Sp>& p, co
     }
     gmax = std::min(gmax * S(2), opt.max_gap);
   }
-  if (M < cand.size()) {
+  if (opt.min_bonds > 0) {
+    // 1. in order of gap, a pair is kept while one of its ends has fewer than min_bonds;
+    // 2. the remaining bonds up to M go by gap among the others
+    std::sort(cand.begin(), cand.end());
+    std::vector<int> deg(static_cast<std::size_t>(n), 0);
+    std::vector<detail::bond_candidate<S>> kept, rest;
+    kept.reserve(M);
+    for (const auto& c : cand) {
+      if (c.g <= opt.reach && (deg[c.i] < opt.min_bonds || deg[c.j] < opt.min_bonds)) {
+        ++deg[c.i], ++deg[c.j];
+        kept.push_back(c);
+      } else {
+        rest.push_back(c);
+      }
+    }
+    if (kept.size() > M)
+      detail::fail("bond_network: min_bonds = ", opt.min_bonds, " alone needs ", kept.size(), " bonds, more than the ", M,
+                   " of target Z = ", Zt, "; lower min_bonds or raise Z");
+    const std::size_t fill = M - kept.size();
+    res.gap = fill == 0 ? S(0) : fill < rest.size() ? (rest[fill - 1].g + rest[fill].g) / 2 : rest.back().g;
+    kept.insert(kept.end(), rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(std::min(fill, rest.size())));
+    cand.swap(kept);
+  } else if (M < cand.size()) {
     std::nth_element(cand.begin(), cand.begin() + static_cast<std::ptrdiff_t>(M), cand.end());
     // cand[M] is the smallest rejected; the kept ones are [0, M)
     S last = -std::numeric_limits<S>::max();
