@@ -46,6 +46,7 @@ const char* usage =
     "    --particles N    particles per sample (default: the shipped table's sample size)\n"
     "    --seed S         seed of the verification sample (default 1001)\n"
     "    --axes K         tension along the first K axes (default 1; D for the isotropy check)\n"
+    "    --min-bonds K    densified bond network: every particle first takes its K nearest candidates\n"
     "    --tolerance t    relax residual / reaction (default 1e-5)\n"
     "    --json FILE      write the result as JSON\n"
     "    --help";
@@ -99,7 +100,8 @@ measured measure(const cal::sample<D>& s, double E_mu, double r_mu, int axes, do
 template <int D>
 int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
   const auto& ref = cal::reference_table(D);
-  const auto pd = cal::packing_description::reference(D);
+  auto pd = cal::packing_description::reference(D);
+  pd.min_bonds = int(c.get_int("min-bonds", pd.min_bonds));
   const long long n = c.get_int("particles", ref.particles > 0 ? ref.particles : (D == 3 ? 5000 : 5000));
   const auto seed = static_cast<std::uint64_t>(c.get_int("seed", 1001));
   const int axes = int(c.get_int("axes", 1));

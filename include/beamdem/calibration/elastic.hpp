@@ -82,6 +82,7 @@ struct packing_description {
   double phi = 0.64;  ///< 3D reference 0.64; 2D default 0.82
   double Z = 7.5;     ///< 3D reference 7.5; 2D default 5.0
   double cv = 0.3;
+  int min_bonds = 0;  ///< densification (bond_network_options::min_bonds); 0: bonds by gap only
 
   /// The reference packing of the tablet study (3D), or its 2D counterpart.
   static packing_description reference(int dim = 3) {
@@ -89,11 +90,13 @@ struct packing_description {
     return {3, default_target_phi<3>, default_target_Z<3>, 0.3};
   }
   bool matches(const packing_description& o, double tol = 1e-6) const {
-    return dim == o.dim && std::abs(phi - o.phi) <= tol && std::abs(Z - o.Z) <= tol && std::abs(cv - o.cv) <= tol;
+    return dim == o.dim && std::abs(phi - o.phi) <= tol && std::abs(Z - o.Z) <= tol && std::abs(cv - o.cv) <= tol &&
+           min_bonds == o.min_bonds;
   }
   std::string str() const {
     std::ostringstream os;
     os << dim << "D, phi " << phi << ", Z " << Z << ", CV " << cv;
+    if (min_bonds > 0) os << ", min bonds " << min_bonds;
     return os.str();
   }
 };
@@ -206,6 +209,7 @@ sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed
   // bonds: candidates from bond_network at a generous Z, kept in increasing gap order
   bond_network_options<double> bo;
   bo.target_Z = pd.Z + 3;
+  bo.min_bonds = pd.min_bonds;
   const auto net = bond_network(s.p, body, bo);
   const auto in = detail::core_mask<D>(s.p, s.lo, s.hi, margin);
   index n_core = 0;
@@ -220,15 +224,27 @@ sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed
     cs.push_back({(s.p.x.col(b[1]) - s.p.x.col(b[0])).norm() / (s.p.radius(b[0]) + s.p.radius(b[1])) - 1, b});
   std::sort(cs.begin(), cs.end(), [](const cand& x, const cand& y) { return x.g != y.g ? x.g < y.g : x.b < y.b; });
   double ends_in_core = 0;
-  std::size_t keep = 0;
   const double need = pd.Z * double(n_core);
-  while (keep < cs.size() && ends_in_core < need) {
-    ends_in_core += in[cs[keep].b[0]] + in[cs[keep].b[1]];
-    ++keep;
+  s.pairs.clear();
+  std::vector<char> taken(cs.size(), 0);
+  if (pd.min_bonds > 0) {  // the densification of bond_network: pairs with an under-bonded end first
+    std::vector<int> deg(static_cast<std::size_t>(s.p.size()), 0);
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      const auto [a, b] = cs[k].b;
+      if (cs[k].g <= bo.reach && (deg[a] < pd.min_bonds || deg[b] < pd.min_bonds)) {
+        ++deg[a], ++deg[b];
+        taken[k] = 1;
+        ends_in_core += in[a] + in[b];
+        s.pairs.push_back(cs[k].b);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < cs.size() && ends_in_core < need; ++k) {
+    if (taken[k]) continue;
+    ends_in_core += in[cs[k].b[0]] + in[cs[k].b[1]];
+    s.pairs.push_back(cs[k].b);
   }
   if (ends_in_core < need) beamdem::detail::fail("calibration::make_sample: core Z = ", pd.Z, " not reached");
-  s.pairs.clear();
-  for (std::size_t k = 0; k < keep; ++k) s.pairs.push_back(cs[k].b);
   std::sort(s.pairs.begin(), s.pairs.end());
   s.Z = ends_in_core / double(n_core);
   s.Z_global = 2.0 * double(s.pairs.size()) / double(s.p.size());
