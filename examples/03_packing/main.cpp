@@ -36,7 +36,7 @@ struct args {
   double radius = 0, height = 0;  // body size (m); 0: from --particles
   double thickness = 0;           // 3D height in mean diameters; 0: h = 0.8 R (R = 2 cm, h = 1.6 cm)
   unsigned long long seed = 1;
-  int min_bonds = 0;  // densification: bonds every particle takes first (0: by gap only)
+  int min_bonds = beamdem::default_min_bonds;  // densification: bonds every particle takes first (0: by gap only)
   std::string out = "packing_out", json;
   bool verbose = false;
 };
@@ -54,7 +54,7 @@ void usage() {
                "  --phi F            target volume (area) fraction (default 0.64 in 3D, 0.82 in 2D)\n"
                "  --Z Z              target mean cardinal number (default 7.5 in 3D, 5.0 in 2D)\n"
                "  --seed S           random seed (default 1)\n"
-               "  --min-bonds K      every particle first takes its K nearest candidates (default 0: bonds by gap only)\n"
+               "  --min-bonds K      every particle first takes its K nearest candidates (default 3; 0: bonds by gap only)\n"
                "  --out DIR          output folder (default packing_out)\n"
                "  --json FILE        write the statistics as JSON\n"
                "  --verbose          one line per packing stage\n"

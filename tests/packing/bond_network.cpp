@@ -72,8 +72,9 @@ TEST_CASE("bond network densified with min_bonds: same Z, few particles below 3 
   pack_options<double> po;
   po.target_phi = 0.58;
   const auto p = pack(body, sizes, po);
-  const auto by_gap = bond_network(p, body);
   bond_network_options<double> bo;
+  bo.min_bonds = 0;
+  const auto by_gap = bond_network(p, body, bo);
   bo.min_bonds = 3;
   const auto dense = bond_network(p, body, bo);
   check_network(p, body, dense, 7.5);

@@ -86,8 +86,8 @@ struct packing_description {
 
   /// The reference packing of the tablet study (3D), or its 2D counterpart.
   static packing_description reference(int dim = 3) {
-    if (dim == 2) return {2, default_target_phi<2>, default_target_Z<2>, 0.3};
-    return {3, default_target_phi<3>, default_target_Z<3>, 0.3};
+    if (dim == 2) return {2, default_target_phi<2>, default_target_Z<2>, 0.3, default_min_bonds};
+    return {3, default_target_phi<3>, default_target_Z<3>, 0.3, default_min_bonds};
   }
   bool matches(const packing_description& o, double tol = 1e-6) const {
     return dim == o.dim && std::abs(phi - o.phi) <= tol && std::abs(Z - o.Z) <= tol && std::abs(cv - o.cv) <= tol &&

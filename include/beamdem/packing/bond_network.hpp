@@ -30,6 +30,10 @@ namespace beamdem {
 template <int D>
 inline constexpr double default_target_Z = D == 3 ? 7.5 : 5.0;
 
+/// Default densification: every particle first takes its 3 nearest candidates (so that
+/// almost none has fewer than 3 bonds, the paper's concern), then the bonds go by gap.
+inline constexpr int default_min_bonds = 3;
+
 template <std::floating_point S>
 struct bond_network_options {
   S target_Z = S(0);   ///< mean cardinal number; 0: default_target_Z<D>
@@ -37,7 +41,7 @@ struct bond_network_options {
   /// Densification that favours under-bonded particles: before the bonds are filled by
   /// gap, every particle first takes its nearest candidates (by g, up to `reach`) until it
   /// has min_bonds; the mean Z is still the target. 0: bonds by gap only.
-  int min_bonds = 0;
+  int min_bonds = default_min_bonds;
   S reach = S(0.3);  ///< largest g of a bond taken for min_bonds
 };
 
