@@ -308,22 +308,53 @@ TEMPLATE_TEST_CASE_SIG("contacts: an intact bond switches the contact off, a bro
   using Sp = space<D, S>;
   using law = cohesive_beam<Sp>;
   const double d01 = 1.9 * R0, d12 = 1.95 * R0;  // both pairs overlap
-  auto check = [&](auto& s, auto& bf) {
+  const double tol = sizeof(S) == 4 ? 1e-4 : 1e-9;
+  const double f12 = k_n0 * (2 * R0 - d12);
+  const double te = sizeof(S) == 4 ? 2e-3 : 1e-8;  // loads from a small displacement e
+  auto setup = [&](auto& s, auto& bf) {
     s.p.add(test::vec<Sp>(0, 0, 0), S(R0), S(rho0));
     s.p.add(test::vec<Sp>(d01, 0, 0), S(R0), S(rho0));
     s.p.add(test::vec<Sp>(d01 + d12, 0, 0), S(R0), S(rho0));
-    bf.connect(s.p, {{1, 0}});  // stress-free at this overlap; ends in either order
-    const double f01 = k_n0 * (2 * R0 - d01), f12 = k_n0 * (2 * R0 - d12);
-    const double tol = sizeof(S) == 4 ? 1e-4 : 1e-9;
+    bf.connect(s.p, {{1, 0}});  // stress-free at this overlap (L0 = d01 < 2 R0); ends in either order
     s.compute_forces();
-    CHECK(s.p.f.col(0).norm() < S(tol * f01));                          // bonded: no contact force
+    CHECK(s.p.f.col(0).norm() < S(tol * f12));                          // bonded: no contact force
     CHECK(std::abs(double(s.p.f(0, 2)) - f12) / f12 < tol);             // unbonded neighbour pushed
     CHECK(std::abs(double(s.p.f(0, 1)) + f12) / f12 < tol);
-    bf.b.state[0].broken = 1;
-    s.compute_forces();
-    CHECK(std::abs(double(s.p.f(0, 0)) + f01) / f01 < tol);             // now the contact acts
-    CHECK(std::abs(double(s.p.f(0, 1)) - (f01 - f12)) / f01 < tol);
-    CHECK(std::abs(double(s.stored_energy()) - 0.5 * (f01 * f01 + f12 * f12) / k_n0) / (0.5 * f01 * f01 / k_n0) < tol);
+  };
+  auto check = [&](auto& s, auto& bf) {
+    auto& c = s.template get<contacts<Sp>>();
+    SECTION("broken at rest: the faces touch where the beam was, stress-free") {
+      setup(s, bf);
+      bf.b.state[0].broken = 1;
+      s.compute_forces();  // the packing overlap 2 R0 - L0 must not push the pair apart
+      CHECK(s.p.f.col(0).norm() < S(tol * f12));
+      CHECK(std::abs(double(s.stored_energy()) - 0.5 * f12 * f12 / k_n0) / (0.5 * f12 * f12 / k_n0) < tol);
+      CHECK(std::abs(double(c.inherited_energy)) < tol * 0.5 * f12 * f12 / k_n0);
+      // closing the crack by e compresses the contact by e (touch distance L0, not 2 R0)
+      const double e = 0.01 * R0;
+      s.p.x(0, 0) += S(e);
+      s.compute_forces();
+      CHECK(std::abs(double(s.p.f(0, 0)) + k_n0 * e) / (k_n0 * e) < te);
+      // opened, the pair carries nothing
+      s.p.x(0, 0) -= S(3 * e);
+      s.compute_forces();
+      CHECK(s.p.f.col(0).norm() < S(tol * f12));
+    }
+    SECTION("broken while compressed: the contact carries the compression on, and inherits its energy") {
+      setup(s, bf);
+      const double e = 0.02 * R0;
+      s.p.x(0, 0) += S(e);  // the beam is shortened by e
+      s.compute_forces();
+      CHECK(c.contact_count() == 1);  // only the unbonded pair
+      bf.b.state[0].broken = 1;
+      s.compute_forces();
+      const double f01 = k_n0 * e, U01 = 0.5 * k_n0 * e * e;
+      CHECK(std::abs(double(s.p.f(0, 0)) + f01) / f01 < te);
+      CHECK(std::abs(double(c.inherited_energy) - U01) / U01 < te);
+      CHECK(std::abs(double(s.stored_energy()) - (U01 + 0.5 * f12 * f12 / k_n0)) / U01 < te);
+      s.compute_forces();  // inherited once, at the break only
+      CHECK(std::abs(double(c.inherited_energy) - U01) / U01 < te);
+    }
   };
   SECTION("bonds listed first") {
     scene<Sp, bond_forces<law>, contacts<Sp>> s{particles<Sp>{}, bond_forces<law>(law(S(2e9), S(0.5))),

@@ -5,6 +5,7 @@
 // reproducible, and bad options are errors.
 #include "test_support.hpp"
 
+#include <beamdem/effects/contacts.hpp>
 #include <beamdem/scenes/diametral_fracture.hpp>
 
 #include <catch2/catch.hpp>
@@ -45,6 +46,34 @@ TEST_CASE("diametral_fracture: energy balance at every output point of a run to 
   for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
   // the platens pushed: their work is positive and the elastic energy peaked before failure
   CHECK(r.curve.back().W > 0);
+}
+
+TEST_CASE("diametral_fracture: the energy balance closes with post-failure contacts", "[scenes][fracture][contacts]") {
+  // contacts take over broken pairs at the beam's rest length; a packing overlap must not
+  // inject energy (it did: 7 % at 3,000 discs when the touch distance was R_i + R_j)
+  const diametral_compression<Sp> t(tablet_2d(1500));
+  const auto& o = t.options();
+  const double d = t.mean_diameter(), ab = o.r_mu * d / 2;
+  contact_parameters<double> cp;
+  cp.k_n = o.E_mu * std::numbers::pi * ab * ab / d;  // a beam of the mean size
+  cp.kt_ratio = 0.5;
+  cp.mu = 0.5;
+  diametral_fracture<Sp, max_tensile_stress<double>, contacts<Sp>> f(t, max_tensile_stress<double>(20e6), {},
+                                                                     contacts<Sp>(cp));
+  const auto r = f.run();
+  const auto& c = f.get_scene().template get<contacts<Sp>>();
+  INFO("F_max " << r.F_max << " N, broken " << r.broken_bonds << ", steps " << r.steps << ", error "
+                << r.energy_balance_error << ", contacts " << c.contact_count() << ", inherited "
+                << c.inherited_energy << " J, dissipated " << c.dissipated << " J");
+  REQUIRE(r.failed);
+  CHECK(r.broken_bonds > 0);
+  CHECK(c.contact_count() > 0);  // the fragments do touch
+  for (const auto& q : r.curve) {
+    CHECK(q.balance_error() < 0.02);
+    CHECK(std::isfinite(q.F));
+  }
+  const auto& p = f.get_scene().p;
+  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
 }
 
 TEST_CASE("diametral_fracture: the first-failure load is proportional to the beam strength", "[scenes][fracture]") {

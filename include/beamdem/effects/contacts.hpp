@@ -34,8 +34,14 @@
 //
 // Bonds: if the scene names effects with a bond list `b` (bond_forces), a pair joined by
 // an unbroken bond of any of them gets no contact force; once the bond breaks the pair
-// is an ordinary contact. List contacts after bond_forces in the scene, so a bond that
-// breaks in an evaluation hands over to the contact in that same evaluation.
+// is a contact whose touch distance is min(R_i + R_j, L0), L0 the bond's rest length
+// (if its law state has one): delta = min(R_i + R_j, L0) - |d|. The broken beam's faces
+// are stress-free where the beam was, so a packing overlap does not turn into a spurious
+// push; a beam that breaks while compressed hands its compression over to the contact,
+// and the contact's elastic energy at that moment is added to `inherited_energy` (the
+// part of the beam's energy that the break did not release). List contacts after
+// bond_forces in the scene, so a bond that breaks in an evaluation hands over to the
+// contact in that same evaluation.
 #pragma once
 
 #include <beamdem/core/bonds.hpp>
@@ -90,6 +96,9 @@ struct contacts {
 
   /// Slip work of friction plus dashpot work, accumulated over all evaluations (J).
   S dissipated = S(0);
+  /// Elastic energy of the contacts at the evaluation their bond broke, summed (J): the
+  /// energy a compressed beam hands over to its contact instead of releasing it.
+  S inherited_energy = S(0);
 
   explicit contacts(const contact_parameters<S>& prm) : prm_(prm) {
     require_positive("contacts: normal stiffness k_n (N/m)", prm.k_n);
@@ -153,6 +162,9 @@ struct contacts {
     compute_pair_loads(p);
     dissipated += detail::ordered_sum<S>(static_cast<std::int64_t>(pairs_.size()), S(0),
                                          [&](std::int64_t k) { return diss_[static_cast<std::size_t>(k)]; });
+    if (!links_.empty())
+      inherited_energy += detail::ordered_sum<S>(static_cast<std::int64_t>(pairs_.size()), S(0),
+                                                 [&](std::int64_t k) { return born_[static_cast<std::size_t>(k)]; });
     x_ref_ = p.x;
     q_ref_ = p.q;
     gather(p);
@@ -196,7 +208,7 @@ struct contacts {
   /// One touching pair at the last evaluation.
   struct contact_info {
     index i, j;        ///< i < j
-    S overlap;         ///< delta (m)
+    S overlap;         ///< delta (m), from min(R_i + R_j, L0) for a formerly bonded pair
     vector force;      ///< F on j (N); -F on i
     vector point;      ///< contact point, the overlap centre (m)
     bool sliding;      ///< |f_t| reached mu f_n
@@ -209,8 +221,10 @@ struct contacts {
       if (!h.touching) continue;
       const index i = pairs_[k][0], j = pairs_[k][1];
       vector d = s.p.x.col(j) - s.p.x.col(i);
-      d /= d.norm();
-      f(contact_info{i, j, h.overlap, load_[k].f, vector(s.p.x.col(i) + (s.p.radius(i) - h.overlap / S(2)) * d),
+      const S L = d.norm();
+      d /= L;
+      const S dg = s.p.radius(i) + s.p.radius(j) - L;  // geometric overlap: the point is its centre
+      f(contact_info{i, j, h.overlap, load_[k].f, vector(s.p.x.col(i) + (s.p.radius(i) - dg / S(2)) * d),
                      h.sliding != 0});
     }
   }
@@ -235,6 +249,7 @@ private:
     S f_d = S(0);                ///< normal dashpot force at the last evaluation (N, > 0 repulsive)
     std::uint8_t touching = 0;
     std::uint8_t sliding = 0;
+    std::uint8_t was_bonded = 0;  ///< an unbroken bond joined the pair at the last evaluation
   };
   struct bond_link {
     index pair;
@@ -352,6 +367,24 @@ private:
     for (std::size_t k = 1; k < link_start_.size(); ++k) link_start_[k] += link_start_[k - 1];
     intact_.assign(links_.size(), 1);
     bonded_.assign(pairs_.size(), 0);
+    born_.assign(pairs_.size(), S(0));
+    // touch distance of a formerly bonded pair: the smallest rest length of its bonds
+    touch_.assign(links_.empty() ? 0 : pairs_.size(), std::numeric_limits<S>::infinity());
+    if (!links_.empty()) {
+      int o = 0;
+      s.for_each([&](const auto& e) {
+        if constexpr (detail::bond_list_effect<std::decay_t<decltype(e)>>) {
+          if constexpr (requires { S(e.b.state[0].L0); }) {
+            for (const auto& l : links_)
+              if (l.effect == o) {
+                S& t = touch_[static_cast<std::size_t>(l.pair)];
+                t = std::min(t, S(e.b.state[static_cast<std::size_t>(l.bond)].L0));
+              }
+          }
+          ++o;
+        }
+      });
+    }
 
     // particle -> (pair, side) adjacency, entries in increasing pair order
     offset_.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -441,16 +474,21 @@ private:
       const index i = pairs_[k][0], j = pairs_[k][1];
       const vector d = p.x.col(j) - p.x.col(i);
       const S Rsum = p.radius(i) + p.radius(j);
+      const S Rc = touch_.empty() ? Rsum : std::min(Rsum, touch_[k]);  // touch distance
       const S L2 = d.squaredNorm();
-      if (bonded_[k] || !(L2 < Rsum * Rsum) || !(L2 > S(0))) {  // apart, bonded, or coincident centres
+      const bool birth = !links_.empty() && !bonded_[k] && h.was_bonded;  // the bond broke since the last evaluation
+      if (!links_.empty()) born_[k] = S(0);
+      if (bonded_[k] || !(L2 < Rc * Rc) || !(L2 > S(0))) {  // apart, bonded, or coincident centres
         h = history{};
+        h.was_bonded = links_.empty() ? 0 : bonded_[k];
         out = bond_load<Sp>{};
         return;
       }
       const S L = std::sqrt(L2);
       const vector n = d / L;
-      const S delta = Rsum - L;
-      const S ri = p.radius(i) - delta / S(2), rj = p.radius(j) - delta / S(2);
+      const S delta = Rc - L;
+      const S dg = Rsum - L;  // geometric overlap: the contact point is its centre
+      const S ri = p.radius(i) - dg / S(2), rj = p.radius(j) - dg / S(2);
 
       // normal: spring + dashpot, no tension
       const S f_e = k_n * delta;
@@ -511,6 +549,8 @@ private:
       h.f_d = f_d;
       h.touching = 1;
       h.sliding = sliding;
+      h.was_bonded = 0;
+      if (birth) born_[k] = S(0.5) * (k_n * delta * delta + k_t * h.xi.squaredNorm());
     });
   }
 
@@ -536,6 +576,8 @@ private:
   std::vector<index> link_start_;
   std::vector<std::uint8_t> intact_;  ///< per link: the bond is unbroken
   std::vector<std::uint8_t> bonded_;  ///< per pair: some unbroken bond joins it
+  std::vector<S> touch_;              ///< per pair: smallest rest length of its bonds (inf: none); empty without links
+  std::vector<S> born_;               ///< per pair: elastic energy at the evaluation its bond broke (J)
   std::vector<std::size_t> bond_sizes_;
 
   typename particles<Sp>::template columns<D> x_ref_, x_build_, dx_;

@@ -25,7 +25,9 @@
 // platens (driven_groups, trapezoid rule), U the stored energy of the effects (bond strain
 // energy, contacts), K the kinetic energy of the free particles, D the energy dissipated
 // by damping (and by every Extra effect with a `dissipated` member) and E_b the strain
-// energy the broken beams held when they broke.
+// energy the broken beams released: what they held when they broke, less what an Extra
+// effect took over at that moment (`inherited_energy`: a contact that carries on the
+// compression of a broken beam, effects/contacts.hpp).
 #pragma once
 
 #include <beamdem/effects/bond_forces.hpp>
@@ -69,7 +71,7 @@ struct fracture_point {
   double U = 0;             ///< stored (elastic) energy gained since the start (J; contacts of the packing may hold some at t = 0)
   double K = 0;             ///< kinetic energy (J)
   double D = 0;             ///< dissipated energy (J)
-  double E_broken = 0;      ///< strain energy of the broken beams (J)
+  double E_broken = 0;      ///< strain energy released by the broken beams (J): held at the break, less what contacts inherited
   long broken = 0;          ///< broken beams so far
   double balance_error() const { return W > 0 ? std::abs(W - (U + K + D + E_broken)) / W : 0.0; }
 };
@@ -173,10 +175,11 @@ public:
       q.W = double(dg[left_group].work + dg[right_group].work);
       q.U = double(s.stored_energy()) - U0;
       q.K = double(s.kinetic_energy());
+      q.E_broken = double(bf.broken_energy);
       s.for_each([&](const auto& e) {
         if constexpr (requires { e.dissipated; }) q.D += double(e.dissipated);
+        if constexpr (requires { e.inherited_energy; }) q.E_broken -= double(e.inherited_energy);
       });
-      q.E_broken = double(bf.broken_energy);
       q.broken = long(bf.broken_count());
       r.energy_balance_error = std::max(r.energy_balance_error, q.balance_error());
       r.curve.push_back(q);
