@@ -31,7 +31,7 @@ for n in $sizes; do
     run "hole_n_${n}_s${s}" --particles "$n" --seed "$s" --lambda 0.4
   done
 done
-# (1e-2 fails the platen balance check: 1.8 %)
+# (1e-2 is left out: it ends by the balance criterion, |F_1 + F_2| <= F / 200, not by tol)
 for t in 1e-3 1e-4 1e-5 1e-6; do run "tol_${t}" --particles 10000 --tol "$t"; done
 for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --halo "$x"; done
 for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done

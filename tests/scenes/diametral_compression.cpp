@@ -63,6 +63,19 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
   CHECK(sxx / V / p >= -2 * (1 + 0.01));
 }
 
+TEST_CASE("diametral_compression: a loose residual tolerance still ends with balanced reactions", "[scenes][diametral]") {
+  // At a fixed residual norm the net residual force, F_left + F_right, grows with the
+  // particle count: the relaxation goes on until the reactions balance within half the
+  // allowed imbalance (statics: the two reactions of a body at rest are equal and opposite)
+  auto o = small(4000);
+  o.tolerance = 3e-2;
+  diametral_compression<Sp> t(o);
+  const auto r = t.solve();
+  INFO("F " << r.F << " balance " << r.balance << " residual " << r.residual << " steps " << r.steps);
+  CHECK(r.residual <= 3e-2);
+  CHECK(r.balance <= 0.5 * o.balance_tolerance);
+}
+
 TEST_CASE("diametral_compression: the normalised field does not depend on the displacement", "[scenes][diametral]") {
   auto o = small(1500);
   diametral_compression<Sp> a(o);

@@ -16,7 +16,10 @@
 //   2. starts the free particles from the affine guess u_x = -delta x / R (it carries the
 //      lowest, slowest mode of the relaxation),
 //   3. relaxes to static equilibrium with FIRE (integrate/relax.hpp) until the residual
-//      force norm of the free particles is below `tolerance` * F,
+//      force norm of the free particles is below `tolerance` * F and the two reactions
+//      balance within half the allowed imbalance (|F_1 + F_2| <= balance_tolerance F / 2:
+//      the net residual force grows with the particle count at a fixed residual norm, so
+//      the norm alone let 50,000-disc runs stop at a 1.6 % imbalance),
 // and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
 // `balance_tolerance` * F) and the residual be below the tolerance, else beamdem::error
 // (a run never returns an unconverged field silently). Kinetic energy is exactly zero at
@@ -184,9 +187,10 @@ public:
     const long chunk = 2000;
     long steps = 0;
     double res = r0;
+    double target = o_.tolerance;  // tightened below tolerance while the reactions do not balance
     for (;;) {
       ro.force_scale = S(F);
-      ro.tolerance = S(o_.tolerance);
+      ro.tolerance = S(target);
       ro.max_steps = std::min<long>(chunk, o_.max_steps - steps);
       const relax_result<S> r = relax(s, ro);
       steps += r.steps;
@@ -196,15 +200,19 @@ public:
       const double Fnew = 0.5 * (Fr - Fl);
       res = double(residual_force(s)) / std::abs(Fnew);
       F = std::abs(Fnew);
+      const double bal = std::abs(Fr + Fl) / F;
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (progress) {
         const double frac = std::clamp(std::log(r0 / std::max(res, 1e-300)) / std::log(r0 / o_.tolerance), 0.0, 1.0);
         progress({steps, res, res <= o_.tolerance ? 1.0 : frac, secs});
       }
-      if (res <= o_.tolerance) break;
+      if (res <= o_.tolerance && bal <= o_.balance_tolerance / 2) break;
+      // residual met but reactions not yet balanced (or FIRE saw nothing to do): tighten
+      if (res <= target || r.steps == 0) target = std::min(target, res) / 4;
       if (steps >= o_.max_steps)
         detail::fail("diametral_compression: no equilibrium after max_steps = ", o_.max_steps,
-                     " FIRE steps: relative residual ", res, " is above the tolerance ", o_.tolerance);
+                     " FIRE steps: relative residual ", res, " (tolerance ", o_.tolerance, "), |F_left + F_right| / F = ",
+                     bal, " (limit ", o_.balance_tolerance / 2, ")");
     }
     diametral_compression_result out;
     out.F_right = double(dg[right_group].reaction(0));
