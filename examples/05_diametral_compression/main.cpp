@@ -51,6 +51,9 @@ const char* usage =
     "  --halo X         halo radius: R_h = X R without hole (default 0.08),\n"
     "                   R_h = X a with a hole (default 0.1)\n"
     "  --halo-height Y  3D halo height h_h = Y h (default 0.8)\n"
+    "  --halo-sweep X,Y,...  also read the same equilibrium with these halo ratios\n"
+    "                   (centre stresses, or K0 and K1 with a hole) beside the closed\n"
+    "                   form averaged over each halo; JSON keys halo_sweep_*\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, or 0.60 below\n"
     "                   500,000 particles, where small tablets jam before 0.64)\n"
     "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
@@ -83,6 +86,7 @@ struct args {
   int dim = 2;
   bd::diametral_compression_options o;
   double halo = 0, halo_height = 0.8;
+  std::vector<double> halo_sweep;  ///< extra halo ratios evaluated on the same equilibrium
   bool full = false, plot = true, vtk = true;
   bool to_failure = false, contacts = false;
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
@@ -248,8 +252,9 @@ int run(const args& a) {
   auto theory = [&](double x, double y) {
     return with_hole ? ring->normalised_stress(x, y) : disc_arc.normalised_stress(x, y);
   };
-  auto theory_halo = [&](double x, double y) {
-    const auto m = with_hole ? ring->halo(x, y, R_h, 1e-7) : disc_arc.halo(x, y, R_h, 1e-7);
+  auto theory_halo = [&](double x, double y, double radius = 0) {
+    if (radius <= 0) radius = R_h;
+    const auto m = with_hole ? ring->halo(x, y, radius, 1e-7) : disc_arc.halo(x, y, radius, 1e-7);
     return (1 / pu) * m.stress;
   };
 
@@ -298,6 +303,44 @@ int run(const args& a) {
     js.set("K0_theory_halo", K0h).set("K1_theory_halo", K1h);
     js.set("K0_sides", std::vector<double>{K0a, K0b}).set("K1_sides", std::vector<double>{K1a, K1b});
     js.set("K_halo_particles", std::vector<double>{double(v[0].count), double(v[2].count)});
+  }
+
+  // ---- the same equilibrium read with other halo radii (the study of R_h, at no
+  // relaxation cost): centre stresses without a hole, K0 and K1 with one
+  if (!a.halo_sweep.empty()) {
+    std::vector<double> ratio, count, dem_1, dem_2, th_1, th_2;
+    std::printf("\n  halo sweep (same equilibrium), %s:\n", with_hole ? "K0 and K1" : "centre stresses");
+    std::printf("    R_h / %s  particles   %s\n", with_hole ? "a" : "R",
+                with_hole ? "     K0  ring halo       K1  ring halo" : "sigma_xx*  Hondros halo  sigma_yy*  Hondros halo");
+    for (const double x : a.halo_sweep) {
+      const double radius = x * (with_hole ? hole : R);
+      const bd::halo_estimator<Sp> hx(test.body(), bd::halo_shape{radius, shape.height}, p, M, h);
+      double d1, d2, t1, t2;
+      int n;
+      if (with_hole) {
+        const auto v = hx.at_points({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
+        d1 = 0.5 * (star(v[0])(1, 1) + star(v[1])(1, 1));
+        d2 = -0.5 * (star(v[2])(0, 0) + star(v[3])(0, 0));
+        t1 = theory_halo(hole, 0, radius).yy;
+        t2 = -theory_halo(0, hole, radius).xx;
+        n = (v[0].count + v[1].count) / 2;
+      } else {
+        const auto c = hx.at(point(0, 0));
+        d1 = star(c)(0, 0);
+        d2 = star(c)(1, 1);
+        const auto th = theory_halo(0, 0, radius);
+        t1 = th.xx;
+        t2 = th.yy;
+        n = c.count;
+      }
+      std::printf("    %8.3f  %9d   %9.4f  %9.4f   %9.4f  %9.4f\n", x, n, d1, t1, d2, t2);
+      ratio.push_back(x), count.push_back(n), dem_1.push_back(d1), dem_2.push_back(d2), th_1.push_back(t1),
+          th_2.push_back(t2);
+    }
+    const std::string k1 = with_hole ? "K0" : "sigma_xx_center", k2 = with_hole ? "K1" : "sigma_yy_center";
+    js.set("halo_sweep_ratio", ratio).set("halo_sweep_particles", count);
+    js.set("halo_sweep_" + k1, dem_1).set("halo_sweep_" + k1 + "_theory_halo", th_1);
+    js.set("halo_sweep_" + k2, dem_2).set("halo_sweep_" + k2 + "_theory_halo", th_2);
   }
 
   // ---- profiles in the mid-plane: sigma_yy* along x, sigma_xx* along y
@@ -391,6 +434,7 @@ int main(int argc, char** argv) {
   if (a.full) a.o.mean_diameter = 240e-6;
   a.halo = cl.get("halo", 0.0);
   a.halo_height = cl.get("halo-height", 0.8);
+  a.halo_sweep = cl.get_list("halo-sweep");
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
   if (a.o.phi == 0 && a.dim == 3 && a.o.particles > 0 && a.o.particles < 500000) a.o.phi = 0.60;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
@@ -49,6 +50,24 @@ public:
     const double v = get(name, double(def));
     if (v != double((long long)v)) fail("option --" + name + " expects an integer");
     return (long long)v;
+  }
+  /// A comma-separated list of numbers ("0.04,0.1,0.3"); empty when the option is absent.
+  std::vector<double> get_list(const std::string& name) const {
+    std::vector<double> out;
+    const std::string s = get(name, std::string());
+    std::size_t b = 0;
+    while (b < s.size()) {
+      const std::size_t e = std::min(s.find(',', b), s.size());
+      const std::string item = s.substr(b, e - b);
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || end == item.c_str() || *end)
+        fail("option --" + name + " expects numbers separated by commas, got '" + s + "'");
+      out.push_back(v);
+      b = e + 1;
+    }
+    if (has(name) && out.empty()) fail("option --" + name + " expects numbers separated by commas");
+    return out;
   }
   /// Call after reading every option: unknown options are errors, not silently ignored.
   void check_unknown() const {
