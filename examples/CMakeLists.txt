@@ -9,3 +9,13 @@ foreach(src ${beamdem_examples})
   target_link_libraries(${name} PRIVATE beamdem_dev)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+if(BEAMDEM_BUILD_TESTS)
+  # The main job end to end on small tablets: exit status, summary.json keys, the halo
+  # sweeps against the main reading, and a bad option list (check_main_job.cmake).
+  add_test(NAME example_diametral_compression
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_main_job
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.cmake)
+  set_tests_properties(example_diametral_compression PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+endif()

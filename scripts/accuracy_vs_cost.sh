@@ -1,13 +1,16 @@
 #!/bin/sh
 # Regenerates docs/accuracy-vs-cost.md and docs/img/accuracy_*.png: the errors of the
-# normalised centre stresses (no hole) and of K0, K1 (lambda = 0.4) of the 2D main job
-# against particle count, halo size and relaxation tolerance, each against wall time.
+# normalised centre stresses (no hole) and of K0, K1 (lambda = 0.4) of the main job in
+# 2D and 3D against particle count, halo size and relaxation tolerance, each against
+# wall time.
 #
-#   scripts/accuracy_vs_cost.sh [BUILD_DIR] [OUT_DIR] [--quick]
+#   scripts/accuracy_vs_cost.sh [BUILD_DIR] [OUT_DIR] [--quick | --full]
 #
 # BUILD_DIR holds a Release build with the `diametral_compression` example (default
 # build/release); OUT_DIR receives one JSON summary per run (default BUILD_DIR/accuracy).
-# About 15 minutes on 2 cores; --quick stops the particle sweep at 30,000.
+# About 40 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 35
+# minutes); --full adds the 1.4-million-sphere reference tablet with and without the
+# hole (about 25 minutes more, 1.5 GB).
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -35,4 +38,20 @@ done
 for t in 1e-3 1e-4 1e-5 1e-6; do run "tol_${t}" --particles 10000 --tol "$t"; done
 for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --halo "$x"; done
 for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done
+# 3D tablets (phi 0.60 below 500,000 spheres, 0.64 above); the halo sweeps read the same
+# equilibrium with other halo radii (--halo-sweep)
+sweep0=0.04,0.06,0.08,0.12,0.16,0.24
+sweep1=0.04,0.06,0.08,0.1,0.15,0.2,0.3
+for n in 10000 30000 100000 300000; do
+  seeds="1 2"
+  [ "$n" -ge 100000 ] && seeds="1"
+  for s in $seeds; do
+    run "d3_n_${n}_s${s}" --dim 3 --particles "$n" --seed "$s" --halo-sweep "$sweep0"
+    run "d3_hole_n_${n}_s${s}" --dim 3 --particles "$n" --seed "$s" --lambda 0.4 --halo-sweep "$sweep1"
+  done
+done
+if [ "$quick" = "--full" ]; then
+  run "d3_n_full_s1" --full --halo-sweep "$sweep0"
+  run "d3_hole_n_full_s1" --full --lambda 0.4 --halo-sweep "$sweep1"
+fi
 /usr/bin/python3 scripts/accuracy_table.py "$out" docs/accuracy-vs-cost.md docs/img

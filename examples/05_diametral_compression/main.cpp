@@ -54,6 +54,8 @@ const char* usage =
     "  --halo-sweep X,Y,...  also read the same equilibrium with these halo ratios\n"
     "                   (centre stresses, or K0 and K1 with a hole) beside the closed\n"
     "                   form averaged over each halo; JSON keys halo_sweep_*\n"
+    "  --halo-height-sweep Y,Z,...  3D: the same with these halo heights h_h / h at the\n"
+    "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, or 0.60 below\n"
     "                   500,000 particles, where small tablets jam before 0.64)\n"
     "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
@@ -86,7 +88,8 @@ struct args {
   int dim = 2;
   bd::diametral_compression_options o;
   double halo = 0, halo_height = 0.8;
-  std::vector<double> halo_sweep;  ///< extra halo ratios evaluated on the same equilibrium
+  std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
+  std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
   bool to_failure = false, contacts = false;
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
@@ -307,14 +310,18 @@ int run(const args& a) {
 
   // ---- the same equilibrium read with other halo radii (the study of R_h, at no
   // relaxation cost): centre stresses without a hole, K0 and K1 with one
-  if (!a.halo_sweep.empty()) {
+  auto sweep = [&](const std::vector<double>& values, bool heights) {
+    if (values.empty()) return;
+    if (heights && D != 3) bd::detail::fail("--halo-height-sweep needs --dim 3");
     std::vector<double> ratio, count, dem_1, dem_2, th_1, th_2;
-    std::printf("\n  halo sweep (same equilibrium), %s:\n", with_hole ? "K0 and K1" : "centre stresses");
-    std::printf("    R_h / %s  particles   %s\n", with_hole ? "a" : "R",
+    std::printf("\n  halo %s sweep (same equilibrium), %s:\n", heights ? "height" : "radius",
+                with_hole ? "K0 and K1" : "centre stresses");
+    std::printf("    %s  particles   %s\n", heights ? "h_h / h" : (with_hole ? "R_h / a" : "R_h / R"),
                 with_hole ? "     K0  ring halo       K1  ring halo" : "sigma_xx*  Hondros halo  sigma_yy*  Hondros halo");
-    for (const double x : a.halo_sweep) {
-      const double radius = x * (with_hole ? hole : R);
-      const bd::halo_estimator<Sp> hx(test.body(), bd::halo_shape{radius, shape.height}, p, M, h);
+    for (const double x : values) {
+      const double radius = heights ? R_h : x * (with_hole ? hole : R);
+      const double height = heights ? x * h : shape.height;
+      const bd::halo_estimator<Sp> hx(test.body(), bd::halo_shape{radius, height}, p, M, h);
       double d1, d2, t1, t2;
       int n;
       if (with_hole) {
@@ -338,10 +345,13 @@ int run(const args& a) {
           th_2.push_back(t2);
     }
     const std::string k1 = with_hole ? "K0" : "sigma_xx_center", k2 = with_hole ? "K1" : "sigma_yy_center";
-    js.set("halo_sweep_ratio", ratio).set("halo_sweep_particles", count);
-    js.set("halo_sweep_" + k1, dem_1).set("halo_sweep_" + k1 + "_theory_halo", th_1);
-    js.set("halo_sweep_" + k2, dem_2).set("halo_sweep_" + k2 + "_theory_halo", th_2);
-  }
+    const std::string pre = heights ? "halo_height_sweep_" : "halo_sweep_";
+    js.set(pre + "ratio", ratio).set(pre + "particles", count);
+    js.set(pre + k1, dem_1).set(pre + k1 + "_theory_halo", th_1);
+    js.set(pre + k2, dem_2).set(pre + k2 + "_theory_halo", th_2);
+  };
+  sweep(a.halo_sweep, false);
+  sweep(a.halo_height_sweep, true);
 
   // ---- profiles in the mid-plane: sigma_yy* along x, sigma_xx* along y
   std::filesystem::create_directories(a.out);
@@ -435,6 +445,7 @@ int main(int argc, char** argv) {
   a.halo = cl.get("halo", 0.0);
   a.halo_height = cl.get("halo-height", 0.8);
   a.halo_sweep = cl.get_list("halo-sweep");
+  a.halo_height_sweep = cl.get_list("halo-height-sweep");
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
   if (a.o.phi == 0 && a.dim == 3 && a.o.particles > 0 && a.o.particles < 500000) a.o.phi = 0.60;

@@ -1,0 +1,91 @@
+# ctest example_diametral_compression: runs the main job (EXE) on small tablets in OUT and
+# checks what scripts rely on. The halo sweep must reproduce, at the default halo, exactly
+# the reading the summary reports (same equilibrium, same estimator); the closed form
+# averaged over a larger halo must move away from the point value in the known direction.
+cmake_minimum_required(VERSION 3.20)
+
+function(run_job name)
+  execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/${name} --json ${OUT}/${name}.json ${ARGN}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name}: exit status ${rc}\n${out}\n${err}")
+  endif()
+  file(READ ${OUT}/${name}.json js)
+  set(js "${js}" PARENT_SCOPE)
+endfunction()
+
+# The sweep repeats the same arithmetic on the same data: the JSON text must be identical.
+function(expect_same what a b)
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${what}: ${a} differs from ${b}")
+  endif()
+endfunction()
+
+function(index_of list value out)
+  string(JSON n LENGTH "${js}" ${list})
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE ${last})
+    string(JSON v GET "${js}" ${list} ${i})
+    if(v EQUAL value)
+      set(${out} ${i} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "${list} has no entry ${value}")
+endfunction()
+
+file(REMOVE_RECURSE ${OUT})
+
+# 2D, no hole, with a radius sweep that contains the default 0.08
+run_job(disc --particles 2000 --halo-sweep 0.05,0.08,0.2)
+foreach(key dim particles bonds lambda F sigma_xx_center sigma_yy_center sigma_xx_center_theory
+            sigma_yy_center_theory equilibrium_residual wall_seconds halo_sweep_ratio)
+  string(JSON v ERROR_VARIABLE e GET "${js}" ${key})
+  if(e)
+    message(FATAL_ERROR "disc: summary.json lacks ${key}")
+  endif()
+endforeach()
+index_of(halo_sweep_ratio 0.08 i)
+foreach(k sigma_xx_center sigma_yy_center)
+  string(JSON main GET "${js}" ${k})
+  string(JSON swept GET "${js}" halo_sweep_${k} ${i})
+  expect_same("disc: halo_sweep_${k} at 0.08" "${swept}" "${main}")
+  string(JSON main GET "${js}" ${k}_theory_halo)
+  string(JSON swept GET "${js}" halo_sweep_${k}_theory_halo ${i})
+  expect_same("disc: halo_sweep_${k}_theory_halo at 0.08" "${swept}" "${main}")
+endforeach()
+# Hondros over a halo of 0.2 R is less compressive than over 0.05 R (|sigma_xx| falls off the centre)
+string(JSON small GET "${js}" halo_sweep_sigma_xx_center_theory_halo 0)
+string(JSON large GET "${js}" halo_sweep_sigma_xx_center_theory_halo 2)
+if(NOT large GREATER small)
+  message(FATAL_ERROR "disc: Hondros averaged over 0.2 R (${large}) should exceed over 0.05 R (${small})")
+endif()
+
+# 3D with a hole, radius and height sweeps containing the defaults (0.1 a, 0.8 h)
+run_job(ring3d --dim 3 --particles 3000 --lambda 0.4 --halo-sweep 0.1,0.3 --halo-height-sweep 0.4,0.8)
+foreach(list halo_sweep halo_height_sweep)
+  if(list STREQUAL halo_sweep)
+    index_of(${list}_ratio 0.1 i)
+  else()
+    index_of(${list}_ratio 0.8 i)
+  endif()
+  foreach(k K0 K1)
+    string(JSON main GET "${js}" ${k})
+    string(JSON swept GET "${js}" ${list}_${k} ${i})
+    expect_same("ring3d: ${list}_${k} at the default halo" "${swept}" "${main}")
+  endforeach()
+endforeach()
+
+# a bad list is an error naming the option
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --halo-sweep 0.1,x
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--halo-sweep")
+  message(FATAL_ERROR "--halo-sweep 0.1,x should fail naming the option; got status ${rc}: ${err}")
+endif()
+# a halo larger than the body is refused, not clipped silently
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --out ${OUT}/bad --halo-sweep 1.5
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "R_h")
+  message(FATAL_ERROR "--halo-sweep 1.5 should fail naming R_h; got status ${rc}: ${err}")
+endif()
+message(STATUS "main job checks passed")
