@@ -233,9 +233,10 @@ if d3h:
 
 
 def sweep_table(ds, with_hole):
-    d = min(ds, key=lambda d: d["mean_diameter"])  # the finest run with a sweep
-    if "halo_sweep_ratio" not in d:
+    ds = [d for d in ds if "halo_sweep_ratio" in d]
+    if not ds:
         return
+    d = min(ds, key=lambda d: d["mean_diameter"])  # the finest run with a sweep
     k1, k2 = ("K0", "K1") if with_hole else ("sigma_xx_center", "sigma_yy_center")
     w(f"### Halo size, {'hole lambda = 0.4' if with_hole else 'no hole'} (3D, {d['particles']} spheres, "
       f"seed 1, one equilibrium read with each halo)")
@@ -265,8 +266,11 @@ if d3h:
 
 w("## Not measured here yet")
 w("")
-w("- 2D beyond 100,000 discs" + ("" if d3 else "; 3D (run the script without --quick)") + ".")
-w("- float against double: the main job runs in double only.")
+w("- 2D beyond 100,000 discs" + ("" if d3 else "; 3D") + ".")
+w("- float against double: the main job runs in double only. Its quasi-static path cannot")
+w("  simply switch: float positions at |x| = 2 cm are resolved to 1.9e-9 m, while the")
+w("  default platen strain 1e-5 stretches a 240 um beam by about 2.4e-9 m. A float run needs")
+w("  displacements stored apart from the reference positions, or a larger strain.")
 w("- Time step and loading rate concern the dynamic run to failure: docs/strength.md.")
 w("")
 

@@ -4,18 +4,27 @@
 # 2D and 3D against particle count, halo size and relaxation tolerance, each against
 # wall time.
 #
-#   scripts/accuracy_vs_cost.sh [BUILD_DIR] [OUT_DIR] [--quick | --full]
+#   scripts/accuracy_vs_cost.sh [BUILD_DIR] [OUT_DIR] [--quick] [--full]
 #
 # BUILD_DIR holds a Release build with the `diametral_compression` example (default
 # build/release); OUT_DIR receives one JSON summary per run (default BUILD_DIR/accuracy).
-# About 40 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 35
-# minutes); --full adds the 1.4-million-sphere reference tablet with and without the
-# hole (about 25 minutes more, 1.5 GB).
+# About 45 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 15
+# minutes less); --full adds the 1.4-million-sphere reference tablet with and without
+# the hole (about 21 minutes more, 2 GB).
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 out=${2:-$build/accuracy}
-quick=${3:-}
+quick=
+full=
+for flag in "${3:-}" "${4:-}"; do
+  case "$flag" in
+    --quick) quick=--quick ;;
+    --full) full=--full ;;
+    "") ;;
+    *) echo "unknown option $flag (expected --quick or --full)" >&2; exit 2 ;;
+  esac
+done
 exe="$build/examples/diametral_compression"
 mkdir -p "$out"
 run() {  # name, options...; a run whose JSON exists is kept (delete OUT_DIR to redo all)
@@ -50,7 +59,7 @@ for n in 10000 30000 100000 300000; do
     run "d3_hole_n_${n}_s${s}" --dim 3 --particles "$n" --seed "$s" --lambda 0.4 --halo-sweep "$sweep1"
   done
 done
-if [ "$quick" = "--full" ]; then
+if [ "$full" = "--full" ]; then
   run "d3_n_full_s1" --full --halo-sweep "$sweep0"
   run "d3_hole_n_full_s1" --full --lambda 0.4 --halo-sweep "$sweep1"
 fi

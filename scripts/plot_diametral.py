@@ -5,7 +5,10 @@ usage: /usr/bin/python3 scripts/plot_diametral.py OUT_DIR [PREFIX]
 
 Reads OUT_DIR/profile_x.csv, profile_y.csv and summary.json (written by the
 diametral_compression executable) and writes OUT_DIR/profile_x.png, profile_y.png
-(or PREFIX_profile_x.png, ... when PREFIX is given, e.g. docs/img/dc_2d).
+(or PREFIX_profile_x.png, ... when PREFIX is given, e.g. docs/img/dc_2d). After a run
+with --to-failure it also writes fracture_curve.png (force and energies against the
+platen displacement) and cracks.png (the broken beams in the x-y plane, coloured by the
+time they broke; in 3D the beams of the middle half of the height).
 """
 import json
 import os
@@ -67,6 +70,60 @@ def plot_profile(out, prefix, axis, summary):
     return name
 
 
+def plot_fracture(out, prefix, summary):
+    c = load(os.path.join(out, "fracture_curve.csv"))
+    R, h = summary["R"], summary["h"]
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    d = 1e6 * c["delta"]
+    ax[0].plot(d, c["F"], "-", color="k")
+    k = int(np.argmax(c["F"]))
+    ax[0].plot(d[k], c["F"][k], "o", color="tab:red", label=f"F_max = {c['F'][k]:.4g} N")
+    ax[0].set_xlabel("platen displacement delta (um, each side)")
+    ax[0].set_ylabel("F (N)")
+    ax[0].legend(fontsize=8)
+    ax[0].grid(alpha=0.3)
+    for col, lab in (("W", "work W"), ("U", "elastic U"), ("K", "kinetic K"), ("D", "damped D"), ("E_broken", "broken E_b")):
+        ax[1].plot(d, c[col], label=lab)
+    ax[1].set_xlabel("platen displacement delta (um, each side)")
+    ax[1].set_ylabel("energy (J)")
+    ax[1].legend(fontsize=8)
+    ax[1].grid(alpha=0.3)
+    fig.suptitle(f"{summary['dim']}D, {summary['particles']} particles, lambda = {summary.get('lambda', 0):g}: "
+                 f"sigma_t = F_max / (pi R h) = {summary.get('sigma_t', float('nan')):.4g} Pa", fontsize=9)
+    fig.tight_layout()
+    curve = (prefix + "_" if prefix else os.path.join(out, "")) + "fracture_curve.png"
+    fig.savefig(curve, dpi=130)
+    plt.close(fig)
+
+    b = load(os.path.join(out, "broken_bonds.csv"))
+    fig, ax = plt.subplots(figsize=(5.6, 5.2))
+    th = np.linspace(0, 2 * np.pi, 400)
+    ax.plot(np.cos(th), np.sin(th), "-", color="0.5", lw=0.8)
+    lam = summary.get("lambda", 0.0)
+    if lam > 0:
+        ax.plot(lam * np.cos(th), lam * np.sin(th), "-", color="0.5", lw=0.8)
+    if b.size > 0:
+        b = np.atleast_1d(b)
+        keep = np.abs(b["z"]) <= h / 4 if "z" in b.dtype.names else np.ones(b.size, bool)
+        sc = ax.scatter(b["x"][keep] / R, b["y"][keep] / R, c=1e6 * b["time"][keep], s=2, cmap="viridis")
+        fig.colorbar(sc, ax=ax, label="time of failure (us)")
+        first = np.argsort(b["time"])[: max(1, b.size // 100)]
+        ax.plot(b["x"][first] / R, b["y"][first] / R, "x", color="tab:red", ms=4, label="first 1 % to break")
+        ax.legend(fontsize=8, loc="upper right")
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.05, 1.05)
+    ax.set_ylim(-1.05, 1.05)
+    ax.set_xlabel("x / R (loading axis)")
+    ax.set_ylabel("y / R")
+    ax.set_title(f"broken beams: {summary.get('broken_bonds', b.size)}" + (" (|z| <= h/4 shown)" if summary["dim"] == 3 else ""),
+                 fontsize=9)
+    fig.tight_layout()
+    cracks = (prefix + "_" if prefix else os.path.join(out, "")) + "cracks.png"
+    fig.savefig(cracks, dpi=130)
+    plt.close(fig)
+    return curve, cracks
+
+
 def main():
     if len(sys.argv) < 2:
         print(__doc__)
@@ -77,6 +134,9 @@ def main():
         summary = json.load(f)
     for axis in ("x", "y"):
         print("  plot        ", plot_profile(out, prefix, axis, summary))
+    if os.path.exists(os.path.join(out, "fracture_curve.csv")) and os.path.exists(os.path.join(out, "broken_bonds.csv")):
+        for name in plot_fracture(out, prefix, summary):
+            print("  plot        ", name)
     return 0
 
 
