@@ -88,4 +88,10 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --out ${OUT}/
 if(rc EQUAL 0 OR NOT err MATCHES "R_h")
   message(FATAL_ERROR "--halo-sweep 1.5 should fail naming R_h; got status ${rc}: ${err}")
 endif()
+# a hole whose halo holds (almost) no particle is flagged, not reported as a value quietly
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.05 --out ${OUT}/sparse
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "warning: a halo at the hole edge holds only")
+  message(FATAL_ERROR "a 1,000-disc tablet with lambda = 0.05 should warn about its empty halo; got status ${rc}: ${err}")
+endif()
 message(STATUS "main job checks passed")

@@ -24,6 +24,7 @@
 #include <beamdem/io/vtk.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -289,6 +290,11 @@ int run(const args& a) {
     js.set("sigma_xx_center_theory_arc", th.xx).set("sigma_yy_center_theory_arc", th.yy);
     js.set("sigma_xx_center_theory_halo", thh.xx).set("sigma_yy_center_theory_halo", thh.yy);
     js.set("center_halo_particles", static_cast<long long>(c.count));
+    if (c.count < 10)
+      std::fprintf(stderr,
+                   "warning: the centre halo holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
+                   "the centre stresses measure the particles, not the field; use a larger --halo or more --particles\n",
+                   c.count, R_h, test.mean_diameter());
   } else {
     // K0 at (+-a, 0), K1 at (0, +-a): the two symmetric points are averaged.
     const auto v = halo.at_points({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
@@ -307,6 +313,12 @@ int run(const args& a) {
     js.set("K0_theory_halo", K0h).set("K1_theory_halo", K1h);
     js.set("K0_sides", std::vector<double>{K0a, K0b}).set("K1_sides", std::vector<double>{K1a, K1b});
     js.set("K_halo_particles", std::vector<double>{double(v[0].count), double(v[2].count)});
+    const int fewest = std::min({v[0].count, v[1].count, v[2].count, v[3].count});
+    if (fewest < 10)
+      std::fprintf(stderr,
+                   "warning: a halo at the hole edge holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
+                   "K0 and K1 measure the particles, not the field; use a larger --halo or more --particles\n",
+                   fewest, R_h, test.mean_diameter());
   }
 
   // ---- the same equilibrium read with other halo radii (the study of R_h, at no
