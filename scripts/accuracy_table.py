@@ -259,8 +259,29 @@ def sweep_table(ds, with_hole):
     w("")
 
 
+def height_table(ds):
+    ds = [d for d in ds if "halo_height_sweep_ratio" in d]
+    if not ds:
+        return
+    w("### Halo height, no hole (3D, R_h = 0.08 R, one equilibrium read with each height)")
+    w("")
+    w("The plane-stress closed form is the same at every height. The DEM's free faces carry")
+    w("less stress than the interior, so the full-height halo (h_h = h) reads lower.")
+    w("")
+    w("| spheres | " + " | ".join(f"h_h = {x:g} h" for x in ds[0]["halo_height_sweep_ratio"]) + " |")
+    w("|---|" + "---|" * len(ds[0]["halo_height_sweep_ratio"]))
+    for d in sorted(ds, key=lambda d: -d["mean_diameter"]):
+        cells = [f"{a:.3f}, {b:.3f}" for a, b in zip(d["halo_height_sweep_sigma_xx_center"], d["halo_height_sweep_sigma_yy_center"])]
+        w(f"| {d['particles']} (h = {d['h'] / d['mean_diameter']:.0f} d) | " + " | ".join(cells) + " |")
+    w("")
+    w("Cells: sigma_xx*(0), sigma_yy*(0) against -3, +1 (Hondros over the halo: "
+      f"{ds[0]['sigma_xx_center_theory_halo']:.3f}, {ds[0]['sigma_yy_center_theory_halo']:.3f}).")
+    w("")
+
+
 if d3:
     sweep_table([d for ds in d3 for d in ds], False)
+    height_table([d for ds in d3 for d in ds])
 if d3h:
     sweep_table([d for ds in d3h for d in ds], True)
 

@@ -51,16 +51,17 @@ for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4
 # equilibrium with other halo radii (--halo-sweep)
 sweep0=0.04,0.06,0.08,0.12,0.16,0.24
 sweep1=0.04,0.06,0.08,0.1,0.15,0.2,0.3
+heights=0.2,0.4,0.6,0.8,0.9,0.95,1
 for n in 10000 30000 100000 300000; do
   seeds="1 2"
   [ "$n" -ge 100000 ] && seeds="1"
   for s in $seeds; do
-    run "d3_n_${n}_s${s}" --dim 3 --particles "$n" --seed "$s" --halo-sweep "$sweep0"
+    run "d3_n_${n}_s${s}" --dim 3 --particles "$n" --seed "$s" --halo-sweep "$sweep0" --halo-height-sweep "$heights"
     run "d3_hole_n_${n}_s${s}" --dim 3 --particles "$n" --seed "$s" --lambda 0.4 --halo-sweep "$sweep1"
   done
 done
 if [ "$full" = "--full" ]; then
-  run "d3_n_full_s1" --full --halo-sweep "$sweep0"
+  run "d3_n_full_s1" --full --halo-sweep "$sweep0" --halo-height-sweep "$heights"
   run "d3_hole_n_full_s1" --full --lambda 0.4 --halo-sweep "$sweep1"
 fi
 /usr/bin/python3 scripts/accuracy_table.py "$out" docs/accuracy-vs-cost.md docs/img
