@@ -88,6 +88,17 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --out ${OUT}/
 if(rc EQUAL 0 OR NOT err MATCHES "R_h")
   message(FATAL_ERROR "--halo-sweep 1.5 should fail naming R_h; got status ${rc}: ${err}")
 endif()
+# sweeps are checked before any work
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --halo-height-sweep 0.5
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "needs --dim 3" OR out MATCHES "packing")
+  message(FATAL_ERROR "--halo-height-sweep in 2D should fail before packing; got status ${rc}: ${out} ${err}")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --dim 3 --out ${OUT}/bad --halo-height-sweep 0,0.5
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "must lie in")
+  message(FATAL_ERROR "--halo-height-sweep 0 should fail; got status ${rc}: ${err}")
+endif()
 # a hole whose halo holds (almost) no particle is flagged, not reported as a value quietly
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.05 --out ${OUT}/sparse
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -325,7 +325,6 @@ int run(const args& a) {
   // relaxation cost): centre stresses without a hole, K0 and K1 with one
   auto sweep = [&](const std::vector<double>& values, bool heights) {
     if (values.empty()) return;
-    if (heights && D != 3) bd::detail::fail("--halo-height-sweep needs --dim 3");
     std::vector<double> ratio, count, dem_1, dem_2, th_1, th_2;
     std::printf("\n  halo %s sweep (same equilibrium), %s:\n", heights ? "height" : "radius",
                 with_hole ? "K0 and K1" : "centre stresses");
@@ -492,6 +491,24 @@ int main(int argc, char** argv) {
   a.rate = cl.get("rate", a.rate);
   a.contacts = cl.has("contacts");
   cl.check_unknown();
+  // sweeps are checked before the relaxation, not after it
+  for (const double x : a.halo_sweep) {
+    const double base = a.o.lambda > 0 ? a.o.lambda * a.o.R : a.o.R;
+    if (!(x > 0) || !(x * base < a.o.R)) {
+      std::fprintf(stderr, "error: --halo-sweep %g gives R_h = %g m; it must be > 0 and smaller than R = %g m\n", x,
+                   x * base, a.o.R);
+      return 2;
+    }
+  }
+  for (const double y : a.halo_height_sweep)
+    if (!(y > 0 && y <= 1)) {
+      std::fprintf(stderr, "error: --halo-height-sweep %g: h_h / h must lie in (0, 1]\n", y);
+      return 2;
+    }
+  if (!a.halo_height_sweep.empty() && a.dim != 3) {
+    std::fprintf(stderr, "error: --halo-height-sweep needs --dim 3 (got --dim %d)\n", a.dim);
+    return 2;
+  }
   try {
     if (a.dim == 2) return run<2>(a);
     if (a.dim == 3) return run<3>(a);
