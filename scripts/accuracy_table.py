@@ -274,8 +274,11 @@ def height_table(ds):
         cells = [f"{a:.3f}, {b:.3f}" for a, b in zip(d["halo_height_sweep_sigma_xx_center"], d["halo_height_sweep_sigma_yy_center"])]
         w(f"| {d['particles']} (h = {d['h'] / d['mean_diameter']:.0f} d) | " + " | ".join(cells) + " |")
     w("")
-    w("Cells: sigma_xx*(0), sigma_yy*(0) against -3, +1 (Hondros over the halo: "
-      f"{ds[0]['sigma_xx_center_theory_halo']:.3f}, {ds[0]['sigma_yy_center_theory_halo']:.3f}).")
+    lo = max(ds, key=lambda d: d["mean_diameter"])  # widest contact zone: largest halo bias
+    hi = min(ds, key=lambda d: d["mean_diameter"])
+    w("Cells: sigma_xx*(0), sigma_yy*(0) against -3, +1. Hondros over the halo (alpha = max(0.05, 3 d / R)): "
+      f"{lo['sigma_xx_center_theory_halo']:.3f}, {lo['sigma_yy_center_theory_halo']:.3f} at {lo['particles']} spheres to "
+      f"{hi['sigma_xx_center_theory_halo']:.3f}, {hi['sigma_yy_center_theory_halo']:.3f} at {hi['particles']}.")
     w("")
 
 
