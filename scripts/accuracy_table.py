@@ -299,11 +299,15 @@ w("- Time step and loading rate concern the dynamic run to failure: docs/strengt
 w("")
 
 os.makedirs(img, exist_ok=True)
-if plot_n:
+
+
+def plot_pair(panels, png, caption):
+    """Error against wall time, one panel per (data, title, label0, label1); data rows are
+    (particles, wall, error0, error1)."""
+    if not any(p[0] for p in panels):
+        return
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for i, (data, title, l0, l1) in enumerate(
-        [(plot_n, "no hole: centre stresses", "sigma_xx*(0)", "sigma_yy*(0)"), (plot_h, "lambda = 0.4: K0, K1", "K0", "K1")]
-    ):
+    for i, (data, title, l0, l1) in enumerate(panels):
         if not data:
             continue
         t = [x[1] for x in data]
@@ -317,30 +321,16 @@ if plot_n:
         ax[i].legend()
         ax[i].grid(True, which="both", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(img, "accuracy_particles.png"), dpi=110)
-    w("![error against wall time over particle count](img/accuracy_particles.png)")
+    fig.savefig(os.path.join(img, png), dpi=110)
+    w(f"![{caption}](img/{png})")
     w("")
-if plot_3 or plot_3h:
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    for i, (data, title, l0, l1) in enumerate(
-        [(plot_3, "3D, no hole: centre stresses", "sigma_xx*(0)", "sigma_yy*(0)"), (plot_3h, "3D, lambda = 0.4: K0, K1", "K0", "K1")]
-    ):
-        if not data:
-            continue
-        t = [x[1] for x in data]
-        ax[i].loglog(t, [100 * x[2] for x in data], "o-", label=l0)
-        ax[i].loglog(t, [100 * x[3] for x in data], "s-", label=l1)
-        for x in data:
-            ax[i].annotate(f"{x[0] // 1000}k", (x[1], 100 * x[2]), fontsize=7)
-        ax[i].set_xlabel("wall time (s)")
-        ax[i].set_ylabel("error (%)")
-        ax[i].set_title(title)
-        ax[i].legend()
-        ax[i].grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(img, "accuracy_particles_3d.png"), dpi=110)
-    w("![3D: error against wall time over particle count](img/accuracy_particles_3d.png)")
-    w("")
+
+
+plot_pair([(plot_n, "no hole: centre stresses", "sigma_xx*(0)", "sigma_yy*(0)"), (plot_h, "lambda = 0.4: K0, K1", "K0", "K1")],
+          "accuracy_particles.png", "error against wall time over particle count")
+plot_pair([(plot_3, "3D, no hole: centre stresses", "sigma_xx*(0)", "sigma_yy*(0)"),
+           (plot_3h, "3D, lambda = 0.4: K0, K1", "K0", "K1")],
+          "accuracy_particles_3d.png", "3D: error against wall time over particle count")
 
 with open(doc, "w") as fh:
     fh.write("\n".join(lines))
