@@ -41,6 +41,15 @@ def pct(x):
     return f"{100 * x:+.1f} %"
 
 
+def mean_err(ds, key, ref):
+    """Mean over runs of |d[key] / ref - 1|; ref is a number or the key of the run's reference."""
+    return statistics.mean(abs(d[key] / (d[ref] if isinstance(ref, str) else ref) - 1) for d in ds)
+
+
+def mean_of(ds, key):
+    return statistics.mean(d[key] for d in ds)
+
+
 lines = []
 w = lines.append
 w("# Accuracy against cost: the diametral compression test")
@@ -197,17 +206,14 @@ if d3:
     for ds in d3:
         xx = [d["sigma_xx_center"] for d in ds]
         yy = [d["sigma_yy_center"] for d in ds]
-        exx = [abs(d["sigma_xx_center"] / -3 - 1) for d in ds]
-        eyy = [abs(d["sigma_yy_center"] - 1) for d in ds]
-        hxx = [abs(d["sigma_xx_center"] / d["sigma_xx_center_theory_halo"] - 1) for d in ds]
-        hyy = [abs(d["sigma_yy_center"] / d["sigma_yy_center_theory_halo"] - 1) for d in ds]
-        wall = statistics.mean(d["wall_seconds"] for d in ds)
-        n = round(statistics.mean(d["particles"] for d in ds))
-        w(f"| {n} | {len(ds)} | {ds[0]['phi']:.2f} | {round(statistics.mean(d['center_halo_particles'] for d in ds))} "
-          f"| {pm(xx)} | {pm(yy)} | {100 * statistics.mean(exx):.1f} %, {100 * statistics.mean(eyy):.1f} % "
-          f"| {100 * statistics.mean(hxx):.1f} %, {100 * statistics.mean(hyy):.1f} % "
-          f"| {round(statistics.mean(d['relax_steps'] for d in ds))} | {wall:.1f} |")
-        plot_3.append((n, wall, statistics.mean(exx), statistics.mean(eyy)))
+        exx, eyy = mean_err(ds, "sigma_xx_center", -3), mean_err(ds, "sigma_yy_center", 1)
+        hxx = mean_err(ds, "sigma_xx_center", "sigma_xx_center_theory_halo")
+        hyy = mean_err(ds, "sigma_yy_center", "sigma_yy_center_theory_halo")
+        wall, n = mean_of(ds, "wall_seconds"), round(mean_of(ds, "particles"))
+        w(f"| {n} | {len(ds)} | {ds[0]['phi']:.2f} | {round(mean_of(ds, 'center_halo_particles'))} "
+          f"| {pm(xx)} | {pm(yy)} | {100 * exx:.1f} %, {100 * eyy:.1f} % | {100 * hxx:.1f} %, {100 * hyy:.1f} % "
+          f"| {round(mean_of(ds, 'relax_steps'))} | {wall:.1f} |")
+        plot_3.append((n, wall, exx, eyy))
     w("")
 if d3h:
     w("### Particle count, hole lambda = 0.4 (R_h = 0.1 a)")
@@ -217,18 +223,14 @@ if d3h:
     for ds in d3h:
         k0 = [d["K0"] for d in ds]
         k1 = [d["K1"] for d in ds]
-        e0 = [abs(d["K0"] / d["K0_theory"] - 1) for d in ds]
-        e1 = [abs(d["K1"] / d["K1_theory"] - 1) for d in ds]
-        h0 = [abs(d["K0"] / d["K0_theory_halo"] - 1) for d in ds]
-        h1 = [abs(d["K1"] / d["K1_theory_halo"] - 1) for d in ds]
-        wall = statistics.mean(d["wall_seconds"] for d in ds)
-        n = round(statistics.mean(d["particles"] for d in ds))
+        e0, e1 = mean_err(ds, "K0", "K0_theory"), mean_err(ds, "K1", "K1_theory")
+        h0, h1 = mean_err(ds, "K0", "K0_theory_halo"), mean_err(ds, "K1", "K1_theory_halo")
+        wall, n = mean_of(ds, "wall_seconds"), round(mean_of(ds, "particles"))
         d0 = ds[0]
         w(f"| {n} | {len(ds)} | {round(statistics.mean(d['K_halo_particles'][0] for d in ds))} | {pm(k0, 2)} | {pm(k1, 2)} "
           f"| {d0['K0_theory']:.2f}, {d0['K1_theory']:.2f} | {d0['K0_theory_halo']:.2f}, {d0['K1_theory_halo']:.2f} "
-          f"| {100 * statistics.mean(e0):.0f} %, {100 * statistics.mean(e1):.0f} % "
-          f"| {100 * statistics.mean(h0):.0f} %, {100 * statistics.mean(h1):.0f} % | {wall:.1f} |")
-        plot_3h.append((n, wall, statistics.mean(e0), statistics.mean(e1)))
+          f"| {100 * e0:.0f} %, {100 * e1:.0f} % | {100 * h0:.0f} %, {100 * h1:.0f} % | {wall:.1f} |")
+        plot_3h.append((n, wall, e0, e1))
     w("")
 
 
