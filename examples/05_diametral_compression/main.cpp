@@ -57,8 +57,10 @@ const char* usage =
     "                   form averaged over each halo; JSON keys halo_sweep_*\n"
     "  --halo-height-sweep Y,Z,...  3D: the same with these halo heights h_h / h at the\n"
     "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
-    "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, or 0.60 below\n"
-    "                   500,000 particles, where small tablets jam before 0.64)\n"
+    "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
+    "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
+    "  --packed-hole    pack against the hole wall instead of drilling the hole into a\n"
+    "                   packed tablet (the default; docs/diametral-compression.md)\n"
     "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
@@ -205,7 +207,7 @@ int run(const args& a) {
   using Sp = bd::space<D, double>;
   using vector = typename Sp::vector;
   const auto t_start = clock_type::now();
-  const auto& o = a.o;
+  auto o = a.o;  // o.phi is settled by the packing below
   const double R = o.R, h = o.h, lambda = o.lambda, hole = lambda * R;
   const bool with_hole = lambda > 0;
   const double halo_ratio = a.halo > 0 ? a.halo : (with_hole ? 0.1 : 0.08);
@@ -216,7 +218,28 @@ int run(const args& a) {
               o.E_mu, o.r_mu);
   std::fprintf(stderr, "packing and bonding ...\n");
   bd::pack_report<double> rep;
-  bd::diametral_compression<Sp> test(o, &rep);
+  // 3D without --phi: 0.64, the reference fraction, where the packing reaches it; small
+  // tablets (a large share of looser wall layers) jam below it and step down to 0.62, 0.60.
+  std::vector<double> phis{o.phi};
+  if (D == 3 && o.phi == 0) phis = {0.64, 0.62, 0.60};
+  std::optional<bd::diametral_compression<Sp>> built;
+  double pack_seconds = 0;
+  for (std::size_t k = 0; k < phis.size(); ++k) {
+    o.phi = phis[k];
+    const auto t_try = clock_type::now();
+    try {
+      built.emplace(o, &rep);
+      pack_seconds += rep.seconds;
+      break;
+    } catch (const bd::pack_jammed& e) {
+      pack_seconds += std::chrono::duration<double>(clock_type::now() - t_try).count();
+      if (k + 1 == phis.size()) throw;
+      std::fprintf(stderr, "  phi = %.2f is not reached by this tablet (jammed at %.4f); packing again at phi = %.2f\n",
+                   phis[k], e.phi_reached, phis[k + 1]);
+    }
+  }
+  rep.seconds = pack_seconds;
+  auto& test = *built;
   const auto& p = test.get_scene().p;
   std::printf("  packing      %d particles (mean diameter %.4g m), %d bonds, Z = %.3f, phi = %.4f, %.1f s\n", p.size(),
               test.mean_diameter(), test.bond_count(), double(test.network().Z), double(rep.phi), rep.seconds);
@@ -266,7 +289,8 @@ int run(const args& a) {
   bd::io::json_object js;
   js.set("dim", D).set("particles", static_cast<long long>(p.size())).set("bonds", static_cast<long long>(test.bond_count()));
   js.set("R", R).set("h", h).set("lambda", lambda).set("mean_diameter", test.mean_diameter());
-  js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi));
+  js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi)).set("phi_target", o.phi);
+  if (with_hole) js.set("hole", o.carve_hole ? "carved" : "packed");
   js.set("alpha", alpha).set("halo_radius", R_h).set("halo_ratio", halo_ratio).set("halo_ratio_of", with_hole ? "a" : "R");
   if (D == 3) js.set("halo_height", shape.height);
   js.set("F", F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
@@ -460,7 +484,7 @@ int main(int argc, char** argv) {
   a.halo_height_sweep = cl.get_list("halo-height-sweep");
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
-  if (a.o.phi == 0 && a.dim == 3 && a.o.particles > 0 && a.o.particles < 500000) a.o.phi = 0.60;
+  a.o.carve_hole = !cl.has("packed-hole");
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
   // beam parameters from the shipped calibration of the reference packing

@@ -134,6 +134,13 @@ TEST_CASE("hard cases stay in tolerance or fail clearly", "[pack][hard]") {
     pack_options<double> o;
     o.target_phi = 0.93;
     CHECK_THROWS_WITH(pack(disc<double>(30.0), sizes, o), Catch::Contains("not reachable") || Catch::Contains("budget"));
+    try {  // the typed error a caller retries on: where the packing stopped, below the target
+      pack(disc<double>(30.0), sizes, o);
+      FAIL("phi = 0.93 was reached");
+    } catch (const pack_jammed& e) {
+      CHECK(e.phi_reached > 0.7);
+      CHECK(e.phi_reached <= 0.93);
+    }
     o.target_phi = 0.78;
     CHECK_THROWS_WITH(pack(box<S3>(S3::vector::Zero(), S3::vector(16, 16, 16)), sizes, o),
                       Catch::Contains("not reachable") || Catch::Contains("budget"));

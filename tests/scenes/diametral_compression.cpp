@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 using namespace beamdem;
 using Sp = space<2, double>;
@@ -102,6 +103,29 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   CHECK(r.balance < 0.01);
   CHECK(K0 == Approx(K0h).epsilon(0.25));
   CHECK(K1 == Approx(K1h).epsilon(0.25));
+}
+
+TEST_CASE("diametral_compression: a drilled hole cuts through particles, a packed one is walled", "[scenes][diametral]") {
+  for (const bool carve : {true, false}) {
+    auto o = small(2000, 0.3);
+    o.carve_hole = carve;
+    diametral_compression<Sp> t(o);
+    const auto& q = t.get_scene().p;
+    const double a = 0.3 * o.R;
+    beamdem::index inside = 0, reaching = 0;
+    for (beamdem::index i = 0; i < q.size(); ++i) {
+      const double r = q.x.col(i).norm();
+      inside += r < a;
+      reaching += r - q.radius(i) < a - 1e-3 * t.mean_diameter();
+    }
+    INFO((carve ? "carved" : "packed") << ": " << q.size() << " particles, " << reaching << " reach into the hole");
+    CHECK(inside == 0);
+    if (carve)  // about n 2 pi a <R> of them (tests/packing/carve.cpp): 23 here
+      CHECK(reaching > 0.25 * 2 * std::numbers::pi * a / t.mean_diameter());
+    else
+      CHECK(reaching == 0);
+    CHECK(std::abs(q.size() - o.particles) < 0.08 * o.particles);  // the count asked is the holed body's
+  }
 }
 
 TEST_CASE("diametral_compression: bad input and no equilibrium are errors", "[scenes][diametral][errors]") {

@@ -35,12 +35,18 @@ void write_part(std::ostringstream& os, const T& v) {
   }
 }
 
+/// "beamdem: " followed by the parts (numbers in shortest round-trip form).
 template <class... Parts>
-[[noreturn]] void fail(Parts&&... parts) {
+std::string message(Parts&&... parts) {
   std::ostringstream os;
   os << "beamdem: ";
   (write_part(os, parts), ...);
-  throw error(os.str());
+  return os.str();
+}
+
+template <class... Parts>
+[[noreturn]] void fail(Parts&&... parts) {
+  throw error(message(std::forward<Parts>(parts)...));
 }
 
 }  // namespace detail

@@ -152,4 +152,26 @@ struct particles {
 
 };
 
+/// The particles listed in `keep`, in that order, with every column (state, mass, group)
+/// copied: the subset of a packing that a cut keeps (packing/carve.hpp).
+template <Space Sp>
+particles<Sp> subset(const particles<Sp>& p, const std::vector<index>& keep) {
+  for (const index i : keep) require_index("subset: particle index", i, p.size());
+  particles<Sp> out;
+  out.x = p.x(Eigen::all, keep);
+  out.v = p.v(Eigen::all, keep);
+  out.f = p.f(Eigen::all, keep);
+  out.q = p.q(Eigen::all, keep);
+  out.w = p.w(Eigen::all, keep);
+  out.t = p.t(Eigen::all, keep);
+  out.radius = p.radius(keep);
+  out.mass = p.mass(keep);
+  out.inv_mass = p.inv_mass(keep);
+  out.inertia = p.inertia(keep);
+  out.inv_inertia = p.inv_inertia(keep);
+  out.group.reserve(keep.size());
+  for (const index i : keep) out.group.push_back(p.group[static_cast<std::size_t>(i)]);
+  return out;
+}
+
 }  // namespace beamdem

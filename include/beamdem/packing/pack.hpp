@@ -55,6 +55,15 @@ namespace beamdem {
 template <int D>
 inline constexpr double default_target_phi = D == 3 ? 0.64 : 0.82;
 
+/// Thrown by pack() when the target fraction is not reached: the packing jammed below
+/// (or with too much overlap at) the target, or the iteration budget ran out. A caller may
+/// retry a lower target; phi_reached is where the packing stopped.
+class pack_jammed : public error {
+public:
+  pack_jammed(const std::string& what, double phi_at_stop) : error(what), phi_reached(phi_at_stop) {}
+  double phi_reached;
+};
+
 template <std::floating_point S>
 struct pack_options {
   S target_phi = S(0);             ///< volume (3D) or area (2D) fraction; 0: default_target_phi<D>
@@ -433,13 +442,18 @@ private:
       const bool good_enough = last && mean_ov <= 0.5 * tol_d && tot_.max_ov <= 5 * tol_d;
       if (o != outcome::converged && !good_enough) {
         if (o == outcome::stalled)
-          fail("pack: target phi = ", phi, " is not reachable for this size distribution (cv = ", sizes_.cv(),
-               ") in this body: the packing jammed at phi = ", phi_now(phi), " (max overlap ", tot_.max_ov / d_mean,
-               " mean diameters after ", iterations_, " iterations); lower target_phi or widen the size distribution");
-        fail("pack: iteration budget exhausted at phi = ", phi_now(phi), " of target ", phi, " (max overlap ",
-             tot_.max_ov / d_mean, " mean diameters after ", iterations_,
-             " iterations, max_iterations = ", opt_.max_iterations, "); the target is at or above jamming for this ",
-             "distribution, or raise max_iterations");
+          throw pack_jammed(
+              detail::message("pack: target phi = ", phi, " is not reachable for this size distribution (cv = ",
+                              sizes_.cv(), ") in this body: the packing jammed at phi = ", phi_now(phi),
+                              " (max overlap ", tot_.max_ov / d_mean, " mean diameters after ", iterations_,
+                              " iterations); lower target_phi or widen the size distribution"),
+              phi_now(phi));
+        throw pack_jammed(
+            detail::message("pack: iteration budget exhausted at phi = ", phi_now(phi), " of target ", phi,
+                            " (max overlap ", tot_.max_ov / d_mean, " mean diameters after ", iterations_,
+                            " iterations, max_iterations = ", opt_.max_iterations,
+                            "); the target is at or above jamming for this distribution, or raise max_iterations"),
+            phi_now(phi));
       }
       if (last) return;
       // Growth in phi: a fraction eps of phi (adapted to the cost of the last stage), but

@@ -35,6 +35,7 @@
 #include <beamdem/integrate/relax.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/packing/bond_network.hpp>
+#include <beamdem/packing/carve.hpp>
 #include <beamdem/packing/domain.hpp>
 #include <beamdem/packing/pack.hpp>
 #include <beamdem/packing/sizes.hpp>
@@ -75,6 +76,10 @@ struct diametral_compression_options {
   double balance_tolerance = 0.01;  ///< |F_1 + F_2| / F allowed
   long max_steps = 2000000;  ///< FIRE step budget
   bool affine_guess = true;  ///< start from u_x = -delta x / R
+  /// With a hole: true packs the whole tablet and removes the particles whose centres lie
+  /// in the hole (a drilled hole, packing/carve.hpp); false packs against the hole wall,
+  /// whose ordered, softer wall layer lowers K0, K1 (docs/diametral-compression.md).
+  bool carve_hole = true;
   std::uint64_t seed = 1;
 };
 
@@ -124,7 +129,15 @@ public:
     po.target_phi = S(o.phi);
     po.seed = o.seed;
     po.density = S(o.density);
-    particles<Sp> p = pack(body_, sizes, po, report);
+    particles<Sp> p;
+    if (o.lambda > 0 && o.carve_hole) {  // drill the hole into a packed tablet (packing/carve.hpp)
+      diametral_compression_options solid = o;
+      solid.lambda = 0;
+      p = carve(pack(make_body(solid), sizes, po, report), body_);
+      if (report) report->particles = p.size();
+    } else {
+      p = pack(body_, sizes, po, report);
+    }
     bond_network_options<S> bo;
     bo.target_Z = S(o.Z);
     net_ = bond_network(p, body_, bo);
