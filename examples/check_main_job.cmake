@@ -76,6 +76,35 @@ foreach(list halo_sweep halo_height_sweep)
   endforeach()
 endforeach()
 
+# the hole is drilled by default, and a 3,000-sphere tablet cannot reach phi 0.64: the
+# packing steps down and the summary says to what
+string(JSON hole GET "${js}" hole)
+string(JSON phi_target GET "${js}" phi_target)
+if(NOT hole STREQUAL "carved" OR NOT phi_target LESS 0.64 OR NOT phi_target GREATER_EQUAL 0.6)
+  message(FATAL_ERROR "ring3d: hole ${hole} (expected carved), phi_target ${phi_target} (expected 0.62 or 0.60)")
+endif()
+
+# single precision: the run completes at a strain float can resolve, and the centre is
+# still the Hondros one within the scatter of 1,000 discs
+run_job(disc_float --float --particles 1000 --strain 1e-2 --tol 3e-3)
+string(JSON precision GET "${js}" precision)
+string(JSON sxx GET "${js}" sigma_xx_center)
+string(JSON syy GET "${js}" sigma_yy_center)
+if(NOT precision STREQUAL "float" OR sxx GREATER -2.25 OR sxx LESS -3.75 OR syy LESS 0.75 OR syy GREATER 1.25)
+  message(FATAL_ERROR "disc_float: precision ${precision}, sigma* ${sxx}, ${syy} (expected float, -3 +- 25 %, 1 +- 25 %)")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --float --to-failure --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "double precision only")
+  message(FATAL_ERROR "--float --to-failure should be refused; got status ${rc}: ${err}")
+endif()
+# an equilibrium out of reach within the step budget is an error naming both
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --tol 1e-8 --max-steps 300 --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "no equilibrium after max_steps = 300" OR NOT err MATCHES "tolerance 1e-08")
+  message(FATAL_ERROR "--max-steps 300 --tol 1e-8 should fail naming the budget and the tolerance; got status ${rc}: ${err}")
+endif()
+
 # a bad list is an error naming the option
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --halo-sweep 0.1,x
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

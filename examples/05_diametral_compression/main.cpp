@@ -34,6 +34,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
 #include <vector>
 
@@ -59,11 +60,14 @@ const char* usage =
     "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
+    "  --float          run packing, relaxation and stress in single precision (the\n"
+    "                   closed forms stay double; --to-failure needs double)\n"
     "  --packed-hole    pack against the hole wall instead of drilling the hole into a\n"
     "                   packed tablet (the default; docs/diametral-compression.md)\n"
     "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
+    "  --max-steps N    FIRE step budget; beyond it the run fails (default 2000000)\n"
     "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
     "  --nu_M nu        material Poisson ratio (default 0.24)\n"
     "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
@@ -96,6 +100,7 @@ struct args {
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
   bool to_failure = false, contacts = false;
+  bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
   std::string out = "out/diametral_compression", json;
 };
@@ -202,9 +207,9 @@ void fracture(const args& a, const bd::diametral_compression<bd::space<D, double
   return fracture_with<D>(a, test, js, bd::contacts<Sp>(cp));
 }
 
-template <int D>
+template <int D, class T>
 int run(const args& a) {
-  using Sp = bd::space<D, double>;
+  using Sp = bd::space<D, T>;
   using vector = typename Sp::vector;
   const auto t_start = clock_type::now();
   auto o = a.o;  // o.phi is settled by the packing below
@@ -217,7 +222,7 @@ int run(const args& a) {
   std::printf("diametral compression %dD: R = %g m, h = %g m, lambda = %g, E_mu = %g Pa, r_mu = %g\n", D, R, h, lambda,
               o.E_mu, o.r_mu);
   std::fprintf(stderr, "packing and bonding ...\n");
-  bd::pack_report<double> rep;
+  bd::pack_report<T> rep;
   // 3D without --phi: 0.64, the reference fraction, where the packing reaches it; small
   // tablets (a large share of looser wall layers) jam below it and step down to 0.62, 0.60.
   std::vector<double> phis{o.phi};
@@ -296,6 +301,7 @@ int run(const args& a) {
   js.set("F", F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
   js.set("equilibrium_residual", res.residual).set("relax_steps", static_cast<long long>(res.steps));
   js.set("energy_ratio", res.elastic_energy / res.work);
+  js.set("precision", std::is_same_v<T, float> ? "float" : "double").set("strain", o.strain).set("tolerance", o.tolerance);
 
   if (!with_hole) {
     const auto c = halo.at(point(0, 0));
@@ -442,7 +448,8 @@ int run(const args& a) {
     append_vtk_scalars(a.out + "/stress.vtk", fields);
   }
   const double stress_seconds = seconds_since(t_stress);
-  if (a.to_failure) fracture<D>(a, test, js);
+  if constexpr (std::is_same_v<T, double>)
+    if (a.to_failure) fracture<D>(a, test, js);
   const double wall = seconds_since(t_start);
   js.set("pack_seconds", double(rep.seconds)).set("relax_seconds", res.seconds).set("stress_seconds", stress_seconds);
   js.set("wall_seconds", wall).set("threads", bd::detail::max_threads());
@@ -487,6 +494,7 @@ int main(int argc, char** argv) {
   a.o.carve_hole = !cl.has("packed-hole");
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
+  a.o.max_steps = cl.get_int("max-steps", a.o.max_steps);
   // beam parameters from the shipped calibration of the reference packing
   // (calibration/reference_table.hpp, docs/calibration.md) unless given explicitly
   const double E_M = cl.get("E_M", 5.1e9), nu_M = cl.get("nu_M", 0.24);
@@ -514,6 +522,7 @@ int main(int argc, char** argv) {
   a.weibull_m = cl.get("weibull-m", a.weibull_m);
   a.rate = cl.get("rate", a.rate);
   a.contacts = cl.has("contacts");
+  a.single = cl.has("float");
   cl.check_unknown();
   // sweeps are checked before the relaxation, not after it
   for (const double x : a.halo_sweep) {
@@ -523,6 +532,10 @@ int main(int argc, char** argv) {
                    x * base, a.o.R);
       return 2;
     }
+  }
+  if (a.single && a.to_failure) {
+    std::fprintf(stderr, "error: --to-failure runs in double precision only; drop --float\n");
+    return 2;
   }
   for (const double y : a.halo_height_sweep)
     if (!(y > 0 && y <= 1)) {
@@ -534,8 +547,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (a.dim == 2) return run<2>(a);
-    if (a.dim == 3) return run<3>(a);
+    if (a.dim == 2) return a.single ? run<2, float>(a) : run<2, double>(a);
+    if (a.dim == 3) return a.single ? run<3, float>(a) : run<3, double>(a);
     std::fprintf(stderr, "error: --dim must be 2 or 3\n");
     return 2;
   } catch (const std::exception& e) {
