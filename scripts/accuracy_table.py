@@ -7,6 +7,7 @@ usage: accuracy_table.py RUN_DIR DOC_PATH IMG_DIR
 import glob
 import json
 import os
+import re
 import statistics
 import sys
 
@@ -59,7 +60,8 @@ w("with `--json` and then `scripts/accuracy_table.py`). Do not edit by hand: rer
 w("The first sections are the 2D disc; the 3D tablet follows (\"3D tablet\").")
 w("2D disc of discs, R = 2 cm, CV 0.3, phi 0.82, Z from the 2D default, beams calibrated")
 w("from E_M = 5.1 GPa, nu_M = 0.24; centre values with the halo R_h = 0.08 R, K0 and K1")
-w("(lambda = 0.4) with R_h = 0.1 a unless a table varies it. Errors are against the")
+w("(lambda = 0.4) with R_h = 0.1 a unless a table varies it; the hole is drilled into a")
+w("packed tablet (packing/carve.hpp). Errors are against the")
 w("point-load values -3, +1 (no hole) or the ring solution (hole), and against the same")
 w("closed form averaged over the same halo, which removes the halo's smoothing bias and")
 w("leaves the discreteness error. Wall times on the machine that ran the script (2 cores;")
@@ -101,8 +103,8 @@ for f in sorted(glob.glob(os.path.join(run_dir, "hole_n_*_s*.json"))):
         by_h.setdefault(n, []).append(json.load(fh))
 w("## Particle count, hole lambda = 0.4 (R_h = 0.1 a)")
 w("")
-w("| particles (asked) | seeds | K0 | K1 | ring K0, K1 | halo-averaged ring K0, K1 | error K0, K1 vs ring | wall (s) |")
-w("|---|---|---|---|---|---|---|---|")
+w("| particles (asked) | seeds | particles in the halo | K0 | K1 | ring K0, K1 | halo-averaged ring K0, K1 | error K0, K1 vs ring | vs halo-averaged ring | wall (s) |")
+w("|---|---|---|---|---|---|---|---|---|---|")
 plot_h = []
 for n in sorted(by_h):
     ds = by_h[n]
@@ -110,10 +112,12 @@ for n in sorted(by_h):
     k1 = [d["K1"] for d in ds]
     e0 = [abs(d["K0"] / d["K0_theory"] - 1) for d in ds]
     e1 = [abs(d["K1"] / d["K1_theory"] - 1) for d in ds]
+    h0, h1 = mean_err(ds, "K0", "K0_theory_halo"), mean_err(ds, "K1", "K1_theory_halo")
     wall = statistics.mean(d["wall_seconds"] for d in ds)
     d0 = ds[0]
-    w(f"| {n} | {len(ds)} | {pm(k0, 2)} | {pm(k1, 2)} | {d0['K0_theory']:.2f}, {d0['K1_theory']:.2f} "
-      f"| {d0['K0_theory_halo']:.2f}, {d0['K1_theory_halo']:.2f} | {100 * statistics.mean(e0):.0f} %, {100 * statistics.mean(e1):.0f} % | {wall:.1f} |")
+    w(f"| {n} | {len(ds)} | {round(statistics.mean(d['K_halo_particles'][0] for d in ds))} | {pm(k0, 2)} | {pm(k1, 2)} "
+      f"| {d0['K0_theory']:.2f}, {d0['K1_theory']:.2f} | {d0['K0_theory_halo']:.2f}, {d0['K1_theory_halo']:.2f} "
+      f"| {100 * statistics.mean(e0):.0f} %, {100 * statistics.mean(e1):.0f} % | {100 * h0:.0f} %, {100 * h1:.0f} % | {wall:.1f} |")
     plot_h.append((n, wall, statistics.mean(e0), statistics.mean(e1)))
 w("")
 
@@ -136,6 +140,46 @@ if tol:
         w(f"| {t:g} | {d['relax_steps']} | {d['relax_seconds']:.2f} | {d['sigma_xx_center']:.4f} | {d['sigma_yy_center']:.4f} "
           f"| {abs(d['sigma_xx_center'] - ref['sigma_xx_center']) / 3:.1e}, {abs(d['sigma_yy_center'] - ref['sigma_yy_center']):.1e} "
           f"| {d['energy_ratio'] - 1:.1e} |")
+    w("")
+
+# ---- float against double
+fp = []
+for f in sorted(glob.glob(os.path.join(run_dir, "fp_*.log"))):
+    name = os.path.basename(f)[:-4]
+    _, prec, strain, tolerance = name.split("_")
+    jf = os.path.join(run_dir, name + ".json")
+    d, stall = None, None
+    if os.path.exists(jf):
+        with open(jf) as fh:
+            d = json.load(fh)
+    else:  # the run stopped at --max-steps: report where its residual stalled
+        with open(f) as fh:
+            m = re.search(r"max_steps = (\d+) FIRE steps: relative residual ([0-9.eE+-]+)", fh.read())
+        stall = (int(m.group(1)), float(m.group(2))) if m else None
+    fp.append((prec, float(strain), float(tolerance), d, stall))
+ref = dict(tol).get(1e-4)
+if fp and ref:
+    fp.sort(key=lambda r: (r[0] != "double", r[1], -r[2]))
+    w("## Float against double (10,000 discs, seed 1)")
+    w("")
+    w("The whole test in single precision (`--float`: packing, relaxation, stress; the closed")
+    w("forms stay double). Changes are against the double run at the default strain 1e-5 and")
+    w(f"tolerance 1e-4 (sigma* = {ref['sigma_xx_center']:.4f}, {ref['sigma_yy_center']:.4f}; "
+      f"{ref['relax_steps']} FIRE steps, {ref['relax_seconds']:.2f} s). A run that cannot reach")
+    w("its tolerance stops at `--max-steps` 20,000 with an error; the table gives the residual")
+    w("it stalled at.")
+    w("")
+    w("| precision | strain | tolerance | FIRE steps | relax (s) | ms per step | sigma_xx*(0) | sigma_yy*(0) | change xx, yy |")
+    w("|---|---|---|---|---|---|---|---|---|")
+    for prec, strain, tolerance, d, stall in fp:
+        if d is None:
+            what = f"no equilibrium: residual {stall[1]:.1e} after {stall[0]} steps" if stall else "failed (see the log)"
+            w(f"| {prec} | {strain:g} | {tolerance:g} | - | - | - | {what} | | |")
+            continue
+        xx, yy = d["sigma_xx_center"], d["sigma_yy_center"]
+        w(f"| {prec} | {strain:g} | {tolerance:g} | {d['relax_steps']} | {d['relax_seconds']:.2f} "
+          f"| {1000 * d['relax_seconds'] / max(d['relax_steps'], 1):.2f} | {xx:.4f} | {yy:.4f} "
+          f"| {pct(xx / ref['sigma_xx_center'] - 1)}, {pct(yy / ref['sigma_yy_center'] - 1)} |")
     w("")
 
 # ---- halo size
@@ -194,9 +238,10 @@ if d3 or d3h:
     w("## 3D tablet")
     w("")
     w("R = 2 cm, h = 1.6 cm, CV 0.3, Z = 7.5, beams calibrated from E_M = 5.1 GPa, nu_M = 0.24")
-    w("(docs/calibration.md); phi 0.60 below 500,000 spheres (smaller tablets jam before 0.64),")
-    w("0.64 above; halo height h_h = 0.8 h. The reference tablet of the paper is the run with")
-    w("mean diameter 240 um (`--full`, only with `accuracy_vs_cost.sh ... --full`).")
+    w("(docs/calibration.md); phi 0.64 where the packing reaches it, else 0.62 or 0.60 (the")
+    w("phi column: small tablets, with a larger share of loose wall layers, jam first); halo")
+    w("height h_h = 0.8 h. The reference tablet of the paper is the run with mean diameter")
+    w("240 um (`--full`, only with `accuracy_vs_cost.sh ... --full`).")
     w("")
 if d3:
     w("### Particle count, no hole (R_h = 0.08 R)")
@@ -218,8 +263,8 @@ if d3:
 if d3h:
     w("### Particle count, hole lambda = 0.4 (R_h = 0.1 a)")
     w("")
-    w("| spheres | seeds | particles in the halo | K0 | K1 | ring K0, K1 | halo-averaged ring K0, K1 | error K0, K1 vs ring | vs halo-averaged ring | wall (s) |")
-    w("|---|---|---|---|---|---|---|---|---|---|")
+    w("| spheres | seeds | phi | particles in the halo | K0 | K1 | ring K0, K1 | halo-averaged ring K0, K1 | error K0, K1 vs ring | vs halo-averaged ring | wall (s) |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
     for ds in d3h:
         k0 = [d["K0"] for d in ds]
         k1 = [d["K1"] for d in ds]
@@ -227,7 +272,7 @@ if d3h:
         h0, h1 = mean_err(ds, "K0", "K0_theory_halo"), mean_err(ds, "K1", "K1_theory_halo")
         wall, n = mean_of(ds, "wall_seconds"), round(mean_of(ds, "particles"))
         d0 = ds[0]
-        w(f"| {n} | {len(ds)} | {round(statistics.mean(d['K_halo_particles'][0] for d in ds))} | {pm(k0, 2)} | {pm(k1, 2)} "
+        w(f"| {n} | {len(ds)} | {d0['phi']:.2f} | {round(statistics.mean(d['K_halo_particles'][0] for d in ds))} | {pm(k0, 2)} | {pm(k1, 2)} "
           f"| {d0['K0_theory']:.2f}, {d0['K1_theory']:.2f} | {d0['K0_theory_halo']:.2f}, {d0['K1_theory_halo']:.2f} "
           f"| {100 * e0:.0f} %, {100 * e1:.0f} % | {100 * h0:.0f} %, {100 * h1:.0f} % | {wall:.1f} |")
         plot_3h.append((n, wall, e0, e1))
@@ -292,11 +337,9 @@ if d3h:
 
 w("## Not measured here yet")
 w("")
-w("- 2D beyond 100,000 discs" + ("" if d3 else "; 3D") + ".")
-w("- float against double: the main job runs in double only. Its quasi-static path cannot")
-w("  simply switch: float positions at |x| = 2 cm are resolved to 1.9e-9 m, while the")
-w("  default platen strain 1e-5 stretches a 240 um beam by about 2.4e-9 m. A float run needs")
-w("  displacements stored apart from the reference positions, or a larger strain.")
+w(f"- 2D beyond {max(by_n):,} discs" + ("" if d3 else "; 3D") + ".")
+if not fp:
+    w("- float against double (the runs `fp_*` of accuracy_vs_cost.sh are missing).")
 w("- Time step and loading rate concern the dynamic run to failure: docs/strength.md.")
 w("")
 

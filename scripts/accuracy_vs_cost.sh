@@ -8,9 +8,9 @@
 #
 # BUILD_DIR holds a Release build with the `diametral_compression` example (default
 # build/release); OUT_DIR receives one JSON summary per run (default BUILD_DIR/accuracy).
-# About 45 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 15
+# About 60 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 25
 # minutes less); --full adds the 1.4-million-sphere reference tablet with and without
-# the hole (about 21 minutes more, 2 GB).
+# the hole (about 22 minutes more, 2 GB). The float runs need a build with --float.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -43,12 +43,25 @@ for n in $sizes; do
     run "hole_n_${n}_s${s}" --particles "$n" --seed "$s" --lambda 0.4
   done
 done
+# 200,000 discs, no hole only: about 12 minutes, most of it the relaxation's tail that
+# brings the two reactions within F / 200
+[ "$quick" = "--quick" ] || run "n_200000_s1" --particles 200000 --seed 1
 # (1e-2 is left out: it ends by the balance criterion, |F_1 + F_2| <= F / 200, not by tol)
 for t in 1e-3 1e-4 1e-5 1e-6; do run "tol_${t}" --particles 10000 --tol "$t"; done
+# single against double precision (10,000 discs): float positions at R = 2 cm resolve
+# 1.9e-9 m, about the elongation of a beam at the default strain 1e-5, so float needs
+# larger strains; a run that cannot reach its tolerance stops at --max-steps (its failure
+# is expected and tabulated from the log)
+for c in "double 1e-3 1e-4" "double 1e-2 3e-3" "double 1e-3 5e-2" "float 1e-5 1e-4" "float 1e-3 1e-4" "float 1e-3 5e-2" "float 1e-2 3e-3"; do
+  set -- $c
+  flag=
+  [ "$1" = float ] && flag=--float
+  run "fp_$1_$2_$3" --particles 10000 --strain "$2" --tol "$3" --max-steps 20000 $flag
+done
 for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --halo "$x"; done
 for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done
-# 3D tablets (phi 0.60 below 500,000 spheres, 0.64 above); the halo sweeps read the same
-# equilibrium with other halo radii (--halo-sweep)
+# 3D tablets (phi 0.64, or 0.62, 0.60 where a small tablet jams); the halo sweeps read
+# the same equilibrium with other halo radii (--halo-sweep)
 sweep0=0.04,0.06,0.08,0.12,0.16,0.24
 sweep1=0.04,0.06,0.08,0.1,0.15,0.2,0.3
 heights=0.2,0.4,0.6,0.8,0.9,0.95,1
