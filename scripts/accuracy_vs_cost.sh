@@ -8,7 +8,7 @@
 #
 # BUILD_DIR holds a Release build with the `diametral_compression` example (default
 # build/release); OUT_DIR receives one JSON summary per run (default BUILD_DIR/accuracy).
-# About 60 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 25
+# About 40 minutes on 2 cores; --quick stops the 2D particle sweep at 30,000 (about 22
 # minutes less); --full adds the 1.4-million-sphere reference tablet with and without
 # the hole (about 22 minutes more, 2 GB). The float runs need a build with --float.
 set -eu
