@@ -121,6 +121,23 @@ for n in sorted(by_h):
     plot_h.append((n, wall, statistics.mean(e0), statistics.mean(e1)))
 w("")
 
+# ---- how the hole is made (drilled: hole_n_30000_s*, packed: packed_hole_n_30000_s*)
+packed = load("packed_hole_n_30000_s*.json")
+if packed and 30000 in by_h:
+    w("## How the hole is made (lambda = 0.4, 30,000 discs, R_h = 0.1 a)")
+    w("")
+    w("Drilled: the disc is packed whole and the particles whose centres lie in the hole are")
+    w("removed (the default); packed: `--packed-hole`, the disc is packed against the hole wall.")
+    w("")
+    w("| hole | seeds | particles in the halo | K0 | K1 | error K0, K1 vs halo-averaged ring | wall (s) |")
+    w("|---|---|---|---|---|---|---|")
+    for label, ds in (("drilled", by_h[30000]), ("packed", packed)):
+        h0, h1 = mean_err(ds, "K0", "K0_theory_halo"), mean_err(ds, "K1", "K1_theory_halo")
+        w(f"| {label} | {len(ds)} | {round(statistics.mean(d['K_halo_particles'][0] for d in ds))} "
+          f"| {pm([d['K0'] for d in ds], 2)} | {pm([d['K1'] for d in ds], 2)} | {100 * h0:.0f} %, {100 * h1:.0f} % "
+          f"| {mean_of(ds, 'wall_seconds'):.1f} |")
+    w("")
+
 # ---- tolerance
 tol = []
 for f in sorted(glob.glob(os.path.join(run_dir, "tol_*.json"))):

@@ -60,6 +60,8 @@ for c in "double 1e-3 1e-4" "double 1e-2 3e-3" "double 1e-3 5e-2" "float 1e-5 1e
 done
 for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --halo "$x"; done
 for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done
+# how the hole is made: packed against the hole wall, beside the drilled holes above
+for s in 1 2 3; do run "packed_hole_n_30000_s${s}" --particles 30000 --seed "$s" --lambda 0.4 --packed-hole; done
 # 3D tablets (phi 0.64, or 0.62, 0.60 where a small tablet jams); the halo sweeps read
 # the same equilibrium with other halo radii (--halo-sweep)
 sweep0=0.04,0.06,0.08,0.12,0.16,0.24
