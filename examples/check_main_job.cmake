@@ -98,6 +98,11 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --float --to-failure --out ${O
 if(rc EQUAL 0 OR NOT err MATCHES "double precision only")
   message(FATAL_ERROR "--float --to-failure should be refused; got status ${rc}: ${err}")
 endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --sprung-platens --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--sprung-platens needs --to-failure and --contacts")
+  message(FATAL_ERROR "--sprung-platens without --contacts should be refused; got status ${rc}: ${err}")
+endif()
 # an equilibrium out of reach within the step budget is an error naming both
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --tol 1e-8 --max-steps 300 --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -89,7 +89,9 @@ const char* usage =
     "                   (default 0: all beams equal)\n"
     "  --rate X         platen displacement / R per wave transit (default 2e-5)\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
-    "                   k_t = 0.5 k_n, friction mu = 0.5)"
+    "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
+    "  --sprung-platens with --to-failure and --contacts: push the contact zones through\n"
+    "                   springs as a uniform traction instead of rigid, stuck zones\n"
     "  --help";
 
 struct args {
@@ -99,7 +101,7 @@ struct args {
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
-  bool to_failure = false, contacts = false;
+  bool to_failure = false, contacts = false, sprung = false;
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
   std::string out = "out/diametral_compression", json;
@@ -157,9 +159,11 @@ void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, d
   if (a.weibull_m != 0) crit.factor = bd::weibull_factors<double>(test.network().pairs.size(), a.weibull_m, a.o.seed);
   bd::fracture_options fo;
   fo.rate = a.rate;
+  fo.sprung_platens = a.sprung;
   bd::diametral_fracture<Sp, bd::max_tensile_stress<double>, Extra...> f(test, std::move(crit), fo, std::move(extra)...);
-  std::printf("\n  to failure   beam strength sigma_f = %.4g Pa%s, platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
-              a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "", f.platen_speed(), a.rate, f.transit_time());
+  std::printf("\n  to failure   beam strength sigma_f = %.4g Pa%s, %s platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
+              a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "", a.sprung ? "sprung (uniform pressure)" : "rigid",
+              f.platen_speed(), a.rate, f.transit_time());
   progress_bar bar("loading");
   const auto r = f.run([&](const bd::fracture_point& q) {
     char extra_s[96];
@@ -191,6 +195,7 @@ void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, d
   js.set("F_max", r.F_max).set("sigma_t", r.sigma_t).set("broken_bonds", static_cast<long long>(r.broken_bonds));
   js.set("energy_balance_error", r.energy_balance_error).set("F_first", r.F_first).set("failed", r.failed);
   js.set("delta_at_peak", r.delta_at_peak).set("sigma_f", a.sigma_f).set("weibull_m", a.weibull_m).set("rate", a.rate);
+  js.set("platens", a.sprung ? "sprung" : "rigid");
   js.set("contacts", a.contacts).set("fracture_steps", static_cast<long long>(r.steps)).set("fracture_seconds", r.seconds);
 }
 
@@ -518,6 +523,7 @@ int main(int argc, char** argv) {
   a.plot = !cl.has("no-plot");
   a.vtk = !cl.has("no-vtk");
   a.to_failure = cl.has("to-failure");
+  a.sprung = cl.has("sprung-platens");
   a.sigma_f = cl.get("sigma-f", a.sigma_f);
   a.weibull_m = cl.get("weibull-m", a.weibull_m);
   a.rate = cl.get("rate", a.rate);
@@ -532,6 +538,11 @@ int main(int argc, char** argv) {
                    x * base, a.o.R);
       return 2;
     }
+  }
+  if (a.sprung && !(a.to_failure && a.contacts)) {
+    std::fprintf(stderr, "error: --sprung-platens needs --to-failure and --contacts (a loaded particle that loses its "
+                         "beams would otherwise be pushed through the tablet)\n");
+    return 2;
   }
   if (a.single && a.to_failure) {
     std::fprintf(stderr, "error: --to-failure runs in double precision only; drop --float\n");

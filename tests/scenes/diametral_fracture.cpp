@@ -76,6 +76,48 @@ TEST_CASE("diametral_fracture: the energy balance closes with post-failure conta
   for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
 }
 
+TEST_CASE("diametral_fracture: sprung platens load the zones as a uniform traction, and the balance closes",
+          "[scenes][fracture][contacts]") {
+  // The springs hold energy (1/2 k |s|^2, in U); the zone particles are free, so they move
+  // against each other, which a rigid punch forbids; the work of the platens still equals
+  // U + K + D + E_b at every output point.
+  const diametral_compression<Sp> t(tablet_2d(1500));
+  const auto& o = t.options();
+  const double d = t.mean_diameter(), ab = o.r_mu * d / 2;
+  contact_parameters<double> cp;
+  cp.k_n = o.E_mu * std::numbers::pi * ab * ab / d;
+  cp.kt_ratio = 0.5;
+  cp.mu = 0.5;
+  fracture_options fo;
+  fo.sprung_platens = true;
+  diametral_fracture<Sp, max_tensile_stress<double>, contacts<Sp>> f(t, max_tensile_stress<double>(20e6), fo,
+                                                                     contacts<Sp>(cp));
+  const auto r = f.run();
+  INFO("F_max " << r.F_max << " N, first failure " << r.F_first << " N, broken " << r.broken_bonds << ", error "
+                << r.energy_balance_error);
+  REQUIRE(r.failed);
+  CHECK(r.F_first > 0);
+  for (const auto& q : r.curve) {
+    CHECK(q.balance_error() < 0.02);
+    REQUIRE(std::isfinite(q.F));
+  }
+  const auto& s = f.get_scene();
+  const auto& dg = s.template get<driven_groups<Sp>>();
+  const auto x0 = t.reference_particles().x;
+  for (const auto& g : dg.groups) {
+    REQUIRE(g.spring > 0);
+    double lo = 1e300, hi = -1e300;
+    for (const auto i : g.members) {
+      CHECK_FALSE(s.p.is_prescribed(i));
+      const double u = s.p.x(0, i) - x0(0, i);
+      lo = std::min(lo, u), hi = std::max(hi, u);
+    }
+    CHECK(hi - lo > 1e-3 * std::abs(g.displacement(0)));  // not a rigid punch
+  }
+  const auto& p = s.p;
+  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
+}
+
 TEST_CASE("diametral_fracture: the first-failure load is proportional to the beam strength", "[scenes][fracture]") {
   // Up to the first failure the response is linear in the platen displacement; with
   // quasi-static loading (rate << 1 per transit) doubling every strength doubles the

@@ -121,6 +121,11 @@ struct particles {
     inv_inertia(i) = S(0);
   }
   bool is_prescribed(index i) const { return inv_mass(i) == S(0); }
+  /// Undoes prescribe(): forces and torques move particle i again.
+  void release(index i) {
+    inv_mass(i) = S(1) / mass(i);
+    inv_inertia(i) = S(1) / inertia(i);
+  }
 
   /// Kick: v += dt f/m, w += dt t/I for particle i (prescribed particles keep theirs).
   void kick(index i, S dt) {

@@ -1,16 +1,34 @@
-// beamdem/effects/driven_groups.hpp: particles of chosen groups move at a prescribed
-// velocity (no rotation); the reaction force and moment on each group are read out.
+// beamdem/effects/driven_groups.hpp: particles of chosen groups are driven by a platen
+// that moves at a prescribed velocity; the reaction force on each group is read out.
 //
-// prepare() marks the group's particles as prescribed (inverse mass and inertia 0), so
-// the integrator moves them at their velocity and forces never change it. The reaction
-// is the sum of the forces the rest of the scene exerts on the group, evaluated at the
-// end of each step (forces at t + dt).
+// Two ways to drive a group (docs/strength.md, "Rigid and sprung platens"):
+//
+//   * rigid (add()): prepare() marks the group's particles as prescribed (inverse mass and
+//     inertia 0), so the integrator moves them at the platen velocity, without rotation,
+//     and forces never change it: a flat punch stuck to the body. The reaction is the sum
+//     of the forces the rest of the scene exerts on the group at the end of each step;
+//   * sprung (add_sprung()): the particles stay free. The platen pulls the group's
+//     weighted mean position u = sum_i w_i x_i through a spring of stiffness k, and the
+//     spring force F_s = k s, s = d_p - (u - u_0), is spread over the particles as
+//     w_i F_s, with w_i proportional to the particle's projected width (R_i in 2D, R_i^2
+//     in 3D): a uniform traction, with no punch corners; the particles rotate and move
+//     against each other freely. The spring acts in every direction: it holds the
+//     zone's mean position across the load, because loads fixed to the particles would
+//     otherwise let the tablet turn away between them (two opposed loads on a turning
+//     disc make a couple that turns it further). The reaction is -F_s; the spring's
+//     energy 1/2 k |s|^2 is stored energy (energy()).
+//
+// In both, the platen displacement d_p is the integral of the velocity and the work is
+// -integral of reaction . velocity dt (trapezoid rule).
 #pragma once
 
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/space.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace beamdem {
@@ -23,13 +41,17 @@ struct driven_groups {
   using angular = typename Sp::angular;
 
   struct group {
-    std::int32_t id;
-    vector velocity;                        ///< prescribed velocity (m/s)
+    std::int32_t id = 0;
+    vector velocity = vector::Zero();                       ///< prescribed velocity (m/s)
     std::vector<index> members;             ///< filled by prepare()
     vector reaction = vector::Zero();       ///< force on the group (N)
     angular moment = angular::Zero();       ///< moment on the group about the origin (N m)
-    vector displacement = vector::Zero();   ///< accumulated displacement (m)
+    vector displacement = vector::Zero();   ///< accumulated platen displacement (m)
     S work = S(0);                          ///< work done by the group on the body (J)
+    S spring = S(0);                        ///< sprung platen: stiffness k (N/m); 0 = rigid
+    std::vector<S> weight;                  ///< sprung platen: w_i, sum 1 (prepare())
+    vector u0 = vector::Zero();             ///< sprung platen: sum_i w_i x_i at prepare()
+    vector stretch = vector::Zero();        ///< sprung platen: s = d_p - (u - u_0) (m), set with the forces
   };
   std::vector<group> groups;
 
@@ -38,7 +60,18 @@ struct driven_groups {
     for (int d = 0; d < Sp::dim; ++d) require_finite("driven_groups: velocity component", velocity(d));
     for (const auto& g : groups)
       if (g.id == id) detail::fail("driven_groups: group id ", id, " is driven twice");
-    groups.push_back(group{id, velocity, {}});
+    group g;
+    g.id = id;
+    g.velocity = velocity;
+    groups.push_back(std::move(g));
+  }
+
+  /// Drives the particles whose group id is `id` through a spring of stiffness `k` (N/m)
+  /// pulled by a platen that moves at `velocity`.
+  void add_sprung(std::int32_t id, const vector& velocity, S k) {
+    require_positive("driven_groups: platen spring stiffness k (N/m)", k);
+    add(id, velocity);
+    groups.back().spring = k;
   }
 
   group& operator[](std::int32_t id) {
@@ -57,6 +90,23 @@ struct driven_groups {
       for (index i = 0; i < p.size(); ++i)
         if (p.group[static_cast<std::size_t>(i)] == g.id) g.members.push_back(i);
       if (g.members.empty()) detail::fail("driven_groups: group id ", g.id, " has no particles");
+      if (g.spring > S(0)) {
+        g.weight.assign(g.members.size(), S(0));
+        S sum = S(0);
+        for (std::size_t k = 0; k < g.members.size(); ++k) {
+          const S r = p.radius(g.members[k]);
+          g.weight[k] = Sp::dim == 2 ? r : r * r;
+          sum += g.weight[k];
+        }
+        g.u0.setZero();
+        for (std::size_t k = 0; k < g.members.size(); ++k) {
+          g.weight[k] /= sum;
+          g.u0 += g.weight[k] * p.x.col(g.members[k]);
+        }
+        for (index i : g.members) p.release(i);  // copied from a test that held them rigid
+        g.stretch = g.displacement;
+        continue;
+      }
       for (index i : g.members) {
         p.prescribe(i);
         p.v.col(i) = g.velocity;
@@ -65,11 +115,49 @@ struct driven_groups {
     }
   }
 
+  /// Sprung platens: the spring force, spread over the group as a uniform pressure.
+  template <class Scene>
+  void accumulate(Scene& s) {
+    for (auto& g : groups) {
+      if (g.spring == S(0)) continue;
+      vector u = -g.u0;
+      for (std::size_t k = 0; k < g.members.size(); ++k) u += g.weight[k] * s.p.x.col(g.members[k]);
+      g.stretch = g.displacement - u;
+      const vector F = g.spring * g.stretch;
+      for (std::size_t k = 0; k < g.members.size(); ++k) s.p.f.col(g.members[k]) += g.weight[k] * F;
+      g.reaction = -F;
+    }
+  }
+
+  /// Energy of the platen springs, 1/2 k |s|^2 (J).
+  template <class Scene>
+  S energy(const Scene&) const {
+    S U = S(0);
+    for (const auto& g : groups) U += S(0.5) * g.spring * g.stretch.squaredNorm();
+    return U;
+  }
+
+  /// A sprung platen adds at most max_i k w_i / m_i to a member's squared frequency
+  /// (Gershgorin on the rank-one stiffness k w w^T): (2 / dt)^2 grows by that much.
+  template <class Scene>
+  S limit_dt(const Scene& s, S dt) const {
+    S w2 = S(0);
+    for (const auto& g : groups)
+      for (std::size_t k = 0; k < g.members.size() && g.spring > S(0); ++k)
+        w2 = std::max(w2, g.spring * g.weight[k] / s.p.mass(g.members[k]));
+    if (w2 == S(0)) return dt;
+    return S(2) / std::sqrt(S(4) / (dt * dt) + w2);
+  }
+
   template <class Scene>
   void before_step(Scene& s, S dt) {
     for (auto& g : groups) {
       // work over the step by the trapezoid rule: the reaction is updated in after_step
       g.work -= S(0.5) * dt * g.reaction.dot(g.velocity);
+      if (g.spring > S(0)) {
+        g.displacement += dt * g.velocity;  // the platen is at t + dt when the forces are
+        continue;
+      }
       for (index i : g.members) {
         s.p.v.col(i) = g.velocity;
         s.p.w.col(i).setZero();
@@ -81,7 +169,7 @@ struct driven_groups {
   void after_step(Scene& s, S dt) {
     for (auto& g : groups) {
       measure(s, g);
-      g.displacement += dt * g.velocity;
+      if (g.spring == S(0)) g.displacement += dt * g.velocity;
       g.work -= S(0.5) * dt * g.reaction.dot(g.velocity);
     }
   }
@@ -95,6 +183,7 @@ struct driven_groups {
 private:
   template <class Scene>
   static void measure(const Scene& s, group& g) {
+    if (g.spring > S(0)) return;  // the spring force, set in accumulate()
     vector f = vector::Zero();
     angular m = angular::Zero();
     for (index i : g.members) {

@@ -5,8 +5,10 @@
 // bonds and contact zones) and integrates the dynamics with velocity Verlet:
 //
 //   * the two contact zones move towards each other at the platen speed v (each side),
-//     rigid and stuck, as in the elastic test; the speed rises smoothly from 0 over the
-//     first `ramp` transits (a sudden start sends a shock that breaks beams early);
+//     rigid and stuck, as in the elastic test, or pushed by sprung platens as a uniform
+//     traction (fracture_options::sprung_platens); the speed rises smoothly
+//     from 0 over the first `ramp` transits (a sudden start sends a shock that breaks
+//     beams early);
 //   * the beams are cohesive_beam<Sp, Failure>; a beam whose stresses reach the criterion
 //     breaks and leaves the force loop (bond_forces);
 //   * mass-proportional Rayleigh damping, ratio zeta at the tablet's lowest diametral
@@ -59,6 +61,14 @@ struct fracture_options {
   double outputs_per_transit = 2; ///< output points per transit time
   bool stop_at_failure = true;    ///< false: run on to max_strain
   long stop_after_broken = 0;     ///< > 0: stop once this many beams broke (initiation studies)
+  /// false: the contact zones are rigid and stuck (a flat punch, as in the elastic test);
+  /// true: sprung platens push them as a uniform traction, the particles free to move
+  /// against each other and rotate (driven_groups::add_sprung, docs/strength.md "Rigid
+  /// and sprung platens"); name `contacts` too, or a loaded particle that loses its
+  /// beams is pushed through the tablet
+  bool sprung_platens = false;
+  /// sprung platens: spring stiffness in units of (zone particles) x (mean beam axial stiffness)
+  double platen_stiffness = 1;
 };
 
 /// One output point of the loading curve.
@@ -132,8 +142,17 @@ public:
     driven_groups<Sp> dg;
     vector e = vector::Zero();
     e(0) = S(v_);
-    dg.add(left_group, e);
-    dg.add(right_group, -e);
+    if (o.sprung_platens) {
+      require_positive("diametral_fracture: platen_stiffness", o.platen_stiffness);
+      const double kn = mean_axial_stiffness(bf);
+      for (const std::int32_t id : {left_group, right_group}) {
+        const auto n = std::count(p.group.begin(), p.group.end(), id);
+        dg.add_sprung(id, id == left_group ? e : vector(-e), S(o.platen_stiffness * double(n) * kn));
+      }
+    } else {
+      dg.add(left_group, e);
+      dg.add(right_group, -e);
+    }
     rayleigh_damping<Sp> rd(S(alpha_), S(0));
     rd.track_dissipation = true;
     s_.emplace(std::move(p), std::move(bf), std::move(dg), std::move(rd), std::move(extra)...);
@@ -217,6 +236,14 @@ public:
   }
 
 private:
+  static double mean_axial_stiffness(const bond_forces<law>& bf) {
+    double sum = 0;
+    for (index k = 0; k < bf.b.size(); ++k)
+      sum += double(law::stiffness(bf.b.state[static_cast<std::size_t>(k)]).axial);
+    if (!(sum > 0)) detail::fail("diametral_fracture: the tablet has no bonds");
+    return sum / double(bf.b.size());
+  }
+
   /// c = mean over bonds of L sqrt(k_n / m), m the mean mass of the two ends.
   static double wave_speed(const particles<Sp>& p, const bond_forces<law>& bf) {
     double sum = 0;
