@@ -19,3 +19,12 @@ if(BEAMDEM_BUILD_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.cmake)
   set_tests_properties(example_diametral_compression PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
+
+if(BEAMDEM_BUILD_TESTS)
+  # The micro strength calibration end to end on one small 2D sample (a few seconds).
+  add_test(NAME example_calibration_strength
+           COMMAND calibration --strength --dim 2 --particles 600 --seeds 11 --sigma_t 1e6
+                   --json ${CMAKE_CURRENT_BINARY_DIR}/calibration_strength.json)
+  set_tests_properties(example_calibration_strength PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1
+                       PASS_REGULAR_EXPRESSION "sigma_f = sigma_t / ratio = [0-9.e+]+ Pa")
+endif()

@@ -5,11 +5,15 @@
 //   calibration --E_M 5.1e9 --nu_M 0.24                  calibrate + verify (3D reference)
 //   calibration --forward --E_mu 2.469e9 --r_mu 0.5      what the paper's beams give
 //   calibration --sweep --dim 3 --particles 5000 --seeds 1,2,3 --csv sweep.csv
+//   calibration --strength --sigma_t 1.5e6 --seeds 1,2,3   beam strength sigma_f
 //
 // The verification packs a new sample (--particles, --seed; the seed must differ from
 // the table's seeds for the check to be independent), runs the virtual tension test of
 // calibration/elastic.hpp with the calibrated beams and reports the measured E_M, nu_M.
+// --strength runs the quasi-static tension test to the peak of calibration/strength.hpp
+// on one sample per seed and turns the macroscopic tensile strength into sigma_f.
 #include <beamdem/calibration/elastic.hpp>
+#include <beamdem/calibration/strength.hpp>
 #include <beamdem/calibration/reference_table.hpp>
 #include <beamdem/io/json.hpp>
 
@@ -41,6 +45,11 @@ const char* usage =
     "    --r_list r,..    r_mu values (default 0.2,0.3,...,1.0)\n"
     "    --E_mu_list E,.. extra E_mu values at r_mu = 0.5 to show E_M proportional to E_mu\n"
     "    --csv FILE       one line per test (for scripts/plot_calibration.py)\n"
+    "  --strength         beam strength sigma_f for a macroscopic tensile strength (tension test to the peak)\n"
+    "    --sigma_t S      macroscopic tensile strength in Pa (default 1.5e6)\n"
+    "    --seeds a,b,..   one sample per seed (default 1,2,3); the scatter over them is reported\n"
+    "    --weibull-m M    per-beam strength factors from a unit-mean Weibull law (default 0: equal)\n"
+    "    beams: calibrated from --E_M, --nu_M unless --E_mu and --r_mu are given\n"
     "  common:\n"
     "    --dim 2|3        dimension (default 3; 2D is plane stress, thickness one mean diameter)\n"
     "    --particles N    particles per sample (default: the shipped table's sample size)\n"
@@ -158,6 +167,63 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
       const auto [me, se] = mean_sd(er[k]);
       std::printf("      {%.2f, %.6f, %.6f, %.7f, %.7f},\n", rs[k], mn, sn, me, se);
     }
+    out.set("wall_seconds", seconds_since(t0));
+    if (!json.empty()) out.write(json);
+    return 0;
+  }
+
+  if (c.has("strength")) {
+    const auto seeds = list(c.get("seeds", std::string("1,2,3")));
+    const double sigma_t = c.get("sigma_t", 1.5e6), m_w = c.get("weibull-m", 0.0);
+    const double E_M_t = c.get("E_M", 5.1e9), nu_M_t = c.get("nu_M", 0.24);
+    double E_mu = c.get("E_mu", 0.0), r_mu = c.get("r_mu", 0.0);
+    c.check_unknown();
+    if (!(c.has("E_mu") && c.has("r_mu"))) {
+      const auto b = cal::calibrate(E_M_t, nu_M_t, cal::fit_table(ref));
+      if (!c.has("E_mu")) E_mu = b.E_mu;
+      if (!c.has("r_mu")) r_mu = b.r_mu;
+    }
+    beamdem::require_positive("calibration: --r_mu", r_mu);
+    beamdem::require_positive("calibration: --E_mu (Pa)", E_mu);
+    if (m_w < 0) throw beamdem::error("calibration: --weibull-m = " + std::to_string(m_w) + " must be > 0 (or 0: equal beams)");
+    std::printf("micro strength: %s, %lld particles, beams E_mu = %.6g Pa, r_mu = %.5f%s; target sigma_t = %.6g Pa\n",
+                pd.str().c_str(), n, E_mu, r_mu, m_w > 0 ? ", Weibull beam strengths" : "", sigma_t);
+    std::vector<double> peak, first, sf;
+    double worst_residual = 0;
+    for (double sd : seeds) {
+      const auto smp = cal::make_sample<D>(pd, n, std::uint64_t(sd));
+      std::vector<double> factor;
+      if (m_w > 0) factor = beamdem::weibull_factors<double>(smp.pairs.size(), m_w, std::uint64_t(sd));
+      cal::strength_options so;
+      const auto r = cal::tension_strength(smp, E_mu, r_mu, factor, so);
+      peak.push_back(r.peak_ratio);
+      first.push_back(r.first_ratio);
+      sf.push_back(cal::beam_strength_for(sigma_t, r));
+      worst_residual = std::max(worst_residual, r.worst_residual);
+      std::printf("  seed %g: %d particles, %zu bonds; sigma_peak / sigma_f = %.5f after %ld broken beams (first failure at %.5f), "
+                  "%ld events, %lld relax steps, %.1f s -> sigma_f = %.6g Pa\n",
+                  sd, int(smp.p.size()), smp.pairs.size(), r.peak_ratio, r.events_to_peak, r.first_ratio, r.events,
+                  (long long)r.steps, r.seconds, sf.back());
+      std::fflush(stdout);
+    }
+    auto mean = [](const std::vector<double>& v) {
+      double m = 0;
+      for (double x : v) m += x / double(v.size());
+      return m;
+    };
+    auto sdev = [&](const std::vector<double>& v) {
+      const double m = mean(v);
+      double q = 0;
+      for (double x : v) q += (x - m) * (x - m);
+      return v.size() > 1 ? std::sqrt(q / double(v.size() - 1)) : 0.0;
+    };
+    const double ratio = mean(peak), sigma_f = sigma_t / ratio;
+    std::printf("sigma_peak / sigma_f = %.5f +- %.5f (sd over %zu seeds, CV %.3f); first failure %.5f; "
+                "sigma_f = sigma_t / ratio = %.6g Pa\n",
+                ratio, sdev(peak), seeds.size(), sdev(peak) / ratio, mean(first), sigma_f);
+    out.set("E_mu", E_mu).set("r_mu", r_mu).set("sigma_t", sigma_t).set("weibull_m", m_w).set("seeds", seeds);
+    out.set("peak_ratio", ratio).set("peak_ratio_sd", sdev(peak)).set("peak_ratios", peak).set("first_ratio", mean(first));
+    out.set("sigma_f", sigma_f).set("sigma_f_seeds", sf).set("worst_residual", worst_residual);
     out.set("wall_seconds", seconds_since(t0));
     if (!json.empty()) out.write(json);
     return 0;

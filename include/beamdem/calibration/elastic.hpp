@@ -322,6 +322,23 @@ struct smooth_platens {
   }
 };
 
+/// The tension test's set-up shared by elastic_test and tension_strength: relaxation
+/// masses (m_i proportional to R_i, file comment) and the two platen layers, the particles
+/// within `end_layer` mean diameters of the faces normal to `axis`.
+template <int D>
+void set_up_tension(particles<space<D, double>>& p, smooth_platens<space<D, double>>& pl, const sample<D>& smp, int axis,
+                    double end_layer) {
+  const double Rm = smp.mean_radius, layer = end_layer * 2 * Rm;
+  pl.axis = axis;
+  for (index i = 0; i < p.size(); ++i) {
+    const double R = p.radius(i), m = 1500.0 * 4.0 / 3.0 * std::numbers::pi * Rm * Rm * R;
+    p.set_mass(i, m, 0.4 * m * R * R);
+    if (smp.p.x(axis, i) - smp.lo(axis) < layer) pl.lo.push_back(i);
+    else if (smp.hi(axis) - smp.p.x(axis, i) < layer) pl.hi.push_back(i);
+  }
+  if (pl.lo.empty() || pl.hi.empty()) beamdem::detail::fail("calibration: a platen layer holds no particle");
+}
+
 inline void check_options(const elastic_options& o, int D) {
   if (o.axis < 0 || o.axis >= D) beamdem::detail::fail("calibration: axis = ", o.axis, " must lie in [0, ", D, ")");
   if (!(std::abs(o.strain) > 0 && std::abs(o.strain) <= 1e-2))
@@ -353,16 +370,7 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
   auto& bf = s.template get<bond_forces<law>>();
   bf.connect(s.p, smp.pairs);
   auto& pl = s.template get<platens>();
-  pl.axis = a;
-  const double layer = o.end_layer * 2 * Rm;
-  for (index i = 0; i < n; ++i) {
-    // mass scaling for the relaxation (file comment)
-    const double R = s.p.radius(i), m = 1500.0 * 4.0 / 3.0 * std::numbers::pi * Rm * Rm * R;
-    s.p.set_mass(i, m, 0.4 * m * R * R);
-    if (smp.p.x(a, i) - smp.lo(a) < layer) pl.lo.push_back(i);
-    else if (smp.hi(a) - smp.p.x(a, i) < layer) pl.hi.push_back(i);
-  }
-  if (pl.lo.empty() || pl.hi.empty()) beamdem::detail::fail("calibration: a platen layer holds no particle");
+  detail::set_up_tension(s.p, pl, smp, a, o.end_layer);
   // affine start: eps along a, -0.25 eps laterally
   const double eps = o.strain;
   for (index i = 0; i < n; ++i)
