@@ -162,7 +162,7 @@ void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, d
   fo.sprung_platens = a.sprung;
   bd::diametral_fracture<Sp, bd::max_tensile_stress<double>, Extra...> f(test, std::move(crit), fo, std::move(extra)...);
   std::printf("\n  to failure   beam strength sigma_f = %.4g Pa%s, %s platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
-              a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "", a.sprung ? "sprung (uniform pressure)" : "rigid",
+              a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "", a.sprung ? "sprung (uniform traction)" : "rigid",
               f.platen_speed(), a.rate, f.transit_time());
   progress_bar bar("loading");
   const auto r = f.run([&](const bd::fracture_point& q) {
