@@ -4,6 +4,9 @@
 //   failure_max_tensile_3d_double/threads:<n> cohesive_beam<Sp, max_tensile_stress>, strength
 //                                             never reached: the cost of evaluating sigma
 //                                             every step and of the breakage count
+//   failure_local_3d_double/threads:<n>       cohesive_beam<Sp, local_tensile_stress>, 2 rings,
+//                                             strength never reached: the Zhou tensors, the
+//                                             halo passes and n . sigma . n per beam
 // Same cluster as beam_kernel (about 1 million bonds). items_per_second = bond-steps/s.
 #include "bench_support.hpp"
 
@@ -60,6 +63,10 @@ int main(int argc, char** argv) {
   bb::register_threads("failure_max_tensile_3d_double", [](benchmark::State& st, int t) {
     kernel(st, t, cohesive_beam<Sp, max_tensile_stress<double>>(params.E_mu, params.r_mu, 0.3,
                                                                  max_tensile_stress<double>(1e30)));
+  });
+  bb::register_threads("failure_local_3d_double", [](benchmark::State& st, int t) {
+    kernel(st, t, cohesive_beam<Sp, local_tensile_stress<double>>(params.E_mu, params.r_mu, 0.3,
+                                                                   local_tensile_stress<double>(1e30, 0.64, 1.0, 2)));
   });
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -13,6 +13,7 @@
 #include <beamdem/detail/parallel.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/laws/failure.hpp>
+#include <beamdem/stress/zhou.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -64,7 +65,10 @@ struct bond_forces {
     constexpr bool damped = Scene::template has<rayleigh_damping<Sp>>;
     S beta = S(0);
     if constexpr (damped) beta = s.template get<rayleigh_damping<Sp>>().beta;
-    if constexpr (Law::can_break) {
+    if constexpr (local_criterion) {
+      compute_bond_loads<damped>(s.p, beta);
+      if (check_local_stress(s.p) > 0) record_breakages(s.p, s.time);
+    } else if constexpr (Law::can_break) {
       if (compute_bond_loads<damped>(s.p, beta) > 0) record_breakages(s.p, s.time);
     } else {
       compute_bond_loads<damped>(s.p, beta);
@@ -73,6 +77,10 @@ struct bond_forces {
   }
 
   index broken_count() const { return static_cast<index>(broken_log.size()); }
+
+  /// Whether the criterion reads the local stress (local_tensile_stress): it is then
+  /// checked after the bond loop, over all bonds at once, not per bond inside it.
+  static constexpr bool local_criterion = requires { Law::failure_type::local_stress; };
 
   /// Loop 1: loads of every bond (broken bonds carry none). With a failure criterion, a
   /// beam whose stresses reach its strength is flagged (state.broken = 1 + mode) and
@@ -91,7 +99,7 @@ struct bond_forces {
       const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       const auto d = Law::deform(st, x.col(i), x.col(j), q.col(i), q.col(j));
       out = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
-      if constexpr (Law::can_break) {
+      if constexpr (Law::can_break && !local_criterion) {
         const failure_mode m = law.failure.check(k, Law::stresses(st, d, out));
         if (m != failure_mode::none) {
           st.broken = static_cast<std::uint8_t>(1 + static_cast<int>(m));
@@ -154,6 +162,75 @@ struct bond_forces {
                                                               const S* v, bond_load<Sp>* o, S (*nl)[4]) {
     Law::template batch_loads<detail::batch_width<S>>(st, e, v, v, o, nl);
   };
+
+  /// The local tensile stress criterion, after the bond loop: the Zhou tensor M_k and the
+  /// volume V_k = v_k / phi of every particle, summed over `smoothing` rings of unbroken
+  /// bonds, give each particle's local stress sum M / sum V; a beam whose n . sigma_b . n
+  /// (sigma_b the mean of its ends' stresses) reaches its strength is flagged and its load
+  /// of this evaluation dropped. Loads are those just computed (their damping part, if any,
+  /// included). Returns the number of newly broken beams.
+  std::int64_t check_local_stress(const particles<Sp>& p) {
+    constexpr int D = Sp::dim;
+    using tensor = stress_tensor<D>;
+    const auto& crit = law.failure;
+    const std::size_t n = static_cast<std::size_t>(p.size());
+    local_M_.resize(n);
+    local_V_.resize(n);
+    detail::parallel_for(p.size(), [&](std::int64_t pi) {
+      tensor m = tensor::Zero();
+      for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+        const index k = b.entry[static_cast<std::size_t>(e)] >> 1;
+        const auto& ends = b.ends[static_cast<std::size_t>(k)];
+        const vector d = p.x.col(ends[1]) - p.x.col(ends[0]);
+        const vector f_on_0 = -b.load[static_cast<std::size_t>(k)].f;
+        m += bond_dipole(f_on_0, d);  // the same dipole at both ends
+      }
+      local_M_[static_cast<std::size_t>(pi)] = m / 2;
+      const double r = double(p.radius(pi));
+      local_V_[static_cast<std::size_t>(pi)] =
+          (D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r * crit.thickness) / crit.phi;
+    });
+    for (int pass = 0; pass < crit.smoothing; ++pass) {
+      smooth_M_.resize(n);
+      smooth_V_.resize(n);
+      // each pass adds the neighbours' sums of the previous one: the halo grows by a ring
+      detail::parallel_for(p.size(), [&](std::int64_t pi) {
+        tensor m = local_M_[static_cast<std::size_t>(pi)];
+        double v = local_V_[static_cast<std::size_t>(pi)];
+        for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+          const index code = b.entry[static_cast<std::size_t>(e)];
+          const auto& st = b.state[static_cast<std::size_t>(code >> 1)];
+          if (st.broken) continue;
+          const index o = b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1];
+          m += local_M_[static_cast<std::size_t>(o)];
+          v += local_V_[static_cast<std::size_t>(o)];
+        }
+        smooth_M_[static_cast<std::size_t>(pi)] = m;
+        smooth_V_[static_cast<std::size_t>(pi)] = v;
+      });
+      std::swap(local_M_, smooth_M_);
+      std::swap(local_V_, smooth_V_);
+    }
+    return detail::ordered_sum<std::int64_t>(b.size(), 0, [&](std::int64_t k) -> std::int64_t {
+      auto& st = b.state[static_cast<std::size_t>(k)];
+      if (st.broken) return 0;
+      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const tensor sb = (local_M_[static_cast<std::size_t>(i)] / local_V_[static_cast<std::size_t>(i)] +
+                         local_M_[static_cast<std::size_t>(j)] / local_V_[static_cast<std::size_t>(j)]) / 2;
+      Eigen::Matrix<double, D, 1> u = (p.x.col(j) - p.x.col(i)).template cast<double>();
+      u /= u.norm();
+      const failure_mode m = crit.check_local(k, S(u.dot(sb * u)));
+      if (m == failure_mode::none) return 0;
+      st.broken = static_cast<std::uint8_t>(1 + static_cast<int>(m));
+      b.load[static_cast<std::size_t>(k)] = bond_load<Sp>{};
+      return 1;
+    });
+  }
+
+  /// Local stress of every particle from the last check_local_stress() (Pa), for output.
+  stress_tensor<Sp::dim> local_stress(index i) const {
+    return local_M_[static_cast<std::size_t>(i)] / local_V_[static_cast<std::size_t>(i)];
+  }
 
   /// Records the beams flagged in the last evaluation (state.broken in 2..3), in bond
   /// order, with the strain energy they held; marks them recorded (bit 7).
@@ -251,6 +328,10 @@ struct bond_forces {
   S omega_max(const Scene& s) const {
     return S(2) / stable_dt(s);
   }
+
+private:
+  std::vector<stress_tensor<Sp::dim>> local_M_, smooth_M_;  // local criterion: Zhou tensors, halo sums
+  std::vector<double> local_V_, smooth_V_;                  // and volumes
 };
 
 }  // namespace beamdem

@@ -72,6 +72,40 @@ struct tensile_shear {
   }
 };
 
+/// Local tensile stress criterion (Rankine on the continuum stress across the beam): the
+/// beam (i, j) breaks when n . sigma_b . n >= sigma_f, n the unit branch vector and
+/// sigma_b = (sigma_i + sigma_j) / 2 the mean of its two ends' local stresses. The local
+/// stress of particle i is a small halo of bonds: sigma_i = sum_k M_k / sum_k V_k over i
+/// and its bonded neighbours out to `smoothing` bonds (0: i alone), with M_k the Zhou
+/// tensor (stress/zhou.hpp) and V_k = v_k / phi the particle's share of the body. A beam
+/// sees the body's tension across it, not its own bending, so a compressed region (both
+/// principal stresses negative, as under the load of a diametral test) does not break;
+/// bending and shear of single beams do not count. bond_forces evaluates it after the
+/// bond loop, from the loads of that evaluation (docs/model.md, "Beam failure").
+template <class S>
+struct local_tensile_stress {
+  static constexpr bool enabled = true;
+  static constexpr bool local_stress = true;
+  S sigma_f;
+  double phi;             ///< solid fraction of the body
+  double thickness;       ///< 2D: thickness of the body (m), the disc volumes' depth; 3D: unused
+  int smoothing;          ///< bond rings of the local halo
+  std::vector<S> factor;  ///< empty, or one factor per bond
+
+  local_tensile_stress(S sigma_f_, double phi_, double thickness_ = 1, int smoothing_ = 3)
+      : sigma_f(sigma_f_), phi(phi_), thickness(thickness_), smoothing(smoothing_) {
+    require_positive("local_tensile_stress: strength sigma_f (Pa)", sigma_f_);
+    if (!(phi_ > 0 && phi_ <= 1)) detail::fail("local_tensile_stress: solid fraction phi = ", phi_, " must lie in (0, 1]");
+    require_positive("local_tensile_stress: thickness (m)", thickness_);
+    if (!(smoothing_ >= 0 && smoothing_ <= 8))
+      detail::fail("local_tensile_stress: smoothing = ", smoothing_, " bond rings must lie in [0, 8]");
+  }
+  failure_mode check_local(std::int64_t bond, S sigma_n) const {
+    const S limit = factor.empty() ? sigma_f : sigma_f * factor[static_cast<std::size_t>(bond)];
+    return sigma_n >= limit ? failure_mode::tension : failure_mode::none;
+  }
+};
+
 /// Per-bond strength factors drawn from a Weibull distribution of modulus m and unit
 /// mean, reproducible from the seed (inverse transform of splitmix64 draws, so the
 /// sequence does not depend on the standard library's distributions).
