@@ -103,6 +103,16 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --sprung-platens 
 if(rc EQUAL 0 OR NOT err MATCHES "--sprung-platens needs --to-failure and --contacts")
   message(FATAL_ERROR "--sprung-platens without --contacts should be refused; got status ${rc}: ${err}")
 endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --criterion rankine --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--criterion rankine: must be beam or local")
+  message(FATAL_ERROR "--criterion rankine should be refused; got status ${rc}: ${err}")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --stop-after -1 --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--stop-after -1: must be >= 0")
+  message(FATAL_ERROR "--stop-after -1 should be refused; got status ${rc}: ${err}")
+endif()
 # an equilibrium out of reach within the step budget is an error naming both
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --tol 1e-8 --max-steps 300 --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -3,11 +3,14 @@
 # beam strengths (issue 6, docs/strength.md): runs the main job to failure on small 2D
 # discs (rigid platens, no contacts, the default beam strength and loading rate), then
 # tabulates and plots them (scripts/strength_table.py -> docs/img/strength_*.png).
+# Crack initiation against lambda: the local tensile stress criterion (contact half-angle
+# 0.17, stopped after 10 broken beams): the first-failure load against 1 / K0.
 #
 #   scripts/strength_sweep.sh [BUILD_DIR] [OUT_DIR] [PARTICLES] [SEEDS]
 #
 # Defaults: build/release, BUILD_DIR/strength, 3000, "1 2 3" (lambda: 6 x 3 runs; Weibull:
-# 5 moduli x 5 seeds; about 25 minutes on one core). A run whose JSON exists is kept.
+# 5 moduli x 5 seeds; initiation: 6 x 3 runs; about 16 minutes on one core). A run whose
+# JSON exists is kept.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -25,6 +28,11 @@ run() {
 }
 for s in $seeds; do
   for l in 0 0.1 0.2 0.3 0.4 0.5; do run "lambda_n${n}_l${l}_s${s}" --lambda "$l" --seed "$s"; done
+done
+for s in $seeds; do
+  for l in 0 0.1 0.2 0.3 0.4 0.5; do
+    run "initiation_n${n}_l${l}_s${s}" --lambda "$l" --seed "$s" --criterion local --sigma-f 2e4 --alpha 0.17 --stop-after 10
+  done
 done
 for s in 1 2 3 4 5; do
   for m in 0 3 6 12 24; do run "weibull_n${n}_m${m}_s${s}" --weibull-m "$m" --seed "$s"; done

@@ -12,6 +12,9 @@ those of the disc without a hole, beside 1 / K0 of the ring: the ratio if the ta
 when the tension at the hole's edge (K0, at P0 on the loading diameter) reached the
 tension that breaks the disc without a hole at its centre (sigma_yy* = 1).
 Each run's first broken beam is placed at the zones, the hole or the bulk.
+Crack initiation (OUT_DIR/initiation_n<N>_l<lambda>_s<seed>.json, the local tensile
+stress criterion, stopped after 10 broken beams): the same first-failure ratio, with the
+place of the first break.
 Weibull: the coefficient of variation of F_max and F_first over seeds against m (m = 0:
 all beams equal, the scatter of the packing alone).
 """
@@ -74,6 +77,23 @@ def main():
     out, n = sys.argv[1], sys.argv[2]
     lam = load(os.path.join(out, f"lambda_n{n}_l*_s*.json"), r"_l([0-9.]+)_s\d+\.json$")
     wei = load(os.path.join(out, f"weibull_n{n}_m*_s*.json"), r"_m([0-9.]+)_s\d+\.json$")
+    ini = load(os.path.join(out, f"initiation_n{n}_l*_s*.json"), r"_l([0-9.]+)_s\d+\.json$")
+    rows_i = {}
+    if 0.0 in ini:
+        f0 = mean([j["F_first"] for j in ini[0.0]])
+        print(f"Crack initiation against lambda, local tensile stress criterion ({n} discs, alpha 0.17, "
+              f"{len(ini[0.0])} seeds; ratios to lambda = 0)\n")
+        print("| lambda | seeds | F_first (N) | sd | F_first / F_first(0) | 1 / K0 ring | ratio x K0 | first break (per seed) | wall (s) |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for l in sorted(ini):
+            js = ini[l]
+            Ff = [j["F_first"] for j in js]
+            k0 = mean([j["K0_theory"] for j in js]) if l > 0 else 1.0
+            rows_i[l] = mean(Ff) / f0
+            print(f"| {l:g} | {len(js)} | {mean(Ff):.2f} | {sd(Ff):.2f} | {mean(Ff) / f0:.3f} | "
+                  f"{(f'{1 / k0:.3f}' if l > 0 else '1')} | {mean(Ff) / f0 * k0:.2f} | "
+                  f"{', '.join(j['first_break'] for j in js)} | {mean([j['wall_seconds'] for j in js]):.0f} |")
+        print()
     rows_l = []
     if 0.0 in lam:
         F0 = mean([j["F_max"] for j in lam[0.0]])
@@ -119,6 +139,9 @@ def main():
         ls = [r[0] for r in rows_l]
         ax.errorbar(ls, [r[1] for r in rows_l], yerr=[0 if math.isnan(r[2]) else r[2] for r in rows_l], marker="o", capsize=3, label="F_max / F_max(0), DEM")
         ax.plot(ls, [r[3] for r in rows_l], "s--", label="F_first / F_first(0), DEM")
+        if rows_i:
+            li = sorted(rows_i)
+            ax.plot(li, [rows_i[l] for l in li], "^-", color="C2", label="F_first / F_first(0), local criterion")
         ax.plot(ls, [r[4] for r in rows_l], "k:", label="1 / K0 (ring)")
         ax.set_xlabel("lambda = a / R")
         ax.set_ylabel("breaking load / without hole")

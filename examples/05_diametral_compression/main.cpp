@@ -87,7 +87,12 @@ const char* usage =
     "                   illustrative, not calibrated)\n"
     "  --weibull-m M    per-beam strengths from a unit-mean Weibull law of modulus M\n"
     "                   (default 0: all beams equal)\n"
+    "  --criterion C    beam failure criterion for --to-failure: beam (the beam's own\n"
+    "                   N/S + |M| a/I, default) or local (the local stress across the beam,\n"
+    "                   n . sigma . n, over --smoothing bond rings; docs/model.md)\n"
+    "  --smoothing K    bond rings of the local criterion's stress halo (default 3)\n"
     "  --rate X         platen displacement / R per wave transit (default 2e-5)\n"
+    "  --stop-after N   with --to-failure: stop once N beams broke (initiation studies)\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
     "  --sprung-platens with --to-failure and --contacts: push the contact zones through\n"
@@ -104,6 +109,9 @@ struct args {
   bool to_failure = false, contacts = false, sprung = false;
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
+  std::string criterion = "beam";
+  long stop_after = 0;
+  int smoothing = 3;
   std::string out = "out/diametral_compression", json;
 };
 
@@ -151,19 +159,19 @@ void append_vtk_scalars(const std::string& path, const std::vector<std::pair<std
 }
 
 /// The run to failure of the same tablet (scenes/diametral_fracture.hpp).
-template <int D, class... Extra>
-void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
-                   Extra... extra) {
+template <int D, class Crit, class... Extra>
+void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+                  Crit crit, Extra... extra) {
   using Sp = bd::space<D, double>;
-  bd::max_tensile_stress<double> crit(a.sigma_f);
   if (a.weibull_m != 0) crit.factor = bd::weibull_factors<double>(test.network().pairs.size(), a.weibull_m, a.o.seed);
   bd::fracture_options fo;
   fo.rate = a.rate;
   fo.sprung_platens = a.sprung;
-  bd::diametral_fracture<Sp, bd::max_tensile_stress<double>, Extra...> f(test, std::move(crit), fo, std::move(extra)...);
-  std::printf("\n  to failure   beam strength sigma_f = %.4g Pa%s, %s platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
-              a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "", a.sprung ? "sprung (uniform traction)" : "rigid",
-              f.platen_speed(), a.rate, f.transit_time());
+  fo.stop_after_broken = a.stop_after;
+  bd::diametral_fracture<Sp, Crit, Extra...> f(test, std::move(crit), fo, std::move(extra)...);
+  std::printf("\n  to failure   %s strength sigma_f = %.4g Pa%s, %s platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
+              a.criterion == "local" ? "local tensile stress" : "beam", a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "",
+              a.sprung ? "sprung (uniform traction)" : "rigid", f.platen_speed(), a.rate, f.transit_time());
   progress_bar bar("loading");
   const auto r = f.run([&](const bd::fracture_point& q) {
     char extra_s[96];
@@ -195,8 +203,26 @@ void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, d
   js.set("F_max", r.F_max).set("sigma_t", r.sigma_t).set("broken_bonds", static_cast<long long>(r.broken_bonds));
   js.set("energy_balance_error", r.energy_balance_error).set("F_first", r.F_first).set("failed", r.failed);
   js.set("delta_at_peak", r.delta_at_peak).set("sigma_f", a.sigma_f).set("weibull_m", a.weibull_m).set("rate", a.rate);
-  js.set("platens", a.sprung ? "sprung" : "rigid");
+  js.set("platens", a.sprung ? "sprung" : "rigid").set("criterion", a.criterion);
+  if (a.criterion == "local") js.set("smoothing", static_cast<long long>(a.smoothing));
   js.set("contacts", a.contacts).set("fracture_steps", static_cast<long long>(r.steps)).set("fracture_seconds", r.seconds);
+}
+
+/// The run to failure with the criterion the options name.
+template <int D, class... Extra>
+void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+                   Extra... extra) {
+  if (a.criterion == "beam") return fracture_run<D>(a, test, js, bd::max_tensile_stress<double>(a.sigma_f), std::move(extra)...);
+  // the local stress's volumes: each particle's share of the body at its measured solid fraction
+  const auto& o = test.options();
+  const auto p = test.reference_particles();
+  double v = 0;
+  for (bd::index i = 0; i < p.size(); ++i) {
+    const double r = p.radius(i);
+    v += D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r * o.h;
+  }
+  const double phi = v / (std::numbers::pi * o.R * o.R * (1 - o.lambda * o.lambda) * o.h);
+  return fracture_run<D>(a, test, js, bd::local_tensile_stress<double>(a.sigma_f, phi, o.h, a.smoothing), std::move(extra)...);
 }
 
 template <int D>
@@ -527,6 +553,9 @@ int main(int argc, char** argv) {
   a.sigma_f = cl.get("sigma-f", a.sigma_f);
   a.weibull_m = cl.get("weibull-m", a.weibull_m);
   a.rate = cl.get("rate", a.rate);
+  a.criterion = cl.get("criterion", a.criterion);
+  a.stop_after = static_cast<long>(cl.get_int("stop-after", 0));
+  a.smoothing = static_cast<int>(cl.get_int("smoothing", a.smoothing));
   a.contacts = cl.has("contacts");
   a.single = cl.has("float");
   cl.check_unknown();
@@ -542,6 +571,14 @@ int main(int argc, char** argv) {
   if (a.sprung && !(a.to_failure && a.contacts)) {
     std::fprintf(stderr, "error: --sprung-platens needs --to-failure and --contacts (a loaded particle that loses its "
                          "beams would otherwise be pushed through the tablet)\n");
+    return 2;
+  }
+  if (a.stop_after < 0) {
+    std::fprintf(stderr, "error: --stop-after %ld: must be >= 0\n", a.stop_after);
+    return 2;
+  }
+  if (a.criterion != "beam" && a.criterion != "local") {
+    std::fprintf(stderr, "error: --criterion %s: must be beam or local\n", a.criterion.c_str());
     return 2;
   }
   if (a.single && a.to_failure) {

@@ -2,9 +2,11 @@
 // small 2D disc: the energy balance W = U + K + D + E_b closes at every output point, the
 // run ends with a load drop and never produces NaN, the peak load is proportional to the
 // beam strength (linear elastic up to the first failures, quasi-static loading), runs are
-// reproducible, and bad options are errors.
+// reproducible, the local tensile stress criterion starts the crack in the central
+// tension band, and bad options are errors.
 #include "test_support.hpp"
 
+#include <beamdem/analytic/brazilian_disc.hpp>
 #include <beamdem/effects/contacts.hpp>
 #include <beamdem/scenes/diametral_fracture.hpp>
 
@@ -141,6 +143,53 @@ TEST_CASE("diametral_fracture: the first-failure load is proportional to the bea
   REQUIRE(!a.bonds_effect().broken_log.empty());
   REQUIRE(!b.bonds_effect().broken_log.empty());
   CHECK(a.bonds_effect().broken_log.front().bond == b.bonds_effect().broken_log.front().bond);
+}
+
+TEST_CASE("diametral_fracture: with the local tensile stress criterion the crack starts in the central tension band",
+          "[scenes][fracture][local]") {
+  // Hondros (arc load, the scene's contact half-angle) puts the largest principal tension
+  // sigma_1 at the centre and keeps it within 12 % of that along the middle half of the
+  // loading diameter; it is compressive near the loads, where the beam criterion
+  // (max_tensile_stress) breaks its first beams (docs/strength.md). Here, for three
+  // packings: the first broken beam lies where sigma_1 >= 0.75 of its maximum, and the first
+  // 30 run along the loading diameter (mean |y| < 0.1 R, every |y| < 0.3 R) in its central
+  // part (mean |x| < 0.4 R).
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    auto o = tablet_2d(3000);
+    o.seed = seed;
+    o.alpha = 0.17;
+    const diametral_compression<Sp> t(o);
+    const auto& p0 = t.reference_particles();
+    double area = 0;
+    for (beamdem::index i = 0; i < p0.size(); ++i) area += std::numbers::pi * p0.radius(i) * p0.radius(i);
+    const double R = o.R, phi = area / (std::numbers::pi * R * R);
+    fracture_options fo;
+    fo.stop_after_broken = 30;
+    diametral_fracture<Sp, local_tensile_stress<double>> f(t, local_tensile_stress<double>(2e4, phi, o.h, 3), fo);
+    const auto r = f.run();
+    const auto& log = f.bonds_effect().broken_log;
+    REQUIRE(log.size() >= 30);
+    const analytic::brazilian_disc<double> hondros(R, o.h, 1.0, t.alpha());
+    const auto sigma_1 = [&](double x, double y) {
+      const auto s = hondros.normalised_stress(x, y);
+      return 0.5 * (s.xx + s.yy) + std::hypot(0.5 * (s.xx - s.yy), s.xy);
+    };
+    const double s1_max = sigma_1(0, 0);
+    double mean_x = 0, mean_y = 0, max_y = 0;
+    for (std::size_t k = 0; k < 30; ++k) {
+      const double ax = std::abs(double(log[k].position(0))) / R, ay = std::abs(double(log[k].position(1))) / R;
+      mean_x += ax / 30, mean_y += ay / 30, max_y = std::max(max_y, ay);
+    }
+    const double x1 = double(log[0].position(0)), y1 = double(log[0].position(1));
+    INFO("seed " << seed << ": first break at (" << x1 / R << ", " << y1 / R << ") R, sigma_1 / max "
+                 << sigma_1(x1, y1) / s1_max << ", F_first " << r.F_first << " N; first 30: mean |x| " << mean_x
+                 << " R, mean |y| " << mean_y << " R, max |y| " << max_y << " R");
+    CHECK(sigma_1(x1, y1) >= 0.75 * s1_max);
+    CHECK(mean_y < 0.1);
+    CHECK(max_y < 0.3);
+    CHECK(mean_x < 0.4);
+    CHECK(r.energy_balance_error < 0.02);
+  }
 }
 
 TEST_CASE("diametral_fracture: runs are reproducible", "[scenes][fracture]") {
