@@ -137,8 +137,8 @@ def main():
     if rows_l:
         fig, ax = plt.subplots(figsize=(5.5, 4))
         ls = [r[0] for r in rows_l]
-        ax.errorbar(ls, [r[1] for r in rows_l], yerr=[0 if math.isnan(r[2]) else r[2] for r in rows_l], marker="o", capsize=3, label="F_max / F_max(0), DEM")
-        ax.plot(ls, [r[3] for r in rows_l], "s--", label="F_first / F_first(0), DEM")
+        ax.errorbar(ls, [r[1] for r in rows_l], yerr=[0 if math.isnan(r[2]) else r[2] for r in rows_l], marker="o", capsize=3, label="F_max / F_max(0), beam criterion")
+        ax.plot(ls, [r[3] for r in rows_l], "s--", label="F_first / F_first(0), beam criterion")
         if rows_i:
             li = sorted(rows_i)
             ax.plot(li, [rows_i[l] for l in li], "^-", color="C2", label="F_first / F_first(0), local criterion")
