@@ -113,6 +113,11 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --stop-after -1 -
 if(rc EQUAL 0 OR NOT err MATCHES "--stop-after -1: must be >= 0")
   message(FATAL_ERROR "--stop-after -1 should be refused; got status ${rc}: ${err}")
 endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --criterion local --smoothing 9 --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--smoothing 9: the local criterion's bond rings must lie in \\[0, 8\\]")
+  message(FATAL_ERROR "--smoothing 9 should be refused; got status ${rc}: ${err}")
+endif()
 # an equilibrium out of reach within the step budget is an error naming both
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --tol 1e-8 --max-steps 300 --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -181,9 +181,11 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
   bar.done();
   std::printf("               F_max = %.6g N at delta = %.4g m (first failure at F = %.6g N), sigma_t = F_max / (pi R h) = %.6g Pa\n",
               r.F_max, r.delta_at_peak, r.F_first, r.sigma_t);
+  const char* end = r.failed ? "load dropped below half the peak"
+                    : (a.stop_after > 0 && r.broken_bonds >= a.stop_after) ? "stopped at --stop-after"
+                                                                            : "no failure up to max_strain";
   std::printf("               %ld broken beams (%.2f %%), %s; energy balance |W - (U + K + D + E_b)| / W <= %.2e at every output\n",
-              r.broken_bonds, 100 * r.broken_fraction, r.failed ? "load dropped below half the peak" : "no failure up to max_strain",
-              r.energy_balance_error);
+              r.broken_bonds, 100 * r.broken_fraction, end, r.energy_balance_error);
   std::printf("               %ld steps of %.3g s (dt_crit %.3g s), %.1f s\n", r.steps, r.dt, r.dt_crit, r.seconds);
   bd::io::csv_table curve({"time", "delta", "F", "W", "U", "K", "D", "E_broken", "broken", "balance_error"});
   for (const auto& q : r.curve)
@@ -575,6 +577,10 @@ int main(int argc, char** argv) {
   }
   if (a.stop_after < 0) {
     std::fprintf(stderr, "error: --stop-after %ld: must be >= 0\n", a.stop_after);
+    return 2;
+  }
+  if (a.smoothing < 0 || a.smoothing > 8) {
+    std::fprintf(stderr, "error: --smoothing %d: the local criterion's bond rings must lie in [0, 8]\n", a.smoothing);
     return 2;
   }
   if (a.criterion != "beam" && a.criterion != "local") {
