@@ -107,12 +107,16 @@ TEST_CASE("weibull_factors: unit mean, the modulus sets the scatter, reproducibl
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("failure: a breakage cascade stays finite and conserves momentum", "[laws][failure]",
-                       ((int D), D), 2, 3) {
-  using Sp = space<D, double>;
-  using law = cohesive_beam<Sp, max_tensile_stress<double>>;
+namespace {
+
+/// An exploding lattice cluster (radial velocity, strain rate 2000/s) whose beams break
+/// within a few steps under `crit`, integrated at dt_fraction of the critical step.
+template <class Sp, class Crit>
+void check_cascade(Crit crit, double dt_fraction) {
+  constexpr int D = Sp::dim;
+  using law = cohesive_beam<Sp, Crit>;
   test::lattice_cluster<Sp> c(D == 2 ? 80 : 18, D == 2 ? 80 : 18, 18, 2e-3, 1500, 12, 0.1);
-  scene<Sp, bond_forces<law>> s{c.p, bond_forces<law>(law(2e9, 0.5, 0.3, max_tensile_stress<double>(2e6)))};
+  scene<Sp, bond_forces<law>> s{c.p, bond_forces<law>(law(2e9, 0.5, 0.3, std::move(crit)))};
   auto& bf = s.template get<bond_forces<law>>();
   bf.connect(s.p, c.pairs);
   // an explosive radial velocity field: strain rate 2000/s breaks the beams within a few steps
@@ -127,7 +131,7 @@ TEMPLATE_TEST_CASE_SIG("failure: a breakage cascade stays finite and conserves m
   const auto P0 = momentum();
   double pscale = 0;
   for (beamdem::index i = 0; i < s.p.size(); ++i) pscale += s.p.mass(i) * s.p.v.col(i).norm();
-  velocity_verlet vv(s, 0.5 * s.critical_dt());
+  velocity_verlet vv(s, dt_fraction * s.critical_dt());
   vv.run(std::max<std::int64_t>(50, std::int64_t(400 * test::scale())));
   INFO("broken " << bf.broken_count() << " of " << bf.b.size());
   CHECK(bf.broken_count() > 1000);
@@ -138,4 +142,17 @@ TEMPLATE_TEST_CASE_SIG("failure: a breakage cascade stays finite and conserves m
   std::vector<int> seen(static_cast<std::size_t>(bf.b.size()), 0);
   for (const auto& r : bf.broken_log) ++seen[static_cast<std::size_t>(r.bond)];
   CHECK(*std::max_element(seen.begin(), seen.end()) == 1);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("failure: a breakage cascade stays finite and conserves momentum", "[laws][failure]",
+                       ((int D), D), 2, 3) {
+  check_cascade<space<D, double>>(max_tensile_stress<double>(2e6), 0.5);
+}
+
+TEMPLATE_TEST_CASE_SIG("failure: a local tensile stress cascade at 0.95 of the critical step stays finite and conserves momentum",
+                       "[laws][failure][local]", ((int D), D), 2, 3) {
+  // 2D: a monolayer as thick as the lattice spacing
+  check_cascade<space<D, double>>(local_tensile_stress<double>(5e5, 0.6, 2e-3, 3), 0.95);
 }
