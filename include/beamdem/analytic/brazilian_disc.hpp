@@ -24,6 +24,7 @@
 
 #include <beamdem/core/error.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -284,26 +285,47 @@ struct halo_mean {
   S area;                  ///< area of (halo disc) /\ (body) [m^2]
 };
 
-/// Average of `field(x, y) -> plane_stress<S>` over the intersection of the halo disc
-/// (centre (cx, cy), radius R_h) with `body`. Quadrature: polar about the centre, angles
-/// split where the halo circle meets the rim or the hole, at the hole's tangent directions
-/// and at the load points (+-R, 0); adaptive Gauss-Kronrod in angle and in radius.
-/// `stress_scale` [field units] sets the absolute accuracy: rel_tol * stress_scale on the mean.
-/// The 1/r singularity of a point load on the rim is integrable and handled (less tightly).
-template <std::floating_point S, class Field>
-halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R_h, S stress_scale,
-                          S rel_tol = S(1e-10)) {
-  const char* who = "analytic::halo_average";
+namespace detail {
+
+/// Running integral, over part of a halo, of what the boundary-corrected (local linear)
+/// estimate needs: sigma, sigma xi, sigma eta and the area moments 1, xi, eta, xi^2,
+/// xi eta, eta^2, with (xi, eta) = (x - c) / R_h and sigma in units of stress_scale.
+template <class S>
+struct halo_moment_sum {
+  plane_stress<S> s, sx, sy;
+  S m0{0}, mx{0}, my{0}, qxx{0}, qxy{0}, qyy{0};
+  halo_moment_sum& operator+=(const halo_moment_sum& o) {
+    s += o.s, sx += o.sx, sy += o.sy;
+    m0 += o.m0, mx += o.mx, my += o.my, qxx += o.qxx, qxy += o.qxy, qyy += o.qyy;
+    return *this;
+  }
+  friend halo_moment_sum operator+(halo_moment_sum x, const halo_moment_sum& y) { return x += y; }
+  friend halo_moment_sum operator*(S k, halo_moment_sum x) {
+    x.s = k * x.s, x.sx = k * x.sx, x.sy = k * x.sy;
+    x.m0 *= k, x.mx *= k, x.my *= k, x.qxx *= k, x.qxy *= k, x.qyy *= k;
+    return x;
+  }
+  friend halo_moment_sum operator-(const halo_moment_sum& x, const halo_moment_sum& y) { return x + S(-1) * y; }
+  S max_abs() const {
+    return std::max({s.max_abs(), sx.max_abs(), sy.max_abs(), std::abs(m0), std::abs(mx), std::abs(my), std::abs(qxx),
+                     std::abs(qxy), std::abs(qyy)});
+  }
+};
+
+/// Integral over the intersection of the halo disc (centre (cx, cy), radius R_h) with
+/// `body` of `value(rho, ex, ey)`, which returns the accumulator of the point
+/// c + rho (ex, ey) already multiplied by the polar weight rho. Quadrature: polar about
+/// the centre, angles split where the halo circle meets the rim or the hole, at the
+/// hole's tangent directions and at the load points (+-R, 0); adaptive Gauss-Kronrod in
+/// angle and in radius, to absolute accuracy ~abs_tol on the accumulator's max-norm.
+template <class S, class Acc, class Value>
+Acc halo_integrate(const Value& value, disc_body<S> body, S cx, S cy, S R_h, S abs_tol, const char* who) {
   if (!(body.R > S(0)) || !std::isfinite(static_cast<double>(body.R)))
     beamdem::detail::fail(who, ": body radius R = ", body.R, " must be finite and > 0");
   if (!(body.a >= S(0) && body.a < body.R))
     beamdem::detail::fail(who, ": hole radius a = ", body.a, " must lie in [0, R = ", body.R, ")");
   if (!(R_h > S(0)) || !std::isfinite(static_cast<double>(R_h)))
     beamdem::detail::fail(who, ": halo radius R_h = ", R_h, " must be finite and > 0");
-  if (!(stress_scale > S(0)) || !std::isfinite(static_cast<double>(stress_scale)))
-    beamdem::detail::fail(who, ": stress_scale = ", stress_scale, " must be finite and > 0");
-  if (!(rel_tol > S(0)) || !(rel_tol < S(1)))
-    beamdem::detail::fail(who, ": rel_tol = ", rel_tol, " must lie in (0, 1)");
   const S dc = std::hypot(cx, cy);
   if (!(dc <= body.R)) beamdem::detail::fail(who, ": halo centre at r = ", dc, " lies outside the body radius R = ", body.R);
 
@@ -332,29 +354,24 @@ halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R
     iv[0] = S(0), iv[1] = top;
     return 1;
   };
-  const S area_scale = pi * std::min(R_h, R) * std::min(R_h, R);
-  const S tol = rel_tol * area_scale;  // on the integral of sigma / stress_scale [m^2]
-  using acc = detail::halo_sum<S>;  // integrates sigma / stress_scale and 1
-  auto ray = [&](S phi) -> acc {
+  auto ray = [&](S phi) -> Acc {
     std::array<S, 4> iv{};
     const int n = intervals(phi, iv);
     const S ex = std::cos(phi), ey = std::sin(phi);
-    acc total;
+    Acc total{};
     for (int k = 0; k < n; ++k) {
       const S lo = iv[static_cast<std::size_t>(2 * k)], hi = iv[static_cast<std::size_t>(2 * k + 1)];
       if (!(hi > lo)) continue;
-      auto g = [&](S rho) -> acc {
-        return {(rho / stress_scale) * field(cx + rho * ex, cy + rho * ey), rho};
-      };
-      total += detail::integrate_gk<S, acc>(g, lo, hi, S(0.05) * tol / (S(2) * pi), 200);
+      auto g = [&](S rho) -> Acc { return value(rho, ex, ey); };
+      total += integrate_gk<S, Acc>(g, lo, hi, S(0.05) * abs_tol / (S(2) * pi), 200);
     }
     return total;
   };
 
   std::vector<S> cuts;
-  detail::circle_crossings(cx, cy, R_h, R, cuts);
+  circle_crossings(cx, cy, R_h, R, cuts);
   if (a > S(0)) {
-    detail::circle_crossings(cx, cy, R_h, a, cuts);
+    circle_crossings(cx, cy, R_h, a, cuts);
     if (dc > a) {  // tangent directions to the hole
       const S phc = std::atan2(-cy, -cx), da = std::asin(a / dc);
       cuts.push_back(phc + da);
@@ -375,11 +392,66 @@ halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R
   cuts.push_back(phi0);
   cuts.push_back(phi0 + S(2) * pi);
   std::sort(cuts.begin(), cuts.end());
-  acc total;
+  Acc total{};
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
-    if (cuts[i + 1] > cuts[i]) total += detail::integrate_gk<S, acc>(ray, cuts[i], cuts[i + 1], S(0.5) * tol / S(cuts.size()), 400);
+    if (cuts[i + 1] > cuts[i]) total += integrate_gk<S, Acc>(ray, cuts[i], cuts[i + 1], S(0.5) * abs_tol / S(cuts.size()), 400);
+  return total;
+}
+
+inline void check_halo_scales(const char* who, double stress_scale, double rel_tol) {
+  if (!(stress_scale > 0) || !std::isfinite(stress_scale))
+    beamdem::detail::fail(who, ": stress_scale = ", stress_scale, " must be finite and > 0");
+  if (!(rel_tol > 0) || !(rel_tol < 1)) beamdem::detail::fail(who, ": rel_tol = ", rel_tol, " must lie in (0, 1)");
+}
+
+}  // namespace detail
+
+/// Average of `field(x, y) -> plane_stress<S>` over the intersection of the halo disc
+/// (centre (cx, cy), radius R_h) with `body` (detail::halo_integrate has the quadrature).
+/// `stress_scale` [field units] sets the absolute accuracy: rel_tol * stress_scale on the mean.
+/// The 1/r singularity of a point load on the rim is integrable and handled (less tightly).
+template <std::floating_point S, class Field>
+halo_mean<S> halo_average(const Field& field, disc_body<S> body, S cx, S cy, S R_h, S stress_scale,
+                          S rel_tol = S(1e-10)) {
+  const char* who = "analytic::halo_average";
+  detail::check_halo_scales(who, double(stress_scale), double(rel_tol));
+  const S tol = rel_tol * std::numbers::pi_v<S> * std::min(R_h, body.R) * std::min(R_h, body.R);
+  using acc = detail::halo_sum<S>;  // integrates sigma / stress_scale and 1
+  auto value = [&](S rho, S ex, S ey) -> acc { return {(rho / stress_scale) * field(cx + rho * ex, cy + rho * ey), rho}; };
+  const acc total = detail::halo_integrate<S, acc>(value, body, cx, cy, R_h, tol, who);
   if (!(total.area > S(0))) beamdem::detail::fail(who, ": the clipped halo has zero area");
   return {(stress_scale / total.area) * total.s, total.area};
+}
+
+/// The boundary-corrected (local linear) halo estimate of `field` at the halo centre c:
+/// the value s0 at c of the linear field s0 + g . (x - c) whose zeroth and first moments
+/// over the clipped halo equal those of `field` (docs/model-stress.md, "Boundary-corrected
+/// halo"). Where the halo lies inside the body it equals halo_average(); where it is
+/// clipped it removes the first-order bias of the mean, which belongs to the clipped
+/// halo's centroid rather than to c. Same quadrature and accuracy as halo_average().
+template <std::floating_point S, class Field>
+halo_mean<S> halo_linear(const Field& field, disc_body<S> body, S cx, S cy, S R_h, S stress_scale,
+                         S rel_tol = S(1e-10)) {
+  const char* who = "analytic::halo_linear";
+  detail::check_halo_scales(who, double(stress_scale), double(rel_tol));
+  const S tol = rel_tol * std::numbers::pi_v<S>;  // moments in units of R_h^2
+  using acc = detail::halo_moment_sum<S>;
+  auto value = [&](S rho, S ex, S ey) -> acc {
+    const S w = rho / (R_h * R_h), xi = rho * ex / R_h, eta = rho * ey / R_h;
+    const plane_stress<S> s = (w / stress_scale) * field(cx + rho * ex, cy + rho * ey);
+    acc r;
+    r.s = s, r.sx = xi * s, r.sy = eta * s;
+    r.m0 = w, r.mx = w * xi, r.my = w * eta, r.qxx = w * xi * xi, r.qxy = w * xi * eta, r.qyy = w * eta * eta;
+    return r;
+  };
+  const acc t = detail::halo_integrate<S, acc>(value, body, cx, cy, R_h, tol, who);
+  if (!(t.m0 > S(0))) beamdem::detail::fail(who, ": the clipped halo has zero area");
+  Eigen::Matrix<S, 3, 3> A;
+  A << t.m0, t.mx, t.my, t.mx, t.qxx, t.qxy, t.my, t.qxy, t.qyy;
+  Eigen::Matrix<S, 3, 3> rhs;
+  rhs << t.s.xx, t.s.yy, t.s.xy, t.sx.xx, t.sx.yy, t.sx.xy, t.sy.xx, t.sy.yy, t.sy.xy;
+  const Eigen::Matrix<S, 3, 3> sol = A.ldlt().solve(rhs);
+  return {plane_stress<S>{stress_scale * sol(0, 0), stress_scale * sol(0, 1), stress_scale * sol(0, 2)}, t.m0 * R_h * R_h};
 }
 
 /// The diametral compression test of a full disc. `alpha` = 0: point loads (Flamant
@@ -428,6 +500,11 @@ public:
   halo_mean<S> halo(S cx, S cy, S R_h, S rel_tol = S(1e-10)) const {
     const S p = std::abs(stress_unit());
     return halo_average(*this, disc_body<S>{R_, S(0)}, cx, cy, R_h, p > S(0) ? p : S(1), rel_tol);
+  }
+  /// Boundary-corrected (local linear) halo estimate [Pa] at (cx, cy), halo_linear().
+  halo_mean<S> halo_linear(S cx, S cy, S R_h, S rel_tol = S(1e-10)) const {
+    const S p = std::abs(stress_unit());
+    return analytic::halo_linear(*this, disc_body<S>{R_, S(0)}, cx, cy, R_h, p > S(0) ? p : S(1), rel_tol);
   }
 
 private:

@@ -104,6 +104,11 @@ public:
     const S p = std::abs(stress_unit());
     return halo_average(*this, disc_body<S>{R_, a()}, cx, cy, R_h, p > S(0) ? p : S(1), rel_tol);
   }
+  /// Boundary-corrected (local linear) halo estimate [Pa] at (cx, cy), analytic::halo_linear().
+  halo_mean<S> halo_linear(S cx, S cy, S R_h, S rel_tol = S(1e-10)) const {
+    const S p = std::abs(stress_unit());
+    return analytic::halo_linear(*this, disc_body<S>{R_, a()}, cx, cy, R_h, p > S(0) ? p : S(1), rel_tol);
+  }
 
 private:
   static void check_lambda(S lambda) {

@@ -30,6 +30,7 @@
 #include <beamdem/packing/domain.hpp>
 #include <beamdem/stress/zhou.hpp>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -61,6 +62,127 @@ inline double circle_overlap_area(double d, double r1, double r2) {
 inline double halo_clipped_area(double cx, double cy, double R_h, double R, double a) {
   const double d = std::hypot(cx, cy);
   return circle_overlap_area(d, R_h, R) - (a > 0 ? circle_overlap_area(d, R_h, a) : 0.0);
+}
+
+/// Area moments of the halo disc (centre c, radius R_h) clipped to the annulus
+/// a <= r <= R, about c: area, first moment int (x - c) dA and second moment
+/// int (x - c)(x - c)^T dA (m^2, m^3, m^4).
+struct clipped_moments {
+  double area = 0;
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+};
+
+namespace detail {
+
+/// Nodes and weights of n-point Gauss-Legendre quadrature on [-1, 1] (Newton on P_n).
+template <int n>
+const std::array<std::array<double, 2>, n>& gauss_legendre() {
+  static const auto rule = [] {
+    std::array<std::array<double, 2>, n> r{};
+    for (int i = 0; i < n; ++i) {
+      double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 1;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1, p1 = x;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+          p0 = p1, p1 = p2;
+        }
+        dp = n * (x * p1 - p0) / (x * x - 1);
+        const double dx = p1 / dp;
+        x -= dx;
+        if (std::abs(dx) < 1e-16) break;
+      }
+      r[static_cast<std::size_t>(i)] = {x, 2 / ((1 - x * x) * dp * dp)};
+    }
+    return r;
+  }();
+  return rule;
+}
+
+}  // namespace detail
+
+/// clipped_moments of the halo disc (cx, cy, R_h) in the annulus a <= r <= R (a = 0: the
+/// disc of radius R). Exact where the halo lies inside the body; otherwise polar
+/// quadrature about c, with the radial integrals in closed form along each ray and
+/// Gauss-Legendre in angle between the directions where the ray's clipping changes (the
+/// halo circle's crossings with both circles, the tangents to the hole, the tangents to
+/// the boundary through c): relative accuracy ~1e-9, ~1e-8 where the halo reaches past
+/// the hole's tangent points (tests/stress/halo_linear.cpp checks the area against the
+/// exact lens).
+inline clipped_moments halo_clipped_moments(double cx, double cy, double R_h, double R, double a) {
+  clipped_moments m;
+  const double d = std::hypot(cx, cy);
+  const double pi = std::numbers::pi;
+  if (d + R_h <= R && (a <= 0 || d - R_h >= a)) {
+    m.area = pi * R_h * R_h;
+    m.second = Eigen::Matrix2d::Identity() * (pi * R_h * R_h * R_h * R_h / 4);
+    return m;
+  }
+  std::vector<double> cuts{-pi, pi};
+  const double phc = std::atan2(cy, cx);
+  auto crossings = [&](double s) {
+    if (!(d > 0) || !(s > 0)) return;
+    const double k = (s * s - d * d - R_h * R_h) / (2 * R_h * d);
+    if (k < -1 || k > 1) return;
+    cuts.push_back(phc + std::acos(k));
+    cuts.push_back(phc - std::acos(k));
+  };
+  crossings(R);
+  if (d > 0) {  // c on the rim or the hole's edge: the clipped length has a kink along the tangent
+    cuts.push_back(phc + pi / 2);
+    cuts.push_back(phc - pi / 2);
+  }
+  if (a > 0) {
+    crossings(a);
+    if (d > a) {
+      const double t = std::asin(a / d);
+      cuts.push_back(phc + pi + t);
+      cuts.push_back(phc + pi - t);
+    }
+  }
+  for (double& c : cuts) c = std::remainder(c, 2 * pi);  // into [-pi, pi]
+  cuts.push_back(-pi), cuts.push_back(pi);
+  std::sort(cuts.begin(), cuts.end());
+  auto ray = [&](double phi, double w) {
+    const double ex = std::cos(phi), ey = std::sin(phi);
+    const double ce = cx * ex + cy * ey;
+    const double top = std::min(R_h, std::max(0.0, -ce + std::sqrt(std::max(0.0, ce * ce + R * R - d * d))));
+    std::array<double, 4> iv{0, top, 0, 0};
+    int n = 1;
+    if (a > 0) {
+      const double q = ce * ce - (d * d - a * a);
+      if (q > 0) {
+        const double sq = std::sqrt(q), r1 = std::max(0.0, -ce - sq), r2 = -ce + sq;
+        if (r2 > 0 && r1 < top) {
+          n = 0;
+          if (r1 > 0) iv[0] = 0, iv[1] = r1, n = 1;
+          if (r2 < top) iv[static_cast<std::size_t>(2 * n)] = r2, iv[static_cast<std::size_t>(2 * n + 1)] = top, ++n;
+        }
+      }
+    }
+    for (int k = 0; k < n; ++k) {
+      const double lo = iv[static_cast<std::size_t>(2 * k)], hi = iv[static_cast<std::size_t>(2 * k + 1)];
+      if (!(hi > lo)) continue;
+      const double i1 = (hi * hi - lo * lo) / 2, i2 = (hi * hi * hi - lo * lo * lo) / 3,
+                   i3 = (hi * hi * hi * hi - lo * lo * lo * lo) / 4;
+      m.area += w * i1;
+      m.first += w * i2 * Eigen::Vector2d(ex, ey);
+      m.second += w * i3 * (Eigen::Matrix2d() << ex * ex, ex * ey, ex * ey, ey * ey).finished();
+    }
+  };
+  const auto& gl = detail::gauss_legendre<12>();
+  constexpr int sub = 16;  // sub-panels per smooth arc
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double p0 = cuts[i], p1 = cuts[i + 1];
+    if (!(p1 > p0)) continue;
+    const double hw = (p1 - p0) / (2 * sub);
+    for (int s = 0; s < sub; ++s) {
+      const double mid = p0 + (2 * s + 1) * hw;
+      for (const auto& [x, w] : gl) ray(mid + hw * x, hw * w);
+    }
+  }
+  return m;
 }
 
 /// Halo dimensions: radius R_h (m) and, in 3D, height h_h (m) (ignored in 2D).
@@ -138,6 +260,62 @@ public:
     detail::parallel_for(static_cast<std::int64_t>(pts.size()),
                          [&](std::int64_t k) { out[static_cast<std::size_t>(k)] = evaluate(pts[static_cast<std::size_t>(k)]); });
     return out;
+  }
+
+  /// The boundary-corrected (local linear) halo estimate at c (docs/model-stress.md,
+  /// "Boundary-corrected halo"): the value s0 at c of the linear field
+  /// s0 + G (x - c) whose zeroth and first moments over the clipped halo match those of
+  /// the particles' Zhou tensors,
+  ///
+  ///   [ V    m1^T ] [ s0 ]   [ sum_i M_i           ]
+  ///   [ m1   Q    ] [ G  ] = [ sum_i M_i (x_i - c) ]     (each stress component)
+  ///
+  /// with V, m1, Q the clipped halo's volume, first and second moments about c. Inside
+  /// the body m1 = 0 and s0 is the plain halo mean (at()); where the halo is clipped
+  /// (hole, rim, faces) the mean belongs to the clipped halo's centroid, not to c, and
+  /// this removes that first-order bias. Cost O(particles in the halo) per point (no
+  /// prefix sums), plus a quadrature of the moments where the halo is cut by a circle.
+  halo_value<D> at_linear(const vector& c) const {
+    check_inside(c);
+    return evaluate_linear(c);
+  }
+
+  /// at_linear() at each probe point.
+  std::vector<halo_value<D>> at_points_linear(const std::vector<vector>& pts) const {
+    for (const auto& c : pts) check_inside(c);
+    std::vector<halo_value<D>> out(pts.size());
+    detail::parallel_for(static_cast<std::int64_t>(pts.size()), [&](std::int64_t k) {
+      out[static_cast<std::size_t>(k)] = evaluate_linear(pts[static_cast<std::size_t>(k)]);
+    });
+    return out;
+  }
+
+  /// Volume, first and second moments about c of the halo at c clipped to the body
+  /// (m^3, m^4, m^5; 2D: area moments times the thickness), coordinates x, y (and z).
+  struct volume_moments {
+    double volume = 0;
+    Eigen::Matrix<double, D, 1> first = Eigen::Matrix<double, D, 1>::Zero();
+    Eigen::Matrix<double, D, D> second = Eigen::Matrix<double, D, D>::Zero();
+  };
+  volume_moments clipped_volume_moments(const vector& c) const {
+    const clipped_moments a = halo_clipped_moments(double(c(0)), double(c(1)), Rh_, R_, a_);
+    volume_moments v;
+    if constexpr (D == 2) {
+      v.volume = a.area * h_;
+      v.first = a.first * h_;
+      v.second = a.second * h_;
+    } else {
+      const double cz = double(c(2));
+      const double lo = std::max(cz - hh_ / 2, -h_ / 2) - cz, hi = std::min(cz + hh_ / 2, h_ / 2) - cz;
+      const double H = std::max(0.0, hi - lo), z1 = (hi * hi - lo * lo) / 2, z2 = (hi * hi * hi - lo * lo * lo) / 3;
+      v.volume = a.area * H;
+      v.first << a.first * H, a.area * z1;
+      v.second.template topLeftCorner<2, 2>() = a.second * H;
+      v.second.template block<2, 1>(0, 2) = a.first * z1;
+      v.second.template block<1, 2>(2, 0) = a.first.transpose() * z1;
+      v.second(2, 2) = a.area * z2;
+    }
+    return v;
   }
 
 private:
@@ -282,6 +460,56 @@ private:
     if (!(out.volume > 0))
       detail::fail("halo_estimator: the halo at (", cx, ", ", cy, ") has no volume inside the body");
     out.stress = from_voigt(sum) / out.volume;
+    return out;
+  }
+
+  halo_value<D> evaluate_linear(const vector& c) const {
+    const double cx = double(c(0)), cy = double(c(1));
+    const double cz = D == 3 ? double(c(D - 1)) : 0.0;
+    const double r2 = Rh_ * Rh_;
+    const double zlo = cz - hh_ / 2, zhi = cz + hh_ / 2;
+    const auto lo_idx = [&](double u) {
+      return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_) / cell_)));
+    };
+    const auto hi_idx = [&](double u) {
+      return std::min<std::int64_t>(nc_ - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_) / cell_)));
+    };
+    // unknowns (s0, G) scaled by R_h so the system is O(1): x' = (x - c) / R_h
+    Eigen::Matrix<double, 1 + D, V> rhs = Eigen::Matrix<double, 1 + D, V>::Zero();
+    index count = 0;
+    for (std::int64_t iy = lo_idx(cy); iy <= hi_idx(cy); ++iy) {
+      for (std::int64_t ix = lo_idx(cx); ix <= hi_idx(cx); ++ix) {
+        const std::size_t colk = static_cast<std::size_t>(iy * nc_ + ix);
+        std::size_t k0 = static_cast<std::size_t>(start_[colk]), k1 = static_cast<std::size_t>(start_[colk + 1]);
+        if constexpr (D == 3) {
+          k0 = static_cast<std::size_t>(std::lower_bound(zs_.begin() + k0, zs_.begin() + k1, zlo) - zs_.begin());
+          k1 = static_cast<std::size_t>(std::upper_bound(zs_.begin() + k0, zs_.begin() + k1, zhi) - zs_.begin());
+        }
+        for (std::size_t k = k0; k < k1; ++k) {
+          const double ex = xs_[k] - cx, ey = ys_[k] - cy;
+          if (ex * ex + ey * ey > r2) continue;
+          const voigt m = prefix_[k + 1] - prefix_[k];
+          rhs.row(0) += m.transpose();
+          rhs.row(1) += (ex / Rh_) * m.transpose();
+          rhs.row(2) += (ey / Rh_) * m.transpose();
+          if constexpr (D == 3) rhs.row(3) += ((zs_[k] - cz) / Rh_) * m.transpose();
+          ++count;
+        }
+      }
+    }
+    const volume_moments vm = clipped_volume_moments(c);
+    if (!(vm.volume > 0))
+      detail::fail("halo_estimator: the halo at (", cx, ", ", cy, ") has no volume inside the body");
+    Eigen::Matrix<double, 1 + D, 1 + D> A;
+    A(0, 0) = vm.volume;
+    A.template block<D, 1>(1, 0) = vm.first / Rh_;
+    A.template block<1, D>(0, 1) = vm.first.transpose() / Rh_;
+    A.template block<D, D>(1, 1) = vm.second / (Rh_ * Rh_);
+    const Eigen::Matrix<double, 1 + D, V> sol = A.ldlt().solve(rhs);
+    halo_value<D> out;
+    out.volume = vm.volume;
+    out.count = count;
+    out.stress = from_voigt(sol.row(0).transpose());
     return out;
   }
 
