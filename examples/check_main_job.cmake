@@ -75,6 +75,20 @@ foreach(list halo_sweep halo_height_sweep)
     expect_same("ring3d: ${list}_${k} at the default halo" "${swept}" "${main}")
   endforeach()
 endforeach()
+# the boundary-corrected halo: its sweep entry at 0.1 a is the main reading, and the ring
+# seen through it lies closer to the ring's point value than the ring seen through the mean
+index_of(halo_sweep_ratio 0.1 i)
+foreach(k K0 K1)
+  string(JSON main GET "${js}" ${k}_linear)
+  string(JSON swept GET "${js}" halo_sweep_${k}_linear ${i})
+  expect_same("ring3d: halo_sweep_${k}_linear at the default halo" "${swept}" "${main}")
+  string(JSON point GET "${js}" ${k}_theory)
+  string(JSON mean GET "${js}" ${k}_theory_halo)
+  string(JSON lin GET "${js}" ${k}_linear_theory_halo)
+  if(NOT lin GREATER mean OR NOT lin LESS point)
+    message(FATAL_ERROR "ring3d: the ring through the linear halo (${k} ${lin}) should lie between the mean (${mean}) and the point value (${point})")
+  endif()
+endforeach()
 
 # the hole is drilled by default, and a 3,000-sphere tablet cannot reach phi 0.64: the
 # packing steps down and the summary says to what

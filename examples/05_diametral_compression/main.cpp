@@ -376,6 +376,15 @@ int run(const args& a) {
     js.set("K0_theory_halo", K0h).set("K1_theory_halo", K1h);
     js.set("K0_sides", std::vector<double>{K0a, K0b}).set("K1_sides", std::vector<double>{K1a, K1b});
     js.set("K_halo_particles", std::vector<double>{double(v[0].count), double(v[2].count)});
+    // the boundary-corrected (local linear) halo, DEM and ring seen through it
+    const auto vl = halo.at_points_linear({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
+    const double K0l = 0.5 * (star(vl[0])(1, 1) + star(vl[1])(1, 1)), K1l = -0.5 * (star(vl[2])(0, 0) + star(vl[3])(0, 0));
+    const double K0lh = ring->halo_linear(hole, 0, R_h, 1e-7).stress.yy / pu;
+    const double K1lh = -ring->halo_linear(0, hole, R_h, 1e-7).stress.xx / pu;
+    std::printf("    boundary-corrected (local linear) halo, same R_h:\n");
+    std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0l, scf.K0, K0lh, K0l / scf.K0, K0l / K0lh);
+    std::printf("    K1  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K1l, scf.K1, K1lh, K1l / scf.K1, K1l / K1lh);
+    js.set("K0_linear", K0l).set("K1_linear", K1l).set("K0_linear_theory_halo", K0lh).set("K1_linear_theory_halo", K1lh);
     const int fewest = std::min({v[0].count, v[1].count, v[2].count, v[3].count});
     if (fewest < 10)
       std::fprintf(stderr,
@@ -388,7 +397,7 @@ int run(const args& a) {
   // relaxation cost): centre stresses without a hole, K0 and K1 with one
   auto sweep = [&](const std::vector<double>& values, bool heights) {
     if (values.empty()) return;
-    std::vector<double> ratio, count, dem_1, dem_2, th_1, th_2;
+    std::vector<double> ratio, count, dem_1, dem_2, th_1, th_2, lin_1, lin_2, lth_1, lth_2;
     std::printf("\n  halo %s sweep (same equilibrium), %s:\n", heights ? "height" : "radius",
                 with_hole ? "K0 and K1" : "centre stresses");
     std::printf("    %s  particles   %s\n", heights ? "h_h / h" : (with_hole ? "R_h / a" : "R_h / R"),
@@ -406,6 +415,11 @@ int run(const args& a) {
         t1 = theory_halo(hole, 0, radius).yy;
         t2 = -theory_halo(0, hole, radius).xx;
         n = (v[0].count + v[1].count) / 2;
+        const auto vl = hx.at_points_linear({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
+        lin_1.push_back(0.5 * (star(vl[0])(1, 1) + star(vl[1])(1, 1)));
+        lin_2.push_back(-0.5 * (star(vl[2])(0, 0) + star(vl[3])(0, 0)));
+        lth_1.push_back(ring->halo_linear(hole, 0, radius, 1e-7).stress.yy / pu);
+        lth_2.push_back(-ring->halo_linear(0, hole, radius, 1e-7).stress.xx / pu);
       } else {
         const auto c = hx.at(point(0, 0));
         d1 = star(c)(0, 0);
@@ -415,7 +429,11 @@ int run(const args& a) {
         t2 = th.yy;
         n = c.count;
       }
-      std::printf("    %8.3f  %9d   %9.4f  %9.4f   %9.4f  %9.4f\n", x, n, d1, t1, d2, t2);
+      std::printf("    %8.3f  %9d   %9.4f  %9.4f   %9.4f  %9.4f", x, n, d1, t1, d2, t2);
+      if (with_hole)
+        std::printf("   linear: K0 %7.3f (ring %7.3f)  K1 %7.3f (ring %7.3f)", lin_1.back(), lth_1.back(), lin_2.back(),
+                    lth_2.back());
+      std::printf("\n");
       ratio.push_back(x), count.push_back(n), dem_1.push_back(d1), dem_2.push_back(d2), th_1.push_back(t1),
           th_2.push_back(t2);
     }
@@ -424,6 +442,10 @@ int run(const args& a) {
     js.set(pre + "ratio", ratio).set(pre + "particles", count);
     js.set(pre + k1, dem_1).set(pre + k1 + "_theory_halo", th_1);
     js.set(pre + k2, dem_2).set(pre + k2 + "_theory_halo", th_2);
+    if (with_hole) {
+      js.set(pre + "K0_linear", lin_1).set(pre + "K0_linear_theory_halo", lth_1);
+      js.set(pre + "K1_linear", lin_2).set(pre + "K1_linear_theory_halo", lth_2);
+    }
   };
   sweep(a.halo_sweep, false);
   sweep(a.halo_height_sweep, true);
