@@ -305,18 +305,24 @@ def sweep_table(ds, with_hole):
     w(f"### Halo size, {'hole lambda = 0.4' if with_hole else 'no hole'} (3D, {d['particles']} spheres, "
       f"seed 1, one equilibrium read with each halo)")
     w("")
+    lin = with_hole and "halo_sweep_K0_linear" in d
     if with_hole:
-        w("| R_h / a | particles in the halo | K0 | K1 | halo-averaged ring K0, K1 | K0, K1 / halo-averaged ring | ring K0, K1 |")
+        w("| R_h / a | particles in the halo | K0 | K1 | halo-averaged ring K0, K1 | K0, K1 / halo-averaged ring | ring K0, K1 |"
+          + (" boundary-corrected K0, K1 | ring through it |" if lin else ""))
     else:
         w("| R_h / R | particles in the halo | sigma_xx*(0) | sigma_yy*(0) | halo theory xx, yy | error vs -3, +1 | error vs halo theory |")
-    w("|---|---|---|---|---|---|---|")
+    w("|---|---|---|---|---|---|---|" + ("---|---|" if lin else ""))
     for i, x in enumerate(d["halo_sweep_ratio"]):
         a, b = d["halo_sweep_" + k1][i], d["halo_sweep_" + k2][i]
         ta, tb = d["halo_sweep_" + k1 + "_theory_halo"][i], d["halo_sweep_" + k2 + "_theory_halo"][i]
         n = int(d["halo_sweep_particles"][i])
         if with_hole:
+            extra = ""
+            if lin:
+                extra = (f" {d['halo_sweep_K0_linear'][i]:.2f}, {d['halo_sweep_K1_linear'][i]:.2f} "
+                         f"| {d['halo_sweep_K0_linear_theory_halo'][i]:.2f}, {d['halo_sweep_K1_linear_theory_halo'][i]:.2f} |")
             w(f"| {x:g} | {n} | {a:.2f} | {b:.2f} | {ta:.2f}, {tb:.2f} | {a / ta:.3f}, {b / tb:.3f} "
-              f"| {d['K0_theory']:.2f}, {d['K1_theory']:.2f} |")
+              f"| {d['K0_theory']:.2f}, {d['K1_theory']:.2f} |" + extra)
         else:
             w(f"| {x:g} | {n} | {a:.3f} | {b:.3f} | {ta:.3f}, {tb:.3f} | {pct(a / -3 - 1)}, {pct(b - 1)} "
               f"| {pct(a / ta - 1)}, {pct(b / tb - 1)} |")
@@ -351,6 +357,55 @@ if d3:
     height_table([d for ds in d3 for d in ds])
 if d3h:
     sweep_table([d for ds in d3h for d in ds], True)
+
+loc = load("local_k*_s*.json")
+if loc:
+    import csv
+    import math
+
+    d0 = loc[0]
+    a = d0["alpha"]
+    s_centre = (math.sin(2 * a) - a) / math.sin(a)  # Hondros' sigma_yy* at the centre, arc loads
+    F0 = d0["sigma_f"] * math.pi * d0["R"] * d0["h"] / s_centre
+    seeds = sorted({int(re.search(r"_s(\d+)", f).group(1)) for f in glob.glob(os.path.join(run_dir, "local_k*_s*.json"))})
+    w(f"## Halo of the local tensile stress criterion (bond rings; 2D, {d0['particles']} discs, seeds "
+      f"{seeds[0]}-{seeds[-1]})")
+    w("")
+    w("The first-failure load of a run to failure with `--criterion local`, against its noise-free")
+    w(f"value: Hondros' largest tension at the centre, {s_centre:.3f} in `s*` for alpha = {a:g}, reaching")
+    w(f"`sigma_f` gives F = `sigma_f pi R h / {s_centre:.3f}` = {F0:.1f} N at `sigma_f` = {d0['sigma_f']:g} Pa. "
+      "Noise in the")
+    w("local stress makes the first beam break early. docs/strength.md, \"Where the crack")
+    w("starts\", has the break positions. The first break is \"central\" when |x| < 0.5 R (the loads")
+    w("are at x = +-R).")
+    w("")
+    w("| rings | F_first (N), by seed | mean error | first break central | scene step (ms) |")
+    w("|---|---|---|---|---|")
+    for k in sorted({d["smoothing"] for d in loc}):
+        ds = []
+        for s_ in seeds:
+            f = os.path.join(run_dir, f"local_k{k}_s{s_}.json")
+            if os.path.exists(f):
+                with open(f) as fh:
+                    ds.append((s_, json.load(fh)))
+        central = 0
+        for s_, d in ds:
+            with open(os.path.join(run_dir, f"local_k{k}_s{s_}.d", "broken_bonds.csv")) as fh:
+                rows = list(csv.DictReader(fh))
+            if rows and abs(float(rows[0]["x"])) < 0.5 * d["R"]:
+                central += 1
+        err = statistics.mean(d["F_first"] / F0 - 1 for _, d in ds)
+        step = [1e3 * d["fracture_seconds"] / d["fracture_steps"] for _, d in ds]
+        w(f"| {k}{' (default)' if k == 3 else ''} | " + " / ".join(f"{d['F_first']:.2f}" for _, d in ds)
+          + f" | {pct(err)} | {central} of {len(ds)} | {min(step):.2f}-{max(step):.2f} |")
+    w("")
+    w("Each ring is one more pass over the bond lists; at 3,000 discs that is lost in the scene's")
+    w("step time. The bond-kernel cost is bench/failure_overhead (docs/performance.md).")
+    w("")
+    w("Command: `diametral_compression --particles 3000 --to-failure --alpha 0.17 --seed S")
+    w("--stop-after 30 --criterion local --sigma-f 2e4 --smoothing K`. The error is F_first")
+    w("against the noise-free value; the step time is `fracture_seconds / fracture_steps` in `summary.json`.")
+    w("")
 
 w("## Not measured here yet")
 w("")

@@ -62,6 +62,13 @@ for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --h
 for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done
 # how the hole is made: packed against the hole wall, beside the drilled holes above
 for s in 1 2 3; do run "packed_hole_n_30000_s${s}" --particles 30000 --seed "$s" --lambda 0.4 --packed-hole; done
+# the local tensile stress criterion's halo (bond rings): first failure of a run to failure
+for s in 1 2 3; do
+  for k in 0 2 3 4; do
+    run "local_k${k}_s${s}" --particles 3000 --to-failure --alpha 0.17 --seed "$s" --stop-after 30 \
+      --criterion local --sigma-f 2e4 --smoothing "$k"
+  done
+done
 # 3D tablets (phi 0.64, or 0.62, 0.60 where a small tablet jams); the halo sweeps read
 # the same equilibrium with other halo radii (--halo-sweep)
 sweep0=0.04,0.06,0.08,0.12,0.16,0.24

@@ -4,23 +4,26 @@
 # 0.04 ... 0.3 a read from the same equilibrium, then tabulates and plots them against
 # the ring solution (scripts/lambda_table.py -> docs/img/k_vs_lambda_<dim>d.png).
 #
-#   scripts/lambda_sweep.sh [BUILD_DIR] [OUT_DIR] [DIM] [PARTICLES]
+#   scripts/lambda_sweep.sh [BUILD_DIR] [OUT_DIR] [DIM] [PARTICLES] [LAMBDAS]
 #
-# Defaults: build/release, BUILD_DIR/lambda_sweep, 3, 300000 (about 20 minutes on 2
-# cores; 2D at 20,000 discs takes 3 minutes). A run whose JSON exists is kept.
+# Defaults: build/release, BUILD_DIR/lambda_sweep, 3, 300000, "0.02 0.05 0.1 0.2 0.3 0.4
+# 0.5" (about 20 minutes on 2 cores; 2D at 20,000 discs takes 3 minutes, at 100,000
+# about 5 minutes per lambda). A run whose JSON exists is kept. PNG=path overrides the
+# plot's path.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
 out=${2:-$build/lambda_sweep}
 dim=${3:-3}
 n=${4:-300000}
+lambdas=${5:-0.02 0.05 0.1 0.2 0.3 0.4 0.5}
 exe="$build/examples/diametral_compression"
 mkdir -p "$out"
-for l in 0.02 0.05 0.1 0.2 0.3 0.4 0.5; do
+for l in $lambdas; do
   name="d${dim}_n${n}_l${l}"
   [ -f "$out/$name.json" ] && continue
   "$exe" --dim "$dim" --particles "$n" --lambda "$l" --halo-sweep 0.04,0.06,0.08,0.1,0.15,0.2,0.3 \
     --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" > "$out/$name.log" 2>&1 ||
     echo "run $name failed: see $out/$name.log" >&2
 done
-/usr/bin/python3 scripts/lambda_table.py "$out" "d${dim}_n${n}_l" docs/img/k_vs_lambda_${dim}d.png
+/usr/bin/python3 scripts/lambda_table.py "$out" "d${dim}_n${n}_l" "${PNG:-docs/img/k_vs_lambda_${dim}d.png}"

@@ -44,6 +44,23 @@ for d in runs:
           f"| {at(d, 'K0', 0.3):.2f}, {at(d, 'K1', 0.3):.2f} "
           f"| {at(d, 'K0_theory_halo', 0.3):.2f}, {at(d, 'K1_theory_halo', 0.3):.2f} | {d['wall_seconds']:.0f} |")
 
+lin = [d for d in runs if "K0_linear" in d]
+if lin:
+    print()
+    print("Boundary-corrected (local linear) halo, R_h = 0.1 a and 0.2 a (DEM / ring point value in brackets; "
+          "the ring seen through the same estimator beside it):")
+    print()
+    print("| lambda | K0 at 0.1 a | K1 at 0.1 a | ring through it | K0 at 0.2 a | K1 at 0.2 a | ring through it |")
+    print("|---|---|---|---|---|---|---|")
+    for d in lin:
+        k0, k1 = d["K0_theory"], d["K1_theory"]
+        l0, l1 = at(d, "K0_linear", 0.2), at(d, "K1_linear", 0.2)
+        print(f"| {d['lambda']:g} | {d['K0_linear']:.2f} ({d['K0_linear'] / k0:.2f}) "
+              f"| {d['K1_linear']:.2f} ({d['K1_linear'] / k1:.2f}) "
+              f"| {d['K0_linear_theory_halo']:.2f}, {d['K1_linear_theory_halo']:.2f} "
+              f"| {l0:.2f} ({l0 / k0:.2f}) | {l1:.2f} ({l1 / k1:.2f}) "
+              f"| {at(d, 'K0_linear_theory_halo', 0.2):.2f}, {at(d, 'K1_linear_theory_halo', 0.2):.2f} |")
+
 lam = [d["lambda"] for d in runs]
 fig, ax = plt.subplots(1, 2, figsize=(10, 4))
 for i, k in enumerate(("K0", "K1")):
@@ -52,6 +69,11 @@ for i, k in enumerate(("K0", "K1")):
     ax[i].plot(lam, [d[k] for d in runs], "o", color="tab:red", label="DEM, R_h = 0.1 a")
     ax[i].plot(lam, [at(d, k, 0.3) for d in runs], "s", color="tab:blue", mfc="none", label="DEM, R_h = 0.3 a")
     ax[i].plot(lam, [at(d, k + "_theory_halo", 0.3) for d in runs], ":", color="tab:blue", label="ring over the 0.3 a halo")
+    if lin:
+        ax[i].plot([d["lambda"] for d in lin], [d[k + "_linear"] for d in lin], "^", color="tab:green",
+                   label="DEM, boundary-corrected, 0.1 a")
+        ax[i].plot([d["lambda"] for d in lin], [d[k + "_linear_theory_halo"] for d in lin], "-.", color="tab:green",
+                   label="ring through the boundary-corrected 0.1 a halo")
     ax[i].set_xlabel("lambda = a / R")
     ax[i].set_ylabel(k)
     ax[i].grid(alpha=0.3)
