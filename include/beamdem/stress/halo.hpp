@@ -410,18 +410,23 @@ private:
     return idx(y) * nc_ + idx(x);
   }
 
-  halo_value<D> evaluate(const vector& c) const {
-    const double cx = double(c(0)), cy = double(c(1));
+  /// The halo at c: centre (cx, cy, cz), R_h^2, and its z-range [zlo, zhi] (3D).
+  std::array<double, 6> frame(const vector& c) const {
     const double cz = D == 3 ? double(c(D - 1)) : 0.0;
-    const double r2 = Rh_ * Rh_;
-    const double zlo = cz - hh_ / 2, zhi = cz + hh_ / 2;
-    const auto lo_idx = [&](double u) {
-      return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_) / cell_)));
-    };
-    const auto hi_idx = [&](double u) {
-      return std::min<std::int64_t>(nc_ - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_) / cell_)));
-    };
-    const std::int64_t x0 = lo_idx(cx), x1 = hi_idx(cx), y0 = lo_idx(cy), y1 = hi_idx(cy);
+    return {double(c(0)), double(c(1)), cz, Rh_ * Rh_, cz - hh_ / 2, cz + hh_ / 2};
+  }
+
+  /// First and last column index (along x or y) that a halo centred at coordinate u reaches.
+  std::int64_t first_column(double u) const {
+    return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_) / cell_)));
+  }
+  std::int64_t last_column(double u) const {
+    return std::min<std::int64_t>(nc_ - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_) / cell_)));
+  }
+
+  halo_value<D> evaluate(const vector& c) const {
+    const auto [cx, cy, cz, r2, zlo, zhi] = frame(c);
+    const std::int64_t x0 = first_column(cx), x1 = last_column(cx), y0 = first_column(cy), y1 = last_column(cy);
     voigt sum = voigt::Zero();
     index count = 0;
     for (std::int64_t iy = y0; iy <= y1; ++iy) {
@@ -464,21 +469,12 @@ private:
   }
 
   halo_value<D> evaluate_linear(const vector& c) const {
-    const double cx = double(c(0)), cy = double(c(1));
-    const double cz = D == 3 ? double(c(D - 1)) : 0.0;
-    const double r2 = Rh_ * Rh_;
-    const double zlo = cz - hh_ / 2, zhi = cz + hh_ / 2;
-    const auto lo_idx = [&](double u) {
-      return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_) / cell_)));
-    };
-    const auto hi_idx = [&](double u) {
-      return std::min<std::int64_t>(nc_ - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_) / cell_)));
-    };
+    const auto [cx, cy, cz, r2, zlo, zhi] = frame(c);
     // unknowns (s0, G) scaled by R_h so the system is O(1): x' = (x - c) / R_h
     Eigen::Matrix<double, 1 + D, V> rhs = Eigen::Matrix<double, 1 + D, V>::Zero();
     index count = 0;
-    for (std::int64_t iy = lo_idx(cy); iy <= hi_idx(cy); ++iy) {
-      for (std::int64_t ix = lo_idx(cx); ix <= hi_idx(cx); ++ix) {
+    for (std::int64_t iy = first_column(cy); iy <= last_column(cy); ++iy) {
+      for (std::int64_t ix = first_column(cx); ix <= last_column(cx); ++ix) {
         const std::size_t colk = static_cast<std::size_t>(iy * nc_ + ix);
         std::size_t k0 = static_cast<std::size_t>(start_[colk]), k1 = static_cast<std::size_t>(start_[colk + 1]);
         if constexpr (D == 3) {
