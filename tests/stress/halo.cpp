@@ -150,14 +150,14 @@ void check_homogeneous(double R, double h, double a, double s, double Rh, double
 
 }  // namespace
 
-TEST_CASE("halo: imposed stress of a homogeneously strained disc with a hole (2D)", "[stress][halo][!mayfail]") {
+TEST_CASE("halo: imposed stress of a homogeneously strained disc with a hole (2D)", "[stress][halo]") {
   using Sp = space<2, double>;
-  check_homogeneous<Sp>(1.0, 0.1, 0.25, 1.0 / 40, 0.25, 0);
+  check_homogeneous<Sp>(1.0, 0.1, 0.25, 1.0 / 60, 0.25, 0);
 }
 
-TEST_CASE("halo: imposed stress of a homogeneously strained tablet with a hole (3D)", "[stress][halo][!mayfail]") {
+TEST_CASE("halo: imposed stress of a homogeneously strained tablet with a hole (3D)", "[stress][halo]") {
   using Sp = space<3, double>;
-  check_homogeneous<Sp>(1.0, 1.0, 0.2, 1.0 / 20, 6.5 / 20, 5.0 / 20);
+  check_homogeneous<Sp>(1.5, 1.2, 0.3, 1.0 / 30, 12.5 / 30, 17.0 / 30);
 }
 
 TEST_CASE("halo: the column sums equal a brute-force scan", "[stress][halo]") {
