@@ -25,6 +25,7 @@
 #include <beamdem/scenes/diametral_compression.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -308,6 +309,11 @@ int run(const args& a) {
     return c;
   };
   auto star = [&](const bd::halo_value<D>& v) { return v.stress / pu; };
+  // K0 at (+-a, 0) and K1 at (0, +-a): each the mean of its two symmetric points
+  const std::vector<vector> k_points{point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)};
+  auto k_pair = [&](const std::vector<bd::halo_value<D>>& v) {
+    return std::array<double, 2>{0.5 * (star(v[0])(1, 1) + star(v[1])(1, 1)), -0.5 * (star(v[2])(0, 0) + star(v[3])(0, 0))};
+  };
 
   // theory: the loaded width is a Hondros arc of half-angle alpha (no hole); the ring
   // (point loads) with a hole; both also averaged over the same halo, clipped (2D).
@@ -360,9 +366,9 @@ int run(const args& a) {
                    c.count, R_h, test.mean_diameter());
   } else {
     // K0 at (+-a, 0), K1 at (0, +-a): the two symmetric points are averaged.
-    const auto v = halo.at_points({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
+    const auto v = halo.at_points(k_points);
     const double K0a = star(v[0])(1, 1), K0b = star(v[1])(1, 1), K1a = -star(v[2])(0, 0), K1b = -star(v[3])(0, 0);
-    const double K0 = 0.5 * (K0a + K0b), K1 = 0.5 * (K1a + K1b);
+    const auto [K0, K1] = k_pair(v);
     const auto scf = ring->scf();
     const double K0h = theory_halo(hole, 0).yy, K1h = -theory_halo(0, hole).xx;
     std::printf("\n  stress concentration factors, halo R_h = %.3g a (%d and %d particles):\n", halo_ratio, v[0].count,
@@ -377,8 +383,7 @@ int run(const args& a) {
     js.set("K0_sides", std::vector<double>{K0a, K0b}).set("K1_sides", std::vector<double>{K1a, K1b});
     js.set("K_halo_particles", std::vector<double>{double(v[0].count), double(v[2].count)});
     // the boundary-corrected (local linear) halo, DEM and ring seen through it
-    const auto vl = halo.at_points_linear({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
-    const double K0l = 0.5 * (star(vl[0])(1, 1) + star(vl[1])(1, 1)), K1l = -0.5 * (star(vl[2])(0, 0) + star(vl[3])(0, 0));
+    const auto [K0l, K1l] = k_pair(halo.at_points_linear(k_points));
     const double K0lh = ring->halo_linear(hole, 0, R_h, 1e-7).stress.yy / pu;
     const double K1lh = -ring->halo_linear(0, hole, R_h, 1e-7).stress.xx / pu;
     std::printf("    boundary-corrected (local linear) halo, same R_h:\n");
@@ -409,15 +414,15 @@ int run(const args& a) {
       double d1, d2, t1, t2;
       int n;
       if (with_hole) {
-        const auto v = hx.at_points({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
-        d1 = 0.5 * (star(v[0])(1, 1) + star(v[1])(1, 1));
-        d2 = -0.5 * (star(v[2])(0, 0) + star(v[3])(0, 0));
+        const auto v = hx.at_points(k_points);
+        const auto k = k_pair(v);
+        d1 = k[0], d2 = k[1];
         t1 = theory_halo(hole, 0, radius).yy;
         t2 = -theory_halo(0, hole, radius).xx;
         n = (v[0].count + v[1].count) / 2;
-        const auto vl = hx.at_points_linear({point(hole, 0), point(-hole, 0), point(0, hole), point(0, -hole)});
-        lin_1.push_back(0.5 * (star(vl[0])(1, 1) + star(vl[1])(1, 1)));
-        lin_2.push_back(-0.5 * (star(vl[2])(0, 0) + star(vl[3])(0, 0)));
+        const auto kl = k_pair(hx.at_points_linear(k_points));
+        lin_1.push_back(kl[0]);
+        lin_2.push_back(kl[1]);
         lth_1.push_back(ring->halo_linear(hole, 0, radius, 1e-7).stress.yy / pu);
         lth_2.push_back(-ring->halo_linear(0, hole, radius, 1e-7).stress.xx / pu);
       } else {
