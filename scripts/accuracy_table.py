@@ -326,6 +326,12 @@ def sweep_table(ds, with_hole):
         else:
             w(f"| {x:g} | {n} | {a:.3f} | {b:.3f} | {ta:.3f}, {tb:.3f} | {pct(a / -3 - 1)}, {pct(b - 1)} "
               f"| {pct(a / ta - 1)}, {pct(b / tb - 1)} |")
+    if lin:
+        w("")
+        w(f"The boundary-corrected columns cost one scan of each halo per point: reading every halo of this "
+          f"table with both estimators, and the ring through each, took {d['stress_seconds']:.1f} s of the run's "
+          f"{d['wall_seconds']:.0f} s. Its errors against the point values: docs/diametral-compression.md, "
+          "\"The boundary-corrected halo\".")
     w("")
 
 
