@@ -19,7 +19,7 @@
 // A diagnostic, not built by CMake (docs/diametral-compression.md, "Where the seed scatter
 // comes from"). From the repository root:
 //   g++ -std=c++20 -O2 -fopenmp -Iinclude -I/usr/include/eigen3 tools/halo_noise.cpp -o build/halo_noise
-//   [DIAG=1] [PROBE_RMAX=0.5] [PHI=0.835] [CENTRE_ONLY=1] OMP_NUM_THREADS=1 build/halo_noise N SEED NPROBE TOL [RIM]
+//   [DIAG=1] [PROBE_RMAX=0.5] [PHI=0.835] [COMPRESS_PHI=0.84] [CENTRE_ONLY=1] OMP_NUM_THREADS=1 build/halo_noise N SEED NPROBE TOL [RIM]
 #include <beamdem/calibration/reference_table.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
 
@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   o.E_mu = bp.E_mu;
   o.r_mu = bp.r_mu;
   if (const char* e = std::getenv("PHI")) o.phi = std::atof(e);
+  if (const char* e = std::getenv("COMPRESS_PHI")) o.compress_phi = std::atof(e);
   const auto t0 = std::chrono::steady_clock::now();
   bd::diametral_compression<Sp> test(o);
   const double R = o.R, h = o.h, d = test.mean_diameter();

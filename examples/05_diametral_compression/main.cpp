@@ -61,6 +61,9 @@ const char* usage =
     "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
+    "  --compress-phi C pack to fraction C > phi, then shrink the radii to phi: a\n"
+    "                   homogeneous packing without the voids left below jamming\n"
+    "                   (docs/packing.md, \"Compress, then deflate\"; 0: off)\n"
     "  --float          run packing, relaxation and stress in single precision (the\n"
     "                   closed forms stay double; --to-failure needs double)\n"
     "  --packed-hole    pack against the hole wall instead of drilling the hole into a\n"
@@ -333,7 +336,7 @@ int run(const args& a) {
   bd::io::json_object js;
   js.set("dim", D).set("particles", static_cast<long long>(p.size())).set("bonds", static_cast<long long>(test.bond_count()));
   js.set("R", R).set("h", h).set("lambda", lambda).set("mean_diameter", test.mean_diameter());
-  js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi)).set("phi_target", o.phi);
+  js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi)).set("phi_target", o.phi).set("compress_phi", o.compress_phi);
   if (with_hole) js.set("hole", o.carve_hole ? "carved" : "packed");
   js.set("alpha", alpha).set("halo_radius", R_h).set("halo_ratio", halo_ratio).set("halo_ratio_of", with_hole ? "a" : "R");
   if (D == 3) js.set("halo_height", shape.height);
@@ -551,6 +554,7 @@ int main(int argc, char** argv) {
   a.halo_height_sweep = cl.get_list("halo-height-sweep");
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
+  a.o.compress_phi = cl.get("compress-phi", 0.0);
   a.o.carve_hole = !cl.has("packed-hole");
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);

@@ -148,3 +148,71 @@ TEST_CASE("hard cases stay in tolerance or fail clearly", "[pack][hard]") {
     CHECK_THROWS_AS(pack(disc<double>(30.0), sizes, o), error);
   }
 }
+
+namespace {
+
+// Cavities: at the points of a grid of spacing `step` within r < r_max, the distance to
+// the nearest particle surface (the radius of the largest empty disc centred there).
+// Returns the largest, and the share of the points where it exceeds `fits`.
+struct cavities {
+  double largest = 0, share = 0;
+};
+cavities cavity_statistics(const particles<S2>& p, double r_max, double step, double fits) {
+  double rmax = 0;
+  for (beamdem::index i = 0; i < p.size(); ++i) rmax = std::max(rmax, double(p.radius(i)));
+  const double cell = 4 * rmax, lo = -r_max - cell;
+  const int nc = int(std::ceil(2 * (r_max + cell) / cell)) + 1;
+  std::vector<std::vector<beamdem::index>> bucket(static_cast<std::size_t>(nc * nc));
+  auto at = [&](double v) { return std::clamp(int((v - lo) / cell), 0, nc - 1); };
+  for (beamdem::index i = 0; i < p.size(); ++i)
+    bucket[static_cast<std::size_t>(at(p.x(1, i)) * nc + at(p.x(0, i)))].push_back(i);
+  double worst = 0;
+  long points = 0, open = 0;
+  for (double y = -r_max; y <= r_max; y += step)
+    for (double x = -r_max; x <= r_max; x += step) {
+      if (x * x + y * y > r_max * r_max) continue;
+      double d = 1e300;
+      for (int cy = std::max(0, at(y) - 1); cy <= std::min(nc - 1, at(y) + 1); ++cy)
+        for (int cx = std::max(0, at(x) - 1); cx <= std::min(nc - 1, at(x) + 1); ++cx)
+          for (const beamdem::index i : bucket[static_cast<std::size_t>(cy * nc + cx)])
+            d = std::min(d, std::hypot(x - p.x(0, i), y - p.x(1, i)) - double(p.radius(i)));
+      worst = std::max(worst, std::min(d, cell));
+      ++points;
+      open += d > fits;
+    }
+  return {worst, double(open) / double(points)};
+}
+
+}  // namespace
+
+TEST_CASE("compress, then deflate: same fraction, no cavity a particle fits in", "[pack][deflate]") {
+  // Below jamming (0.82 in 2D) a packing relaxed to zero overlap keeps the density
+  // fluctuations of its random start: cavities a few particles wide. Packed near
+  // jamming (0.835) and deflated to 0.82, the structure is that of a jammed packing,
+  // whose cavities are smaller than a mean particle (rattler holes). 6,000 discs also
+  // under the sanitizer: at 3,000 the wall layers are a third of the disc.
+  const double n = 6000;
+  const radius_distribution<double> sizes(1.0, 0.3);
+  const disc<double> body(disc_radius(n, sizes, 0.82, 0), 0);
+  pack_options<double> o;
+  o.seed = 4;
+  const auto plain = pack(body, sizes, o);
+  o.compress_phi = 0.835;
+  pack_report<double> rep;
+  const auto p = pack(body, sizes, o, &rep);
+  check_packing(p, body, 0.82, 0.3);
+  CHECK(p.size() == plain.size());
+  // the same radii are drawn (the seed), inflated by (0.835 / 0.82)^(1/2) for the
+  // compression and shrunk back
+  const double r_in = 0.8 * body.radius();  // away from the looser wall layers
+  // 6,000 discs, seed 4: largest 1.25 against 0.87 mean radii; share of the points whose
+  // empty disc exceeds 0.6 mean radii 9.4e-4 against 9.4e-5
+  const auto c_plain = cavity_statistics(plain, r_in, 0.1, 0.6), c_deflated = cavity_statistics(p, r_in, 0.1, 0.6);
+  INFO("largest cavity / mean radius: plain " << c_plain.largest << ", deflated " << c_deflated.largest
+                                             << "; share above 0.6: plain " << c_plain.share << ", deflated " << c_deflated.share);
+  CHECK(c_deflated.largest < 1.0);  // no cavity holds a mean particle
+  CHECK(c_deflated.largest < c_plain.largest);
+  CHECK(c_deflated.share < 0.3 * c_plain.share);
+  CHECK_THROWS_WITH(pack(body, sizes, [] { pack_options<double> b; b.compress_phi = 0.8; return b; }()),
+                    Catch::Contains("compress_phi = 0.8") && Catch::Contains("[target_phi = 0.82"));
+}

@@ -77,9 +77,15 @@ public:
     if (!(phi > 0 && phi < 1)) fail("pack: target phi = ", phi, " must lie in (0, 1)");
     require_positive("pack density rho", opt_.density);
     require_positive("pack overlap tolerance", opt_.overlap_tolerance);
+    const double phi_c = opt_.compress_phi > S(0) ? double(opt_.compress_phi) : phi;
+    if (!(phi_c >= phi && phi_c < 1))
+      fail("pack: compress_phi = ", phi_c, " must lie in [target_phi = ", phi, ", 1)");
     draw_radii(phi);
-    place();
-    relax_all(phi);
+    const double k = std::pow(phi_c / phi, 1.0 / D);  // inflation of the compression
+    scale_radii(k);
+    place(phi_c);
+    relax_all(phi_c);
+    scale_radii(1 / k);
     project_inside();
     particles<Sp> p;
     p.resize(n_);
@@ -129,9 +135,15 @@ private:
     rmax_ = S(mx);
   }
 
-  void place() {
+  void scale_radii(double k) {
+    if (k == 1) return;
+    for (auto& R : r_) R = S(R * k);
+    rmean_ = S(rmean_ * k);
+    rmax_ = S(rmax_ * k);
+  }
+
+  void place(double phi) {
     const double phi0 = D == 3 ? 0.30 : 0.45;
-    const double phi = opt_.target_phi > S(0) ? double(opt_.target_phi) : default_target_phi<D>;
     s_ = S(std::min(1.0, std::pow(phi0 / phi, 1.0 / D)));
     const auto bb = dom_.bounds();
     std::mt19937_64 g(opt_.seed ^ 0x9E3779B97F4A7C15ull);

@@ -31,6 +31,12 @@ public:
 template <std::floating_point S>
 struct pack_options {
   S target_phi = S(0);             ///< volume (3D) or area (2D) fraction; 0: default_target_phi<D>
+  /// > target_phi: compress to this fraction, then shrink every radius by
+  /// (target_phi / compress_phi)^(1/D) about its centre. Below jamming a packing relaxed
+  /// to zero overlap keeps the density fluctuations of its random start (voids); packed
+  /// near jamming and deflated, the structure is homogeneous and every near contact gets
+  /// the same relative gap (docs/packing.md, "Compress, then deflate"). 0: off.
+  S compress_phi = S(0);
   std::uint64_t seed = 1;          ///< seeds the sizes and the initial positions
   S density = S(1500);             ///< particle density rho (kg/m^3)
   std::int32_t group = 0;          ///< group id of every particle

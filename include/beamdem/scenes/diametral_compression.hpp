@@ -65,6 +65,7 @@ struct diametral_compression_options {
   double mean_diameter = 240e-6;  ///< m, used when particles == 0
   double cv = 0.3;           ///< coefficient of variation of the radii
   double phi = 0;            ///< target solid fraction; 0: default_target_phi<D>
+  double compress_phi = 0;   ///< > phi: pack to this fraction, then deflate (pack_options)
   double Z = 0;              ///< target cardinal number; 0: default_target_Z<D>
   double density = 1515;     ///< kg/m^3
   double E_mu = 2.469e9;     ///< beam Young's modulus (Pa)
@@ -127,6 +128,7 @@ public:
     const radius_distribution<S> sizes(S(mean_r), S(o.cv));
     pack_options<S> po;
     po.target_phi = S(o.phi);
+    po.compress_phi = S(o.compress_phi);
     po.seed = o.seed;
     po.density = S(o.density);
     particles<Sp> p;
