@@ -263,7 +263,7 @@ int run(const args& a) {
   // 3D without --phi: 0.64, the reference fraction, where the packing reaches it; small
   // tablets (a large share of looser wall layers) jam below it and step down to 0.62, 0.60.
   std::vector<double> phis{o.phi};
-  if (D == 3 && o.phi == 0) phis = {0.64, 0.62, 0.60};
+  if (D == 3 && o.phi == 0 && o.compress_phi == 0) phis = {0.64, 0.62, 0.60};  // with --compress-phi: no retry, its error names it
   std::optional<bd::diametral_compression<Sp>> built;
   double pack_seconds = 0;
   for (std::size_t k = 0; k < phis.size(); ++k) {
@@ -305,7 +305,10 @@ int run(const args& a) {
   // ---- stress: per-particle Zhou and halo
   const auto t_stress = clock_type::now();
   const auto M = test.zhou();
-  const bd::halo_estimator<Sp> halo(test.body(), shape, p, M, h);
+  // binned and evaluated at the reference positions, where the body is defined: under load
+  // a particle carved at the hole's edge moves into the hole (small strain: Lagrangian)
+  const auto p_ref = test.reference_particles();
+  const bd::halo_estimator<Sp> halo(test.body(), shape, p_ref, M, h);
   auto point = [&](double x, double y) {
     vector c = vector::Zero();
     c(0) = x, c(1) = y;
@@ -413,7 +416,7 @@ int run(const args& a) {
     for (const double x : values) {
       const double radius = heights ? R_h : x * (with_hole ? hole : R);
       const double height = heights ? x * h : shape.height;
-      const bd::halo_estimator<Sp> hx(test.body(), bd::halo_shape{radius, height}, p, M, h);
+      const bd::halo_estimator<Sp> hx(test.body(), bd::halo_shape{radius, height}, p_ref, M, h);
       double d1, d2, t1, t2;
       int n;
       if (with_hole) {
@@ -500,7 +503,7 @@ int run(const args& a) {
     fields.push_back({"zhou_sigma_yy_star", zyy});
     fields.push_back({"zhou_sigma_xy_star", zxy});
     if (p.size() <= 500000) {
-      const auto hv = halo.at_particles(p);
+      const auto hv = halo.at_particles(p_ref);
       std::vector<double> hxx, hyy, hxy;
       for (const auto& v : hv) hxx.push_back(v.stress(0, 0) / pu), hyy.push_back(v.stress(1, 1) / pu), hxy.push_back(v.stress(0, 1) / pu);
       fields.push_back({"halo_sigma_xx_star", hxx});

@@ -215,4 +215,7 @@ TEST_CASE("compress, then deflate: same fraction, no cavity a particle fits in",
   CHECK(c_deflated.share < 0.3 * c_plain.share);
   CHECK_THROWS_WITH(pack(body, sizes, [] { pack_options<double> b; b.compress_phi = 0.8; return b; }()),
                     Catch::Contains("compress_phi = 0.8") && Catch::Contains("[target_phi = 0.82"));
+  pack_options<double> jam;  // a compression beyond jamming names compress_phi, not the target
+  jam.compress_phi = 0.93;
+  CHECK_THROWS_WITH(pack(disc<double>(30.0), sizes, jam), Catch::Contains("compress_phi = 0.93 is not reachable"));
 }

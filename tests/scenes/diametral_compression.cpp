@@ -103,6 +103,21 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   CHECK(r.balance < 0.01);
   CHECK(K0 == Approx(K0h).epsilon(0.25));
   CHECK(K1 == Approx(K1h).epsilon(0.25));
+  // at every particle: the estimator is binned at the reference positions, where the
+  // body is defined, so a particle carved at the hole's edge that the load moves into
+  // the hole is still a valid probe there
+  const auto ref = t.reference_particles();
+  const auto all = h.at_particles(ref);
+  const halo_estimator<Sp> explicit_ref(t.body(), {Rh, 0}, ref, t.zhou(), t.options().h);
+  CHECK(all.size() == std::size_t(ref.size()));
+  bool same = true, finite = true;
+  for (beamdem::index i = 0; i < ref.size(); i += 97) {
+    const auto e = explicit_ref.at(ref.x.col(i));
+    same = same && e.count == all[std::size_t(i)].count && (e.stress - all[std::size_t(i)].stress).norm() <= 1e-12 * (1 + e.stress.norm());
+    finite = finite && all[std::size_t(i)].stress.allFinite();
+  }
+  CHECK(same);
+  CHECK(finite);
 }
 
 TEST_CASE("diametral_compression: a drilled hole cuts through particles, a packed one is walled", "[scenes][diametral]") {

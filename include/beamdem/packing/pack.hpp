@@ -135,6 +135,8 @@ private:
     rmax_ = S(mx);
   }
 
+  bool compressing() const { return opt_.compress_phi > S(0) && opt_.compress_phi != opt_.target_phi; }
+
   void scale_radii(double k) {
     if (k == 1) return;
     for (auto& R : r_) R = S(R * k);
@@ -415,10 +417,10 @@ private:
       if (o != outcome::converged && !good_enough) {
         const double at = phi_now(phi), ov = tot_.max_ov / d_mean;
         if (o == outcome::stalled)
-          throw pack_jammed(detail::message("pack: target phi = ", phi, " is not reachable for this size distribution (cv = ",
+          throw pack_jammed(detail::message("pack: ", compressing() ? "compress_phi = " : "target phi = ", phi, " is not reachable for this size distribution (cv = ",
                                             sizes_.cv(), ") in this body: the packing jammed at phi = ", at, " (max overlap ",
                                             ov, " mean diameters after ", iterations_,
-                                            " iterations); lower target_phi or widen the size distribution"),
+                                            " iterations); lower ", compressing() ? "compress_phi" : "target_phi", " or widen the size distribution"),
                             at);
         throw pack_jammed(detail::message("pack: iteration budget exhausted at phi = ", at, " of target ", phi,
                                           " (max overlap ", ov, " mean diameters after ", iterations_,

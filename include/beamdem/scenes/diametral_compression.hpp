@@ -263,9 +263,12 @@ public:
   /// Per-particle Zhou tensors at the current state.
   std::vector<stress_tensor<D>> zhou() const { return zhou_tensors(s_->p, s_->template get<bond_forces<law>>().b); }
 
-  /// Halo estimator over the current state (R_h, h_h in m; h_h ignored in 2D).
+  /// Halo estimator of the current Zhou tensors (R_h, h_h in m; h_h ignored in 2D),
+  /// binned at the reference positions, where the body it clips to is defined (small
+  /// strain). Evaluate it at reference positions too: under load a particle carved at
+  /// the hole's edge moves into the hole, outside the body.
   halo_estimator<Sp> halo(halo_shape shape) const {
-    return halo_estimator<Sp>(body_, shape, s_->p, zhou(), o_.h);
+    return halo_estimator<Sp>(body_, shape, reference_particles(), zhou(), o_.h);
   }
 
 private:
