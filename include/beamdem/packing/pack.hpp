@@ -26,12 +26,17 @@
 // Speed: the pair loop and the list build have no data-dependent branch (pair_force,
 // build_list); FIRE steps up to dt = 0.6 and the compression steps up to 10 % in phi
 // while stages stay cheap (docs/packing.md, "Measured timings").
+//
+// The FIRE minimisation of one stage (neighbour list, forces, moves) is
+// detail/overlap_fire.hpp; this file holds what makes it a packing: the size draw, the
+// random start, the compression schedule, the deflation and the final projection.
 #pragma once
 
 #include <beamdem/core/cell_grid.hpp>
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
+#include <beamdem/detail/overlap_fire.hpp>
 #include <beamdem/packing/domain.hpp>
 #include <beamdem/packing/pack_options.hpp>
 #include <beamdem/packing/sizes.hpp>
@@ -59,17 +64,23 @@ std::vector<T> permuted(const std::vector<T>& a, const std::vector<index>& order
 }
 
 template <Domain Dom>
-class packer {
+class packer : overlap_fire<Dom> {
+  using base = overlap_fire<Dom>;
+  using typename base::outcome;
+  using base::build_list, base::forces, base::relax;
+  using base::dom_, base::opt_, base::n_, base::r_, base::minv_, base::x_, base::v_, base::f_, base::s_,
+      base::rmean_, base::rmax_, base::start_, base::nb_, base::tot_, base::dt_max_, base::iterations_,
+      base::builds_;
+
 public:
   using Sp = typename Dom::space_type;
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
-  using columns = Eigen::Matrix<S, Sp::dim, Eigen::Dynamic>;
+  using columns = typename base::columns;
   static constexpr int D = Sp::dim;
-  static constexpr index block = 1024;  // reduction blocks: fixed, so sums do not depend on threads
 
   packer(const Dom& dom, const radius_distribution<S>& sizes, const pack_options<S>& opt)
-      : dom_(dom), sizes_(sizes), opt_(opt) {}
+      : base(dom, opt), sizes_(sizes) {}
 
   particles<Sp> run(pack_report<S>* report) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -177,216 +188,6 @@ private:
     f_ = columns::Zero(D, n_);
   }
 
-  struct partial {
-    double P = 0, FF = 0, VV = 0, E = 0, sum_ov = 0, max_ov = 0, max_disp2 = 0;
-    std::int64_t n_ov = 0;
-  };
-
-  index blocks() const { return (n_ + block - 1) / block; }
-
-  void build_list() {
-    ++builds_;
-    skin_ = S(0.4) * s_ * rmean_;
-    sr_.resize(r_.size());
-    for (index i = 0; i < n_; ++i) sr_[i] = s_ * r_[i];
-    // cells of the largest cutoff: half-size cells visit less volume but in more, shorter
-    // runs, and made the build slower
-    grid_.build(x_, S(2) * s_ * rmax_ + skin_);
-    const index nb = blocks();
-    local_.resize(static_cast<std::size_t>(nb));
-    count_.resize(static_cast<std::size_t>(n_));
-    near_.resize(static_cast<std::size_t>(n_));
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
-#endif
-    for (index b = 0; b < nb; ++b) {
-      auto& out = local_[static_cast<std::size_t>(b)];
-      out.clear();
-      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
-        const std::size_t before = out.size();
-        const vector xi = x_.col(i);
-        const S ri = sr_[i];
-        grid_.for_each_run(xi, ri + s_ * rmax_ + skin_, [&](index k0, index k1) {
-          // Every candidate is written and kept only if in reach: no branch per candidate
-          // (a few in ten are kept, unpredictably).
-          std::size_t m = out.size();
-          out.resize(m + static_cast<std::size_t>(k1 - k0));
-          for (index k = k0; k < k1; ++k) {
-            const index j = grid_.slot_point(k);
-            const S c = ri + sr_[j] + skin_;
-            out[m] = j;
-            m += (j != i) & ((grid_.slot_position(k) - xi).squaredNorm() < c * c);
-          }
-          out.resize(m);
-        });
-        count_[i] = static_cast<index>(out.size() - before);
-        near_[i] = dom_.distance(xi) < ri + skin_;
-      }
-    }
-    start_.resize(static_cast<std::size_t>(n_) + 1);
-    start_[0] = 0;
-    for (index i = 0; i < n_; ++i) start_[i + 1] = start_[i] + count_[i];
-    nb_.resize(static_cast<std::size_t>(start_[n_]));
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
-#endif
-    for (index b = 0; b < nb; ++b) {
-      const auto& in = local_[static_cast<std::size_t>(b)];
-      std::copy(in.begin(), in.end(), nb_.begin() + start_[b * block]);
-    }
-    xref_ = x_;
-    if (opt_.verbose && std::getenv("BEAMDEM_PACK_TRACE")) std::fprintf(stderr, "  list: %.1f neighbours per particle\n", double(nb_.size()) / n_);
-  }
-
-  // Overlap sums of one particle's list entries, accumulated in `e` (sum ov^2), `so` (sum ov),
-  // `mo` (max ov), `no` (count ov > 0); returns the pair force on i. The loop has no
-  // data-dependent branch: about half the entries overlap, in no predictable pattern, so a
-  // test per entry would cost a mispredicted branch every other entry, more than the sqrt
-  // and the division done for every entry (an entry with ov = 0 adds exactly zero).
-  // ov = (t + |t|) / 2 is max(t, 0) exactly, without a branch.
-  vector pair_force(index i, double& e, double& so, double& mo, std::int64_t& no) const {
-    const vector xi = x_.col(i);
-    const S ri = sr_[i], dmin = S(1e-9) * rmean_;  // ov / dist stays finite; d = 0 at dist = 0
-    vector fi = vector::Zero();
-    bool coincident = false;
-    for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
-      const index j = nb_[static_cast<std::size_t>(k)];
-      const vector d = xi - x_.col(j);
-      const S dist = std::sqrt(d.squaredNorm());
-      const S t = ri + sr_[j] - dist;
-      const S ov = S(0.5) * (t + std::abs(t));
-      fi += (ov / std::max(dist, dmin)) * d;
-      coincident |= dist == S(0);
-      e += double(ov) * double(ov);
-      so += double(ov);
-      mo = std::max(mo, double(ov));
-      no += t > S(0);
-    }
-    if (coincident) [[unlikely]]  // coincident centres: pushed apart along x
-      for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
-        const index j = nb_[static_cast<std::size_t>(k)];
-        if ((xi - x_.col(j)).squaredNorm() == S(0)) fi(0) += (i < j ? -1 : 1) * (ri + sr_[j]);
-      }
-    return fi;
-  }
-
-  // Forces and the block sums of one FIRE iteration. The list is symmetric and
-  // ov(i, j) == ov(j, i) bit for bit, so the pair sums are the sums over entries halved.
-  void forces() {
-    const index nb = blocks();
-    parts_.assign(static_cast<std::size_t>(nb), partial{});
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
-#endif
-    for (index b = 0; b < nb; ++b) {
-      partial q;
-      double e = 0, so = 0, mo = 0;
-      std::int64_t no = 0;
-      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
-        vector fi = pair_force(i, e, so, mo, no);
-        const vector xi = x_.col(i);
-        const S ri = sr_[i];
-        if (near_[i])
-          dom_.walls(xi, ri, [&](const wall_point<Sp>& w) {  // every surface: corners push twice
-            const S ov = ri - w.distance;
-            fi += ov * w.normal;
-            q.E += 0.5 * double(ov) * double(ov);
-            q.max_ov = std::max(q.max_ov, double(ov));
-          });
-        f_.col(i) = fi;
-        q.P += double(fi.dot(v_.col(i)));
-        q.FF += double(fi.squaredNorm());
-        q.VV += double(v_.col(i).squaredNorm());
-      }
-      q.E += 0.25 * e;  // each pair twice, energy d^2 / 2
-      q.sum_ov = 0.5 * so;
-      q.max_ov = std::max(q.max_ov, mo);
-      q.n_ov = no;  // entries: halved after the block sum (a pair can span two blocks)
-      parts_[static_cast<std::size_t>(b)] = q;
-    }
-    tot_ = partial{};
-    for (const auto& q : parts_) {  // block order: deterministic
-      tot_.P += q.P, tot_.FF += q.FF, tot_.VV += q.VV, tot_.E += q.E, tot_.sum_ov += q.sum_ov;
-      tot_.max_ov = std::max(tot_.max_ov, q.max_ov);
-      tot_.n_ov += q.n_ov;
-    }
-    tot_.n_ov /= 2;
-  }
-
-  // One FIRE move: mixing, kick, drift. Returns the largest squared displacement since
-  // the last neighbour build.
-  double move(bool uphill) {
-    const S cv = S(1 - alpha_);
-    const S cf = (!uphill && tot_.FF > 0) ? S(alpha_ * std::sqrt(tot_.VV / tot_.FF)) : S(0);
-    const S dt = S(dt_);
-    const index nb = blocks();
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
-#endif
-    for (index b = 0; b < nb; ++b) {
-      double m2 = 0;
-      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
-        vector vi = v_.col(i);
-        if (uphill) {
-          x_.col(i) -= S(0.5) * dt_prev_ * vi;  // FIRE 2.0: step back half a step, stop
-          vi.setZero();
-        } else {
-          vi = cv * vi + cf * f_.col(i);
-        }
-        vi += (dt * minv_[i]) * f_.col(i);
-        v_.col(i) = vi;
-        x_.col(i) += dt * vi;
-        m2 = std::max(m2, double((x_.col(i) - xref_.col(i)).squaredNorm()));
-      }
-      parts_[static_cast<std::size_t>(b)].max_disp2 = m2;
-    }
-    double m2 = 0;
-    for (const auto& q : parts_) m2 = std::max(m2, q.max_disp2);
-    return m2;
-  }
-
-  enum class outcome { converged, stalled, budget };
-
-  // FIRE down to max overlap <= tol (m).
-  outcome relax(double tol, long budget) {
-    alpha_ = 0.1;
-    dt_ = 0.1;
-    dt_prev_ = S(dt_);
-    v_.setZero();
-    int npos = 0;
-    const int window = 100;
-    double e_window = -1;
-    int slow = 0;
-    for (long it = 0;; ++it) {
-      forces();
-      if (tot_.max_ov <= tol) return outcome::converged;
-      if (it >= budget || iterations_ >= opt_.max_iterations) return outcome::budget;
-      if (it % window == 0) {
-        // jammed: the energy has a positive minimum; unjammed systems keep losing energy
-        slow = (e_window > 0 && tot_.E > 0.98 * e_window) ? slow + 1 : 0;
-        if (slow >= 10) return outcome::stalled;  // < 2 % per 100 iterations, 1000 times over
-        e_window = tot_.E;
-        if (opt_.verbose && it > 0 && std::getenv("BEAMDEM_PACK_TRACE"))
-          std::fprintf(stderr, "  it %ld E %.4g max_ov %.4g mean_ov %.4g contacts %lld dt %.3g\n", it, tot_.E, tot_.max_ov, tot_.sum_ov / std::max<double>(1, double(tot_.n_ov)), (long long)tot_.n_ov, dt_);
-      }
-      ++iterations_;
-      const bool uphill = tot_.P < 0;
-      dt_prev_ = S(dt_);
-      if (!uphill) {
-        if (++npos > 5) {
-          dt_ = std::min(dt_ * 1.1, dt_max_);
-          alpha_ *= 0.99;
-        }
-      } else {
-        npos = 0;
-        dt_ = std::max(dt_ * 0.5, 0.02);
-        alpha_ = 0.1;
-      }
-      const double m2 = move(uphill);
-      if (m2 > 0.25 * double(skin_) * double(skin_)) build_list();
-    }
-  }
-
   double phi_now(double phi) const { return phi * std::pow(double(s_), D); }
 
   void relax_all(double phi) {
@@ -477,24 +278,8 @@ private:
     rep.max_overlap = S(mx / d_mean);
   }
 
-  const Dom& dom_;
   const radius_distribution<S>& sizes_;
-  const pack_options<S>& opt_;
-  index n_ = 0;
-  std::vector<S> r_, minv_, sr_;  // sr_ = s r: radii of the current stage
-  columns x_, v_, f_, xref_;
-  S s_ = 1, skin_ = 0, rmean_ = 0, rmax_ = 0;
-  cell_grid<Sp> grid_;
-  std::vector<std::vector<index>> local_;
-  std::vector<index> count_, nb_;
-  std::vector<std::int64_t> start_;
-  std::vector<std::uint8_t> near_;
-  std::vector<partial> parts_;
-  partial tot_;
-  double alpha_ = 0.1, dt_ = 0.1, dt_max_ = 0.6;
-  S dt_prev_ = S(0.1);
-  long iterations_ = 0;
-  int stages_ = 0, builds_ = 0;
+  int stages_ = 0;
 };
 
 }  // namespace detail
