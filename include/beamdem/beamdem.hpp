@@ -14,4 +14,5 @@
 #include <beamdem/integrate/relax.hpp>
 #include <beamdem/integrate/velocity_verlet.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
+#include <beamdem/laws/contact.hpp>
 #include <beamdem/scene/scene.hpp>

@@ -1,27 +1,11 @@
 // beamdem/effects/contacts.hpp: contacts<Sp>, frictional contacts between touching
 // particles that no intact bond joins (the fragments after fracture). docs/contacts.md
-// states the law below in the same symbols, the choices and the tests.
+// states the law in the same symbols, the choices and the tests.
 //
-// For a pair (i, j), i < j, with d = x_j - x_i, n = d / |d| and overlap
-// delta = R_i + R_j - |d| > 0 (gap = -delta < 0):
-//   normal    f_n = max(0, k_n delta - c_n v_n),  v_n = (v_j - v_i) . n,
-//             c_n = 2 zeta_n sqrt(m_red k_n),      m_red = 1 / (1/m_i + 1/m_j)
-//             (a prescribed particle counts as infinitely heavy); no tension: the
-//             dashpot never pulls the particles together.
-//   tangent   xi  = tangential spring elongation (world frame, per contact history),
-//             xi' = (xi - (xi . n) n) |xi| / |xi - (xi . n) n|   (kept in the tangent plane),
-//                   3D: then turned about n by psi = (dtheta_i + dtheta_j) . n / 2
-//             xi* = xi' + du_t,  du_t = tangential part of the relative displacement of
-//                   the contact points since the last evaluation (lever arms on the
-//                   mid-step normal, so a rigid turn of the pair shears it by O(a^3) only)
-//             f_t = -k_t xi,  k_t = kt_ratio k_n,  |f_t| <= mu f_n (if k_t |xi*| > mu f_n
-//                   the spring slides: xi = xi* mu f_n / (k_t |xi*|))
-//   loads     force on j: F = f_n n + f_t (-F on i), applied at the overlap centre
-//             c = x_i + (R_i - delta/2) n, so the moments are
-//             m_i = -(R_i - delta/2) n x f_t,  m_j = -(R_j - delta/2) n x f_t.
-//   energy    U = sum k_n delta^2 / 2 + k_t |xi|^2 / 2 (= |f_t|^2 / (2 k_t));
-//             `dissipated` accumulates slip and dashpot work (trapezoid rule).
-// No rolling or twisting resistance, no tangential dashpot.
+// The law of one touching pair (normal spring and dashpot without tension, incremental
+// tangential spring with a Coulomb cap, loads at the overlap centre) is laws/contact.hpp;
+// this file finds the pairs, keeps their histories and hands broken bonds over to them.
+// `dissipated` accumulates the law's slip and dashpot work over all pairs.
 //
 // Neighbours: a Verlet list of the pairs with |d| <= R_i + R_j + skin, built with
 // core/cell_grid and rebuilt when a particle has moved more than skin / 2 since the last
@@ -50,6 +34,7 @@
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
 #include <beamdem/detail/parallel.hpp>
+#include <beamdem/laws/contact.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -60,17 +45,6 @@
 #include <vector>
 
 namespace beamdem {
-
-/// Parameters of the contact law (symbols of docs/contacts.md).
-template <std::floating_point S>
-struct contact_parameters {
-  S k_n = S(0);          ///< normal stiffness (N/m), > 0
-  S kt_ratio = S(0);     ///< k_t / k_n, >= 0 (0: frictionless)
-  S mu = S(0);           ///< Coulomb friction coefficient, >= 0
-  S zeta_n = S(0);       ///< normal damping ratio of a pair, in [0, 1)
-  S skin = S(0);         ///< Verlet skin (m), >= 0; 0 picks 0.1 x the mean radius at the first build
-  int max_contacts = 0;  ///< contacts per particle assumed by stable_dt, >= 0; 0 picks 6 (2D), 12 (3D)
-};
 
 namespace detail {
 
@@ -241,16 +215,7 @@ struct contacts {
   S skin() const { return skin_; }
 
 private:
-  /// Per-pair history: the tangential elongation xi and the last overlap and dashpot
-  /// force (for the trapezoid rule of the dissipated work).
-  struct history {
-    vector xi = vector::Zero();  ///< tangential spring elongation, world frame (m)
-    S overlap = S(0);            ///< delta at the last evaluation (m)
-    S f_d = S(0);                ///< normal dashpot force at the last evaluation (N, > 0 repulsive)
-    std::uint8_t touching = 0;
-    std::uint8_t sliding = 0;
-    std::uint8_t was_bonded = 0;  ///< an unbroken bond joined the pair at the last evaluation
-  };
+  using history = contact_history<Sp>;
   struct bond_link {
     index pair;
     index bond;
@@ -464,7 +429,7 @@ private:
   /// Loop 1: loads of every listed pair (no scattering); diss_[k] is the work dissipated
   /// in pair k since the last evaluation.
   void compute_pair_loads(const particles<Sp>& p) {
-    const S k_n = prm_.k_n, k_t = k_t_, mu = prm_.mu, zeta = prm_.zeta_n;
+    const S k_n = prm_.k_n, k_t = k_t_;
     detail::parallel_for(static_cast<std::int64_t>(pairs_.size()), [&](std::int64_t kk) {
       const std::size_t k = static_cast<std::size_t>(kk);
       history& h = hist_[k];
@@ -484,73 +449,10 @@ private:
         out = bond_load<Sp>{};
         return;
       }
-      const S L = std::sqrt(L2);
-      const vector n = d / L;
-      const S delta = Rc - L;
-      const S dg = Rsum - L;  // geometric overlap: the contact point is its centre
-      const S ri = p.radius(i) - dg / S(2), rj = p.radius(j) - dg / S(2);
-
-      // normal: spring + dashpot, no tension
-      const S f_e = k_n * delta;
-      S f_d = S(0);
-      if (zeta > S(0)) {
-        const S im = p.inv_mass(i) + p.inv_mass(j);
-        const S m_red = im > S(0) ? S(1) / im : p.mass(i) * p.mass(j) / (p.mass(i) + p.mass(j));
-        const S v_n = (p.v.col(j) - p.v.col(i)).dot(n);
-        f_d = std::max(-S(2) * zeta * std::sqrt(m_red * k_n) * v_n, -f_e);
-        // dashpot work: mean force of the two evaluations (0 before the first touch) times
-        // the approach of the centres over the step, as the integrator's work sum counts it
-        diss += (h.f_d + f_d) / S(2) * (dx_.col(i) - dx_.col(j)).dot(n);
-      }
-      const S f_n = f_e + f_d;
-
-      // tangential: incremental spring with Coulomb cap
-      vector f_t = vector::Zero();
-      std::uint8_t sliding = 0;
-      if (k_t > S(0)) {
-        vector xi = vector::Zero();
-        if (h.touching) {
-          const vector xo = h.xi;
-          xi = xo - xo.dot(n) * n;  // project onto the current tangent plane, keep the length
-          const S a2 = xi.squaredNorm(), o2 = xo.squaredNorm();
-          if (a2 > S(0)) xi *= std::sqrt(o2 / a2);
-          if constexpr (D == 3) {  // and turn it with the pair's mean spin about n
-            const S psi = (dth_.col(i) + dth_.col(j)).dot(n) / S(2);
-            if (psi != S(0)) xi = std::cos(psi) * xi + std::sin(psi) * n.cross(xi);
-          }
-          // centre -> contact point, on the mid-step normal: a rigid turn of the pair by
-          // an angle a per evaluation then moves the contact points apart by O(a^3), not O(a^2)
-          const vector dm = d + d - (dx_.col(j) - dx_.col(i));  // d_old + d_new
-          const S dm2 = dm.squaredNorm();
-          const vector nm = dm2 > S(0) ? vector(dm / std::sqrt(dm2)) : n;
-          const vector ci = ri * nm, cj = -rj * nm;
-          const vector du = (dx_.col(j) + cross(angular(dth_.col(j)), cj)) - (dx_.col(i) + cross(angular(dth_.col(i)), ci));
-          const vector xi_prev = xi;
-          xi += du - du.dot(n) * n;
-          const S cap = mu * f_n;
-          const S t2 = k_t * k_t * xi.squaredNorm();
-          if (t2 > cap * cap) {
-            const vector trial = xi;
-            xi *= cap / std::sqrt(t2);
-            sliding = 1;
-            // slip work: mean spring force over the step times the slip xi* - xi
-            diss += k_t * (xi_prev + xi).dot(trial - xi) / S(2);
-          }
-        }
-        h.xi = xi;
-        f_t = -k_t * xi;
-      }
-
-      const vector F = f_n * n + f_t;
-      out.f = F;
-      out.mi = -ri * cross(n, f_t);
-      out.mj = -rj * cross(n, f_t);
-      h.overlap = delta;
-      h.f_d = f_d;
-      h.touching = 1;
-      h.sliding = sliding;
-      h.was_bonded = 0;
-      if (birth) born_[k] = S(0.5) * (k_n * delta * delta + k_t * h.xi.squaredNorm());
+      const contact_pair<Sp> c{d, p.radius(i), p.radius(j), Rc, p.inv_mass(i), p.inv_mass(j), p.mass(i), p.mass(j),
+                               p.v.col(i), p.v.col(j), dx_.col(i), dx_.col(j), dth_.col(i), dth_.col(j)};
+      diss = contact_law(prm_, k_t, c, h, out);
+      if (birth) born_[k] = S(0.5) * (k_n * h.overlap * h.overlap + k_t * h.xi.squaredNorm());
     });
   }
 
