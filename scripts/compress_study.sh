@@ -2,7 +2,8 @@
 # The 2D centre stress of a plain packing against one compressed to 0.835 and deflated
 # to 0.82 (pack_options::compress_phi): docs/diametral-compression.md, "Where the seed
 # scatter comes from". Homogeneous test (tools/halo_noise.cpp, affine and relaxed) on
-# SEEDS at 20,000 discs, and the Brazilian main job on BRAZIL_SEEDS; LARGE=1 adds the
+# SEEDS at 20,000 discs, and the Brazilian main job on BRAZIL_SEEDS (run by
+# scripts/seed_ensemble.sh, whose files these are); LARGE=1 adds the
 # 100,000-disc seed 1 (both tests) and the 200,000-disc seed 2 (main job).
 #
 #   [SEEDS="1 2 ... 8"] [BRAZIL_SEEDS="1 2 3 4"] [LARGE=1] scripts/compress_study.sh [BUILD_DIR] [OUT_DIR]
@@ -15,7 +16,6 @@ build=${1:-build/release}
 out=${2:-$build/compress_study}
 seeds=${SEEDS:-1 2 3 4 5 6 7 8}
 brazil=${BRAZIL_SEEDS:-1 2 3 4}
-exe="$build/examples/diametral_compression"
 mkdir -p "$out"
 [ -x "$out/halo_noise" ] || g++ -std=c++20 -O2 -fopenmp -DBOOST_ALLOW_DEPRECATED_HEADERS -Iinclude -I/usr/include/eigen3 tools/halo_noise.cpp -o "$out/halo_noise"
 export OMP_NUM_THREADS=1
@@ -25,22 +25,18 @@ homogeneous() {  # N SEED MODE (plain | c835)
   if [ "$3" = c835 ]; then c=0.835; else c=0; fi
   CENTRE_ONLY=1 COMPRESS_PHI=$c "$out/halo_noise" "$1" "$2" 10 1e-5 > "$f"
 }
-brazilian() {  # N SEED MODE
-  f="$out/bra_$3_n$1_s$2.json"
-  [ -s "$f" ] && return 0
-  if [ "$3" = c835 ]; then c=0.835; else c=0; fi
-  "$exe" --particles "$1" --seed "$2" --compress-phi "$c" --no-plot --no-vtk \
-    --out "$out/bra_$3_n$1_s$2.d" --json "$f" > "$out/bra_$3_n$1_s$2.log" 2>&1
+brazilian() {  # N "SEEDS": the main job on both packings, through seed_ensemble.sh (same files)
+  SIZES=$1 SEEDS=$2 MODES="plain c835" JOBS=1 scripts/seed_ensemble.sh "$build" "$out" > /dev/null
 }
 for m in plain c835; do
   for s in $seeds; do homogeneous 20000 "$s" $m; done
-  for s in $brazil; do brazilian 20000 "$s" $m; done
-  if [ "${LARGE:-0}" = 1 ]; then
-    homogeneous 100000 1 $m
-    brazilian 100000 1 $m
-    brazilian 200000 2 $m
-  fi
+  if [ "${LARGE:-0}" = 1 ]; then homogeneous 100000 1 $m; fi
 done
+brazilian 20000 "$brazil"
+if [ "${LARGE:-0}" = 1 ]; then
+  brazilian 100000 1
+  brazilian 200000 2
+fi
 /usr/bin/python3 - "$out" <<'PY'
 import glob, json, os, re, statistics as st, sys
 out = sys.argv[1]
