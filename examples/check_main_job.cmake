@@ -162,6 +162,25 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --dim 3 --out ${OUT}/bad --hal
 if(rc EQUAL 0 OR NOT err MATCHES "must lie in")
   message(FATAL_ERROR "--halo-height-sweep 0 should fail; got status ${rc}: ${err}")
 endif()
+# --Z sets the bond network's mean cardinal number 2 bonds / particles, with a note that
+# the beams keep the default calibration; a negative Z is refused
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 2000 --Z 6 --out ${OUT}/z6 --json ${OUT}/z6.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "note: --Z 6: the beams keep the calibration made at Z = 5")
+  message(FATAL_ERROR "--Z 6 should run and note the calibration; got status ${rc}: ${err}")
+endif()
+file(READ ${OUT}/z6.json js)
+string(JSON nb GET "${js}" bonds)
+string(JSON np GET "${js}" particles)
+math(EXPR dev "200 * ${nb} - 600 * ${np}")
+if(dev GREATER np OR dev LESS -${np})
+  message(FATAL_ERROR "--Z 6: ${nb} bonds on ${np} particles, 2 bonds / particles differs from 6 by more than 0.01")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --Z -1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--Z -1: the mean cardinal number must be > 0" OR out MATCHES "packing")
+  message(FATAL_ERROR "--Z -1 should fail before packing; got status ${rc}: ${out} ${err}")
+endif()
 # a hole whose halo holds (almost) no particle is flagged, not reported as a value quietly
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.05 --out ${OUT}/sparse
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

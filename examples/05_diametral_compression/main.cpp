@@ -64,6 +64,9 @@ const char* usage =
     "  --compress-phi C pack to fraction C > phi, then shrink the radii to phi: a\n"
     "                   homogeneous packing without the voids left below jamming\n"
     "                   (docs/packing.md, \"Compress, then deflate\"; 0: off)\n"
+    "  --Z Z            target mean cardinal number of the bonds (default 5 in 2D, 7.5\n"
+    "                   in 3D); the shipped calibration is for the default, so another Z\n"
+    "                   keeps the normalised stresses but not F (a note says so)\n"
     "  --float          run packing, relaxation and stress in single precision (the\n"
     "                   closed forms stay double; --to-failure needs double)\n"
     "  --packed-hole    pack against the hole wall instead of drilling the hole into a\n"
@@ -558,6 +561,7 @@ int main(int argc, char** argv) {
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
   a.o.compress_phi = cl.get("compress-phi", 0.0);
+  a.o.Z = cl.get("Z", 0.0);
   a.o.carve_hole = !cl.has("packed-hole");
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
@@ -633,6 +637,18 @@ int main(int argc, char** argv) {
   if (!a.halo_height_sweep.empty() && a.dim != 3) {
     std::fprintf(stderr, "error: --halo-height-sweep needs --dim 3 (got --dim %d)\n", a.dim);
     return 2;
+  }
+  if (a.o.Z < 0) {
+    std::fprintf(stderr, "error: --Z %g: the mean cardinal number must be > 0 (0: the default)\n", a.o.Z);
+    return 2;
+  }
+  if (a.o.Z > 0 && !explicit_beam && (a.dim == 2 || a.dim == 3)) {
+    const double Zc = beamdem::calibration::reference_table(a.dim).packing.Z;
+    if (std::abs(a.o.Z - Zc) > 1e-9)
+      std::fprintf(stderr,
+                   "note: --Z %g: the beams keep the calibration made at Z = %g (E_mu, r_mu); the normalised "
+                   "stresses do not depend on them, F and the tablet's modulus do\n",
+                   a.o.Z, Zc);
   }
   try {
     if (a.dim == 2) return a.single ? run<2, float>(a) : run<2, double>(a);
