@@ -19,8 +19,8 @@
 # plain: the default packing; c835: --compress-phi 0.835 (docs/packing.md); a mode that
 # ends in zK (plain_z6, c835_z6) also sets --Z K (the beams keep the default calibration).
 # One thread per run, JOBS runs at a time; about 15 s per run at 20,000 discs (32 seeds
-# x 2 modes: 11 minutes on 2 cores), 90 s at 50,000; with LAMBDA = 0.4 about 40 s per
-# run at 20,000 discs (the holed disc needs about 9,000 FIRE steps, three times more).
+# x 2 modes: 11 minutes on 2 cores), 90 s at 50,000; with LAMBDA = 0.4 20 to 40 s per
+# run at 20,000 discs (the holed disc needs about 9,000 FIRE steps, twice as many).
 # A run whose JSON exists is kept.
 set -eu
 cd "$(dirname "$0")/.."
