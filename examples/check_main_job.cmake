@@ -181,6 +181,18 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --Z -1
 if(rc EQUAL 0 OR NOT err MATCHES "--Z -1: the mean cardinal number must be > 0" OR out MATCHES "packing")
   message(FATAL_ERROR "--Z -1 should fail before packing; got status ${rc}: ${out} ${err}")
 endif()
+# --min-bonds: a negative count is refused before packing; a count the target Z cannot
+# hold is an error naming both
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --min-bonds -1
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--min-bonds -1: must be >= 0" OR out MATCHES "packing")
+  message(FATAL_ERROR "--min-bonds -1 should fail before packing; got status ${rc}: ${out} ${err}")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --min-bonds 5 --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "min_bonds = 5 alone needs [0-9]+ bonds, more than the [0-9]+ of target Z = 5")
+  message(FATAL_ERROR "--min-bonds 5 at Z = 5 should fail naming both; got status ${rc}: ${err}")
+endif()
 # a hole whose halo holds (almost) no particle is flagged, not reported as a value quietly
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.05 --out ${OUT}/sparse
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -59,86 +59,75 @@ def name(m):
     z = m.split("_z")[1] if "_z" in m else None
     base = "plain" if m.startswith("plain") else "`--compress-phi 0.835`" if m.startswith("c835") else m
     return base + (f", `--Z {z}`" if z else "")
+def header(row):
+    print(row)
+    print("|" + "---|" * (row.count("|") - 1))
+def groups():  # (size, mode, runs) with at least two runs
+    for n in sizes:
+        for m in modes:
+            js = runs(n, m)
+            if len(js) >= 2:
+                yield n, m, js
 def runs(n, m):
     fs = sorted(glob.glob(f"{out}/{tag}_{m}_n{n}_s*.json"), key=lambda f: int(re.search(r"_s(\d+)\.json", f).group(1)))
     return [json.load(open(f)) for f in fs]
 if tag.startswith("scf"):
-    print("| discs | packing | lambda | seeds | particles in the halo at P0, P1 | K0 mean ± 2 s.e. | K1 mean ± 2 s.e. | K0, K1 / ring over the halo (± 2 s.e.) | sd of one seed / ring over the halo, K0 / K1 | K0, K1 / ring | ring K0, K1 (over the halo) | wall per run (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for n in sizes:
-        for m in modes:
-            js = runs(n, m)
-            if len(js) < 2:
-                continue
-            k = len(js)
-            line = [n, name(m), js[0]["lambda"], k, "%.0f, %.0f" % (st.mean(j["K_halo_particles"][0] for j in js), st.mean(j["K_halo_particles"][1] for j in js))]
-            rh, rp = [], []
-            for key in ("K0", "K1"):
-                v = [j[key] for j in js]
-                line.append("%.2f ± %.2f" % (st.mean(v), 2 * st.stdev(v) / math.sqrt(k)))
-                rh.append([j[key] / j[key + "_theory_halo"] for j in js])
-                rp.append(st.mean(j[key] / j[key + "_theory"] for j in js))
-            line.append("%.3f ± %.3f, %.3f ± %.3f" % (st.mean(rh[0]), 2 * st.stdev(rh[0]) / math.sqrt(k), st.mean(rh[1]), 2 * st.stdev(rh[1]) / math.sqrt(k)))
-            line.append("%.1f / %.1f %%" % (100 * st.stdev(rh[0]), 100 * st.stdev(rh[1])))
-            line.append("%.3f, %.3f" % (rp[0], rp[1]))
-            line.append("%.2f, %.2f (%.2f, %.2f)" % (js[0]["K0_theory"], js[0]["K1_theory"], js[0]["K0_theory_halo"], js[0]["K1_theory_halo"]))
-            line.append("%.0f" % st.mean(j["wall_seconds"] for j in js))
-            print("| " + " | ".join(str(x) for x in line) + " |")
+    header("| discs | packing | lambda | seeds | particles in the halo at P0, P1 | K0 mean ± 2 s.e. | K1 mean ± 2 s.e. | K0, K1 / ring over the halo (± 2 s.e.) | sd of one seed / ring over the halo, K0 / K1 | K0, K1 / ring | ring K0, K1 (over the halo) | wall per run (s) |")
+    for n, m, js in groups():
+        k = len(js)
+        line = [n, name(m), js[0]["lambda"], k, "%.0f, %.0f" % (st.mean(j["K_halo_particles"][0] for j in js), st.mean(j["K_halo_particles"][1] for j in js))]
+        rh, rp = [], []
+        for key in ("K0", "K1"):
+            v = [j[key] for j in js]
+            line.append("%.2f ± %.2f" % (st.mean(v), 2 * st.stdev(v) / math.sqrt(k)))
+            rh.append([j[key] / j[key + "_theory_halo"] for j in js])
+            rp.append(st.mean(j[key] / j[key + "_theory"] for j in js))
+        line.append("%.3f ± %.3f, %.3f ± %.3f" % (st.mean(rh[0]), 2 * st.stdev(rh[0]) / math.sqrt(k), st.mean(rh[1]), 2 * st.stdev(rh[1]) / math.sqrt(k)))
+        line.append("%.1f / %.1f %%" % (100 * st.stdev(rh[0]), 100 * st.stdev(rh[1])))
+        line.append("%.3f, %.3f" % (rp[0], rp[1]))
+        line.append("%.2f, %.2f (%.2f, %.2f)" % (js[0]["K0_theory"], js[0]["K1_theory"], js[0]["K0_theory_halo"], js[0]["K1_theory_halo"]))
+        line.append("%.0f" % st.mean(j["wall_seconds"] for j in js))
+        print("| " + " | ".join(str(x) for x in line) + " |")
     sys.exit(0)
 if tag == "bra_hs":
-    print("| discs | packing | seeds | R_h / R | particles in the halo | Hondros over the halo, xx / yy | DEM / Hondros over the halo, xx: mean, sd of one run | yy: mean, sd of one run | seeds within 2 % of -3 and +1 | seeds within 2 % of the halo's closed form |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for n in sizes:
-        for m in modes:
-            js = runs(n, m)
-            if len(js) < 2:
-                continue
-            for i, x in enumerate(js[0]["halo_sweep_ratio"]):
-                g = lambda j, c: j["halo_sweep_sigma_%s_center" % c][i]
-                t = lambda j, c: j["halo_sweep_sigma_%s_center_theory_halo" % c][i]
-                rx = [g(j, "xx") / t(j, "xx") for j in js]; ry = [g(j, "yy") / t(j, "yy") for j in js]
-                ok = sum(abs(g(j, "xx") / -3 - 1) <= 0.02 and abs(g(j, "yy") - 1) <= 0.02 for j in js)
-                okh = sum(abs(a - 1) <= 0.02 and abs(b - 1) <= 0.02 for a, b in zip(rx, ry))
-                print("| %s | %s | %d | %g | %.0f | %.3f / %.3f | %.3f, %.1f %% | %.3f, %.1f %% | %d | %d |" % (
-                    n, name(m), len(js), x, st.mean(j["halo_sweep_particles"][i] for j in js), t(js[0], "xx"), t(js[0], "yy"),
-                    st.mean(rx), 100 * st.stdev(rx), st.mean(ry), 100 * st.stdev(ry), ok, okh))
+    header("| discs | packing | seeds | R_h / R | particles in the halo | Hondros over the halo, xx / yy | DEM / Hondros over the halo, xx: mean, sd of one run | yy: mean, sd of one run | seeds within 2 % of -3 and +1 | seeds within 2 % of the halo's closed form |")
+    for n, m, js in groups():
+        for i, x in enumerate(js[0]["halo_sweep_ratio"]):
+            g = lambda j, c: j["halo_sweep_sigma_%s_center" % c][i]
+            t = lambda j, c: j["halo_sweep_sigma_%s_center_theory_halo" % c][i]
+            rx = [g(j, "xx") / t(j, "xx") for j in js]; ry = [g(j, "yy") / t(j, "yy") for j in js]
+            ok = sum(abs(g(j, "xx") / -3 - 1) <= 0.02 and abs(g(j, "yy") - 1) <= 0.02 for j in js)
+            okh = sum(abs(a - 1) <= 0.02 and abs(b - 1) <= 0.02 for a, b in zip(rx, ry))
+            print("| %s | %s | %d | %g | %.0f | %.3f / %.3f | %.3f, %.1f %% | %.3f, %.1f %% | %d | %d |" % (
+                n, name(m), len(js), x, st.mean(j["halo_sweep_particles"][i] for j in js), t(js[0], "xx"), t(js[0], "yy"),
+                st.mean(rx), 100 * st.stdev(rx), st.mean(ry), 100 * st.stdev(ry), ok, okh))
     print()
-print("| discs | packing | seeds | sigma_xx*(0): mean ± 2 s.e. (error) | sigma_yy*(0): mean ± 2 s.e. (error) | sd of one seed, xx / yy | worst seed, xx / yy | Hondros over the halo | wall per run (s) |")
-print("|---|---|---|---|---|---|---|---|---|")
-for n in sizes:
-    for m in modes:
-        js = runs(n, m)
-        if len(js) < 2:
-            continue
-        xs = [j["sigma_xx_center"] for j in js]; ys = [j["sigma_yy_center"] for j in js]
-        k = len(js)
-        mx, my, sx, sy = st.mean(xs), st.mean(ys), st.stdev(xs), st.stdev(ys)
-        ex, ey = 2 * sx / math.sqrt(k), 2 * sy / math.sqrt(k)
-        hx = st.mean(j["sigma_xx_center_theory_halo"] for j in js)
-        hy = st.mean(j["sigma_yy_center_theory_halo"] for j in js)
-        wx = max(abs(x + 3) / 3 for x in xs); wy = max(abs(y - 1) for y in ys)
-        w = st.mean(j["wall_seconds"] for j in js)
-        print("| %s | %s | %d | %.3f ± %.3f (%.1f %%) | %.3f ± %.3f (%.1f %%) | %.1f / %.1f %% | %.1f / %.1f %% | %.3f / %.3f | %.0f |" % (
-            n, name(m), k, mx, ex, 100 * abs(mx + 3) / 3, my, ey, 100 * abs(my - 1),
-            100 * sx / 3, 100 * sy, 100 * wx, 100 * wy, hx, hy, w))
+header("| discs | packing | seeds | sigma_xx*(0): mean ± 2 s.e. (error) | sigma_yy*(0): mean ± 2 s.e. (error) | sd of one seed, xx / yy | worst seed, xx / yy | Hondros over the halo | wall per run (s) |")
+for n, m, js in groups():
+    xs = [j["sigma_xx_center"] for j in js]; ys = [j["sigma_yy_center"] for j in js]
+    k = len(js)
+    mx, my, sx, sy = st.mean(xs), st.mean(ys), st.stdev(xs), st.stdev(ys)
+    ex, ey = 2 * sx / math.sqrt(k), 2 * sy / math.sqrt(k)
+    hx = st.mean(j["sigma_xx_center_theory_halo"] for j in js)
+    hy = st.mean(j["sigma_yy_center_theory_halo"] for j in js)
+    wx = max(abs(x + 3) / 3 for x in xs); wy = max(abs(y - 1) for y in ys)
+    w = st.mean(j["wall_seconds"] for j in js)
+    print("| %s | %s | %d | %.3f ± %.3f (%.1f %%) | %.3f ± %.3f (%.1f %%) | %.1f / %.1f %% | %.1f / %.1f %% | %.3f / %.3f | %.0f |" % (
+        n, name(m), k, mx, ex, 100 * abs(mx + 3) / 3, my, ey, 100 * abs(my - 1),
+        100 * sx / 3, 100 * sy, 100 * wx, 100 * wy, hx, hy, w))
 print()
 print("Error against cost: the mean of the first k seeds (in seed order) against -3 / +1, the two")
 print("standard errors the seed sd predicts for k seeds, and the wall time of k runs (one thread each).")
 print()
-print("| discs | packing | k seeds | sigma_xx*(0) mean (error) | sigma_yy*(0) mean (error) | 2 s.e. expected, xx / yy | wall of k runs (s) |")
-print("|---|---|---|---|---|---|---|")
-for n in sizes:
-    for m in modes:
-        js = runs(n, m)
-        if len(js) < 2:
-            continue
-        sx = st.stdev(j["sigma_xx_center"] for j in js); sy = st.stdev(j["sigma_yy_center"] for j in js)
-        k = 1
-        while k <= len(js):
-            xs = [j["sigma_xx_center"] for j in js[:k]]; ys = [j["sigma_yy_center"] for j in js[:k]]
-            mx, my = st.mean(xs), st.mean(ys)
-            print("| %s | %s | %d | %.3f (%.1f %%) | %.3f (%.1f %%) | %.1f / %.1f %% | %.0f |" % (
-                n, name(m), k, mx, 100 * abs(mx + 3) / 3, my, 100 * abs(my - 1),
-                200 * sx / 3 / math.sqrt(k), 200 * sy / math.sqrt(k), sum(j["wall_seconds"] for j in js[:k])))
-            k *= 2
+header("| discs | packing | k seeds | sigma_xx*(0) mean (error) | sigma_yy*(0) mean (error) | 2 s.e. expected, xx / yy | wall of k runs (s) |")
+for n, m, js in groups():
+    sx = st.stdev(j["sigma_xx_center"] for j in js); sy = st.stdev(j["sigma_yy_center"] for j in js)
+    k = 1
+    while k <= len(js):
+        xs = [j["sigma_xx_center"] for j in js[:k]]; ys = [j["sigma_yy_center"] for j in js[:k]]
+        mx, my = st.mean(xs), st.mean(ys)
+        print("| %s | %s | %d | %.3f (%.1f %%) | %.3f (%.1f %%) | %.1f / %.1f %% | %.0f |" % (
+            n, name(m), k, mx, 100 * abs(mx + 3) / 3, my, 100 * abs(my - 1),
+            200 * sx / 3 / math.sqrt(k), 200 * sy / math.sqrt(k), sum(j["wall_seconds"] for j in js[:k])))
+        k *= 2
 PY

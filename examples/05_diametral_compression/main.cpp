@@ -67,6 +67,8 @@ const char* usage =
     "  --Z Z            target mean cardinal number of the bonds (default 5 in 2D, 7.5\n"
     "                   in 3D); the shipped calibration is for the default, so another Z\n"
     "                   keeps the normalised stresses but not F (a note says so)\n"
+    "  --min-bonds K    every particle first takes its K nearest candidates (default 3)\n"
+    "  --bond-reach G   ... each within gap G = distance / (R_i + R_j) - 1 (default 0.3)\n"
     "  --float          run packing, relaxation and stress in single precision (the\n"
     "                   closed forms stay double; --to-failure needs double)\n"
     "  --packed-hole    pack against the hole wall instead of drilling the hole into a\n"
@@ -343,6 +345,7 @@ int run(const args& a) {
   js.set("dim", D).set("particles", static_cast<long long>(p.size())).set("bonds", static_cast<long long>(test.bond_count()));
   js.set("R", R).set("h", h).set("lambda", lambda).set("mean_diameter", test.mean_diameter());
   js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi)).set("phi_target", o.phi).set("compress_phi", o.compress_phi);
+  js.set("min_bonds", o.min_bonds).set("bond_reach", o.bond_reach).set("fraction_below_3", double(test.network().fraction_below_3));
   if (with_hole) js.set("hole", o.carve_hole ? "carved" : "packed");
   js.set("alpha", alpha).set("halo_radius", R_h).set("halo_ratio", halo_ratio).set("halo_ratio_of", with_hole ? "a" : "R");
   if (D == 3) js.set("halo_height", shape.height);
@@ -562,6 +565,8 @@ int main(int argc, char** argv) {
   a.o.phi = cl.get("phi", 0.0);
   a.o.compress_phi = cl.get("compress-phi", 0.0);
   a.o.Z = cl.get("Z", 0.0);
+  a.o.min_bonds = static_cast<int>(cl.get_int("min-bonds", a.o.min_bonds));
+  a.o.bond_reach = cl.get("bond-reach", a.o.bond_reach);
   a.o.carve_hole = !cl.has("packed-hole");
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
@@ -642,13 +647,26 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: --Z %g: the mean cardinal number must be > 0 (0: the default)\n", a.o.Z);
     return 2;
   }
-  if (a.o.Z > 0 && !explicit_beam && (a.dim == 2 || a.dim == 3)) {
-    const double Zc = beamdem::calibration::reference_table(a.dim).packing.Z;
-    if (std::abs(a.o.Z - Zc) > 1e-9)
+  if (a.o.min_bonds < 0) {
+    std::fprintf(stderr, "error: --min-bonds %d: must be >= 0\n", a.o.min_bonds);
+    return 2;
+  }
+  if (a.o.min_bonds > 0 && !(a.o.bond_reach > 0)) {
+    std::fprintf(stderr, "error: --bond-reach %g: must be > 0 with --min-bonds %d\n", a.o.bond_reach, a.o.min_bonds);
+    return 2;
+  }
+  if (!explicit_beam && (a.dim == 2 || a.dim == 3)) {
+    const auto& pc = beamdem::calibration::reference_table(a.dim).packing;
+    if (a.o.Z > 0 && std::abs(a.o.Z - pc.Z) > 1e-9)
       std::fprintf(stderr,
                    "note: --Z %g: the beams keep the calibration made at Z = %g (E_mu, r_mu); the normalised "
                    "stresses do not depend on them, F and the tablet's modulus do\n",
-                   a.o.Z, Zc);
+                   a.o.Z, pc.Z);
+    if (a.o.min_bonds != pc.min_bonds)
+      std::fprintf(stderr,
+                   "note: --min-bonds %d: the beams keep the calibration made with %d (E_mu, r_mu); the "
+                   "normalised stresses do not depend on them, F and the tablet's modulus do\n",
+                   a.o.min_bonds, pc.min_bonds);
   }
   try {
     if (a.dim == 2) return a.single ? run<2, float>(a) : run<2, double>(a);

@@ -67,6 +67,8 @@ struct diametral_compression_options {
   double phi = 0;            ///< target solid fraction; 0: default_target_phi<D>
   double compress_phi = 0;   ///< > phi: pack to this fraction, then deflate (pack_options)
   double Z = 0;              ///< target cardinal number; 0: default_target_Z<D>
+  int min_bonds = default_min_bonds;  ///< bonds every particle takes first (bond_network_options)
+  double bond_reach = 0.3;   ///< largest gap g of a bond taken for min_bonds
   double density = 1515;     ///< kg/m^3
   double E_mu = 2.469e9;     ///< beam Young's modulus (Pa)
   double r_mu = 0.5;         ///< dimensionless beam radius
@@ -142,6 +144,8 @@ public:
     }
     bond_network_options<S> bo;
     bo.target_Z = S(o.Z);
+    bo.min_bonds = o.min_bonds;
+    bo.reach = S(o.bond_reach);
     net_ = bond_network(p, body_, bo);
     mean_d_ = 2 * mean_r;
     alpha_ = o.alpha > 0 ? o.alpha : std::max(0.05, std::asin(std::min(1.0, 3 * mean_d_ / o.R)));
