@@ -68,7 +68,7 @@ struct diametral_compression_options {
   double compress_phi = 0;   ///< > phi: pack to this fraction, then deflate (pack_options)
   double Z = 0;              ///< target cardinal number; 0: default_target_Z<D>
   int min_bonds = default_min_bonds;  ///< bonds every particle takes first (bond_network_options)
-  double bond_reach = 0.3;   ///< largest gap g of a bond taken for min_bonds
+  double bond_reach = bond_network_options<double>{}.reach;  ///< largest gap g of a bond taken for min_bonds
   double density = 1515;     ///< kg/m^3
   double E_mu = 2.469e9;     ///< beam Young's modulus (Pa)
   double r_mu = 0.5;         ///< dimensionless beam radius
