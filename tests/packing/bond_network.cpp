@@ -98,4 +98,8 @@ TEST_CASE("bond network densified with min_bonds: same Z, few particles below 3 
   CHECK_THROWS_WITH(bond_network(p, body, bo), Catch::Contains("min_bonds = 8"));
   bo.min_bonds = -1;
   CHECK_THROWS_WITH(bond_network(p, body, bo), Catch::Contains("min_bonds = -1"));
+  // a negative target Z is refused, not replaced by the default
+  bo.min_bonds = 3;
+  bo.target_Z = -2;
+  CHECK_THROWS_WITH(bond_network(p, body, bo), Catch::Contains("target Z = -2 must be > 0"));
 }

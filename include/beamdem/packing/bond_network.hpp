@@ -98,6 +98,8 @@ bond_network_result<typename Sp::scalar> bond_network(const particles<Sp>& p, co
   using S = typename Sp::scalar;
   constexpr int D = Sp::dim;
   const index n = p.size();
+  if (!(opt.target_Z >= S(0)))  // 0 asks for the default; a negative or NaN Z is not silently replaced by it
+    detail::fail("bond_network: target Z = ", opt.target_Z, " must be > 0 (0: the default ", default_target_Z<D>, ")");
   const double Zt = opt.target_Z > S(0) ? double(opt.target_Z) : default_target_Z<D>;
   require_positive("bond_network target Z", Zt);
   require_positive("bond_network max gap", opt.max_gap);
