@@ -62,18 +62,14 @@ def name(m):
 def header(row):
     print(row)
     print("|" + "---|" * (row.count("|") - 1))
-def groups():  # (size, mode, runs) with at least two runs
-    for n in sizes:
-        for m in modes:
-            js = runs(n, m)
-            if len(js) >= 2:
-                yield n, m, js
 def runs(n, m):
     fs = sorted(glob.glob(f"{out}/{tag}_{m}_n{n}_s*.json"), key=lambda f: int(re.search(r"_s(\d+)\.json", f).group(1)))
     return [json.load(open(f)) for f in fs]
+# (size, mode, runs) with at least two runs, read once for all the tables
+ensembles = [(n, m, js) for n in sizes for m in modes for js in [runs(n, m)] if len(js) >= 2]
 if tag.startswith("scf"):
     header("| discs | packing | lambda | seeds | particles in the halo at P0, P1 | K0 mean ± 2 s.e. | K1 mean ± 2 s.e. | K0, K1 / ring over the halo (± 2 s.e.) | sd of one seed / ring over the halo, K0 / K1 | K0, K1 / ring | ring K0, K1 (over the halo) | wall per run (s) |")
-    for n, m, js in groups():
+    for n, m, js in ensembles:
         k = len(js)
         line = [n, name(m), js[0]["lambda"], k, "%.0f, %.0f" % (st.mean(j["K_halo_particles"][0] for j in js), st.mean(j["K_halo_particles"][1] for j in js))]
         rh, rp = [], []
@@ -91,7 +87,7 @@ if tag.startswith("scf"):
     sys.exit(0)
 if tag == "bra_hs":
     header("| discs | packing | seeds | R_h / R | particles in the halo | Hondros over the halo, xx / yy | DEM / Hondros over the halo, xx: mean, sd of one run | yy: mean, sd of one run | seeds within 2 % of -3 and +1 | seeds within 2 % of the halo's closed form |")
-    for n, m, js in groups():
+    for n, m, js in ensembles:
         for i, x in enumerate(js[0]["halo_sweep_ratio"]):
             g = lambda j, c: j["halo_sweep_sigma_%s_center" % c][i]
             t = lambda j, c: j["halo_sweep_sigma_%s_center_theory_halo" % c][i]
@@ -103,7 +99,7 @@ if tag == "bra_hs":
                 st.mean(rx), 100 * st.stdev(rx), st.mean(ry), 100 * st.stdev(ry), ok, okh))
     print()
 header("| discs | packing | seeds | sigma_xx*(0): mean ± 2 s.e. (error) | sigma_yy*(0): mean ± 2 s.e. (error) | sd of one seed, xx / yy | worst seed, xx / yy | Hondros over the halo | wall per run (s) |")
-for n, m, js in groups():
+for n, m, js in ensembles:
     xs = [j["sigma_xx_center"] for j in js]; ys = [j["sigma_yy_center"] for j in js]
     k = len(js)
     mx, my, sx, sy = st.mean(xs), st.mean(ys), st.stdev(xs), st.stdev(ys)
@@ -120,7 +116,7 @@ print("Error against cost: the mean of the first k seeds (in seed order) against
 print("standard errors the seed sd predicts for k seeds, and the wall time of k runs (one thread each).")
 print()
 header("| discs | packing | k seeds | sigma_xx*(0) mean (error) | sigma_yy*(0) mean (error) | 2 s.e. expected, xx / yy | wall of k runs (s) |")
-for n, m, js in groups():
+for n, m, js in ensembles:
     sx = st.stdev(j["sigma_xx_center"] for j in js); sy = st.stdev(j["sigma_yy_center"] for j in js)
     k = 1
     while k <= len(js):
