@@ -1,0 +1,200 @@
+// tools/surface_correction.cpp: does restoring the stiffness the drill took from the
+// particles at a hole's edge lift K0, K1 (docs/diametral-compression.md, "The skin")?
+//
+// A drilled hole removes the particles whose centres lie in it, and with them the bonds
+// the surviving particles at the cut had into the hole. Those particles keep neighbours on
+// one side only: a skin softer than the bulk. This diagnostic builds the test twice on the
+// same packing:
+//   - as the scene does (drilled, bonded on the holed body);
+//   - the same, with every beam's stiffnesses (k_n, k_b, k_t) scaled by the energy-based
+//     surface correction of peridynamics (Le and Bobaru, Comput. Mech. 61, 2018): for a
+//     particle i and a direction t, W_i(t) is its beams' energy under the uniaxial strain
+//     t (x) t with the rotations held (normal stretch L eps_nn, chord rotation |eps n|_perp),
+//     and c_i(t) = (W_i(t) + W_lost_i(t)) / W_i(t), where W_lost_i are the bonds the same
+//     network made on the undrilled tablet gave i into the hole. Interior particles have
+//     c = 1 exactly. A beam (i, j) is scaled by (c_i(n_ij) + c_j(n_ij)) / 2.
+// It prints K0, K1 through the halo mean and the boundary-corrected halo for each, beside
+// the ring (point values and through the same estimator). Not built by CMake:
+//
+//   g++ -std=c++20 -O2 -fopenmp -Iinclude -I/usr/include/eigen3 tools/surface_correction.cpp -o /tmp/surface_correction
+//   /tmp/surface_correction DIM PARTICLES SEED LAMBDA [COMPRESS_PHI=0] [HALOS=0.1,0.2,0.3] [ONLY=both]
+//
+// ONLY = drilled or corrected runs one of the two. PARTICLES = 0: the reference tablet's
+// 240 um spheres (the main job's --full).
+#include <beamdem/analytic/ring.hpp>
+#include <beamdem/calibration/reference_table.hpp>
+#include <beamdem/packing/bond_network.hpp>
+#include <beamdem/packing/carve.hpp>
+#include <beamdem/packing/pack.hpp>
+#include <beamdem/scenes/diametral_compression.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace bd = beamdem;
+
+template <int D>
+int run(long N, unsigned seed, double lambda, double compress_phi, const std::vector<double>& halos, int only) {
+  using Sp = bd::space<D, double>;
+  using vector = typename Sp::vector;
+  using law = bd::cohesive_beam<Sp>;
+  const auto bp = bd::calibration::calibrate(5.1e9, 0.24, bd::calibration::reference_table(D));
+  bd::diametral_compression_options o;
+  o.particles = N;
+  o.seed = seed;
+  o.lambda = lambda;
+  o.compress_phi = compress_phi;
+  o.E_mu = bp.E_mu;
+  o.r_mu = bp.r_mu;
+  o.tolerance = 1e-4;
+  const double R = o.R, h = o.h, a = lambda * R;
+
+  for (int corrected = 0; corrected < 2; ++corrected) {
+    if (only >= 0 && corrected != only) continue;
+    bd::diametral_compression<Sp> test(o);
+    auto& s = test.get_scene();
+    auto& st = s.template get<bd::bond_forces<law>>().b;
+    const auto pref = test.reference_particles();
+    double cmax = 1, cmean = 0;
+    long ncorr = 0;
+    if (corrected) {
+      // the undrilled tablet, packed as the scene packed it, and its own network
+      const bd::radius_distribution<double> sizes(test.mean_diameter() / 2, o.cv);
+      bd::pack_options<double> po;
+      po.target_phi = o.phi;
+      po.compress_phi = o.compress_phi;
+      po.seed = o.seed;
+      po.density = o.density;
+      const bd::cylinder<Sp> solid = [&] {
+        if constexpr (D == 3) return bd::cylinder<Sp>(R, h, 0.0);
+        else return bd::cylinder<Sp>(R, 0.0);
+      }();
+      const auto full = bd::pack(solid, sizes, po);
+      std::vector<bd::index> keep;  // full index of each survivor, in order (carve keeps the order)
+      for (bd::index i = 0; i < full.size(); ++i)
+        if (test.body().distance(vector(full.x.col(i))) >= 0) keep.push_back(i);
+      if (bd::index(keep.size()) != pref.size()) {
+        std::fprintf(stderr, "survivors %zu != scene particles %d\n", keep.size(), pref.size());
+        return 1;
+      }
+      std::vector<bd::index> to_new(std::size_t(full.size()), -1);
+      for (std::size_t k = 0; k < keep.size(); ++k) {
+        to_new[std::size_t(keep[k])] = bd::index(k);
+        if ((full.x.col(keep[k]) - pref.x.col(bd::index(k))).norm() > 1e-12) {
+          std::fprintf(stderr, "survivor %zu moved\n", k);
+          return 1;
+        }
+      }
+      bd::bond_network_options<double> bo;
+      bo.target_Z = o.Z;
+      bo.min_bonds = o.min_bonds;
+      bo.reach = o.bond_reach;
+      const auto fullnet = bd::bond_network(full, solid, bo);
+      const law l(o.E_mu, o.r_mu, o.nu_mu);
+      struct lost {
+        vector n;
+        double kn_L2, kb;
+      };
+      std::vector<std::vector<lost>> lostb(std::size_t(pref.size()));
+      for (const auto& b : fullnet.pairs) {
+        const bd::index ni = to_new[std::size_t(b[0])], nj = to_new[std::size_t(b[1])];
+        if ((ni >= 0) == (nj >= 0)) continue;  // both kept or both drilled away
+        const auto ls = l.make_state(full, b[0], b[1]);
+        const vector n = (full.x.col(b[1]) - full.x.col(b[0])).normalized();
+        lostb[std::size_t(ni >= 0 ? ni : nj)].push_back({n, double(ls.k_n * ls.L0 * ls.L0), double(ls.k_b)});
+      }
+      // beams of the drilled network per particle
+      std::vector<std::vector<bd::index>> mine(std::size_t(pref.size()));
+      for (bd::index b = 0; b < st.size(); ++b) mine[std::size_t(st.ends[b][0])].push_back(b), mine[std::size_t(st.ends[b][1])].push_back(b);
+      auto e_dir = [](const vector& n, const vector& t, double kn_L2, double kb) {
+        const double c = n.dot(t);
+        return 0.5 * kn_L2 * c * c * c * c + 6 * kb * c * c * (1 - c * c);
+      };
+      auto bond_n = [&](bd::index b) {
+        return vector((pref.x.col(st.ends[b][1]) - pref.x.col(st.ends[b][0])).normalized());
+      };
+      auto c_of = [&](bd::index i, const vector& t) {
+        if (lostb[std::size_t(i)].empty()) return 1.0;
+        double W = 0, Wl = 0;
+        for (bd::index b : mine[std::size_t(i)])
+          W += e_dir(bond_n(b), t, double(st.state[b].k_n * st.state[b].L0 * st.state[b].L0), double(st.state[b].k_b));
+        for (const auto& lb : lostb[std::size_t(i)]) Wl += e_dir(lb.n, t, lb.kn_L2, lb.kb);
+        return W > 0 ? (W + Wl) / W : 1.0;
+      };
+      std::vector<double> factor(std::size_t(st.size()), 1.0);
+      for (bd::index b = 0; b < st.size(); ++b) {
+        const vector n = bond_n(b);
+        factor[std::size_t(b)] = 0.5 * (c_of(st.ends[b][0], n) + c_of(st.ends[b][1], n));
+      }
+      for (bd::index b = 0; b < st.size(); ++b) {
+        const double f = factor[std::size_t(b)];
+        if (f == 1.0) continue;
+        st.state[b].k_n *= f;
+        st.state[b].k_b *= f;
+        if constexpr (D == 3) st.state[b].k_t *= f;
+        cmax = std::max(cmax, f), cmean += f, ++ncorr;
+      }
+      if (ncorr) cmean /= double(ncorr);
+    }
+    const auto res = test.solve();
+    const double pu = test.stress_unit(res.F);
+    const auto M = test.zhou();
+    const bd::analytic::ring<double> ring(R, h, res.F, lambda);
+    std::printf("%dD N=%d seed=%u lambda=%g %s: %ld beams scaled (mean %.3f, max %.3f), %ld FIRE steps, balance %.1e\n",
+                D, test.get_scene().p.size(), seed, lambda, corrected ? "corrected" : "as drilled", ncorr, cmean, cmax,
+                res.steps, res.balance);
+    for (double hr : halos) {
+      const bd::halo_shape shape{hr * a, 0.8 * h};
+      const bd::halo_estimator<Sp> est(test.body(), shape, pref, M, h);
+      auto pt = [](double x, double y) {
+        vector c = vector::Zero();
+        c(0) = x, c(1) = y;
+        return c;
+      };
+      const std::vector<vector> kp{pt(a, 0), pt(-a, 0), pt(0, a), pt(0, -a)};
+      auto kpair = [&](const std::vector<bd::halo_value<D>>& v) {
+        return std::array<double, 2>{0.5 * (v[0].stress(1, 1) + v[1].stress(1, 1)) / pu,
+                                     -0.5 * (v[2].stress(0, 0) + v[3].stress(0, 0)) / pu};
+      };
+      const auto km = kpair(est.at_points(kp)), kl = kpair(est.at_points_linear(kp));
+      const auto rh0 = ring.halo(a, 0, hr * a, 1e-7), rh1 = ring.halo(0, a, hr * a, 1e-7);
+      const auto rl0 = ring.halo_linear(a, 0, hr * a, 1e-7), rl1 = ring.halo_linear(0, a, hr * a, 1e-7);
+      const double K0h = rh0.stress.yy / pu, K1h = -rh1.stress.xx / pu;
+      const double K0l = rl0.stress.yy / pu, K1l = -rl1.stress.xx / pu;
+      const auto scf = bd::analytic::ring_scf(lambda);
+      std::printf("  R_h/a %.3f  mean K0 %.3f K1 %.3f (/ring halo %.3f %.3f, /point %.3f %.3f)"
+                  "  linear K0 %.3f K1 %.3f (/ring linear %.3f %.3f, /point %.3f %.3f)\n",
+                  hr, km[0], km[1], km[0] / K0h, km[1] / K1h, km[0] / scf.K0, km[1] / scf.K1, kl[0], kl[1], kl[0] / K0l,
+                  kl[1] / K1l, kl[0] / scf.K0, kl[1] / scf.K1);
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: %s DIM PARTICLES SEED LAMBDA [COMPRESS_PHI=0] [HALOS=0.1,0.2,0.3] [ONLY=both|drilled|corrected]\n", argv[0]);
+    return 2;
+  }
+  const int dim = std::atoi(argv[1]);
+  const long N = std::atol(argv[2]);
+  const unsigned seed = unsigned(std::atol(argv[3]));
+  const double lambda = std::atof(argv[4]);
+  const double cphi = argc > 5 ? std::atof(argv[5]) : 0;
+  std::vector<double> halos;
+  std::stringstream ss(argc > 6 ? argv[6] : "0.1,0.2,0.3");
+  for (std::string t; std::getline(ss, t, ',');) halos.push_back(std::atof(t.c_str()));
+  const std::string which = argc > 7 ? argv[7] : "both";
+  const int only = which == "drilled" ? 0 : which == "corrected" ? 1 : -1;
+  try {
+    return dim == 3 ? run<3>(N, seed, lambda, cphi, halos, only) : run<2>(N, seed, lambda, cphi, halos, only);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+}
