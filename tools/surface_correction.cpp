@@ -107,9 +107,6 @@ int run(long N, unsigned seed, double lambda, double compress_phi, const std::ve
         const vector n = (full.x.col(b[1]) - full.x.col(b[0])).normalized();
         lostb[std::size_t(ni >= 0 ? ni : nj)].push_back({n, double(ls.k_n * ls.L0 * ls.L0), double(ls.k_b)});
       }
-      // beams of the drilled network per particle
-      std::vector<std::vector<bd::index>> mine(std::size_t(pref.size()));
-      for (bd::index b = 0; b < st.size(); ++b) mine[std::size_t(st.ends[b][0])].push_back(b), mine[std::size_t(st.ends[b][1])].push_back(b);
       auto e_dir = [](const vector& n, const vector& t, double kn_L2, double kb) {
         const double c = n.dot(t);
         return 0.5 * kn_L2 * c * c * c * c + 6 * kb * c * c * (1 - c * c);
@@ -120,8 +117,10 @@ int run(long N, unsigned seed, double lambda, double compress_phi, const std::ve
       auto c_of = [&](bd::index i, const vector& t) {
         if (lostb[std::size_t(i)].empty()) return 1.0;
         double W = 0, Wl = 0;
-        for (bd::index b : mine[std::size_t(i)])
+        for (bd::index e = st.offset[std::size_t(i)]; e < st.offset[std::size_t(i) + 1]; ++e) {  // i's beams (CSR)
+          const bd::index b = st.entry[std::size_t(e)] >> 1;
           W += e_dir(bond_n(b), t, double(st.state[b].k_n * st.state[b].L0 * st.state[b].L0), double(st.state[b].k_b));
+        }
         for (const auto& lb : lostb[std::size_t(i)]) Wl += e_dir(lb.n, t, lb.kn_L2, lb.kb);
         return W > 0 ? (W + Wl) / W : 1.0;
       };
