@@ -146,25 +146,25 @@ int run(long N, unsigned seed, double lambda, double compress_phi, const std::ve
     std::printf("%dD N=%d seed=%u lambda=%g %s: %ld beams scaled (mean %.3f, max %.3f), %ld FIRE steps, balance %.1e\n",
                 D, test.get_scene().p.size(), seed, lambda, corrected ? "corrected" : "as drilled", ncorr, cmean, cmax,
                 res.steps, res.balance);
+    // K0 at (+-a, 0), K1 at (0, +-a), each the mean of its two symmetric points (as the main job)
+    auto pt = [](double x, double y) {
+      vector c = vector::Zero();
+      c(0) = x, c(1) = y;
+      return c;
+    };
+    const std::vector<vector> kp{pt(a, 0), pt(-a, 0), pt(0, a), pt(0, -a)};
+    auto kpair = [&](const std::vector<bd::halo_value<D>>& v) {
+      return std::array<double, 2>{0.5 * (v[0].stress(1, 1) + v[1].stress(1, 1)) / pu,
+                                   -0.5 * (v[2].stress(0, 0) + v[3].stress(0, 0)) / pu};
+    };
+    const auto scf = bd::analytic::ring_scf(lambda);
     for (double hr : halos) {
-      const bd::halo_shape shape{hr * a, 0.8 * h};
-      const bd::halo_estimator<Sp> est(test.body(), shape, pref, M, h);
-      auto pt = [](double x, double y) {
-        vector c = vector::Zero();
-        c(0) = x, c(1) = y;
-        return c;
-      };
-      const std::vector<vector> kp{pt(a, 0), pt(-a, 0), pt(0, a), pt(0, -a)};
-      auto kpair = [&](const std::vector<bd::halo_value<D>>& v) {
-        return std::array<double, 2>{0.5 * (v[0].stress(1, 1) + v[1].stress(1, 1)) / pu,
-                                     -0.5 * (v[2].stress(0, 0) + v[3].stress(0, 0)) / pu};
-      };
+      const bd::halo_estimator<Sp> est(test.body(), bd::halo_shape{hr * a, 0.8 * h}, pref, M, h);
       const auto km = kpair(est.at_points(kp)), kl = kpair(est.at_points_linear(kp));
       const auto rh0 = ring.halo(a, 0, hr * a, 1e-7), rh1 = ring.halo(0, a, hr * a, 1e-7);
       const auto rl0 = ring.halo_linear(a, 0, hr * a, 1e-7), rl1 = ring.halo_linear(0, a, hr * a, 1e-7);
       const double K0h = rh0.stress.yy / pu, K1h = -rh1.stress.xx / pu;
       const double K0l = rl0.stress.yy / pu, K1l = -rl1.stress.xx / pu;
-      const auto scf = bd::analytic::ring_scf(lambda);
       std::printf("  R_h/a %.3f  mean K0 %.3f K1 %.3f (/ring halo %.3f %.3f, /point %.3f %.3f)"
                   "  linear K0 %.3f K1 %.3f (/ring linear %.3f %.3f, /point %.3f %.3f)\n",
                   hr, km[0], km[1], km[0] / K0h, km[1] / K1h, km[0] / scf.K0, km[1] / scf.K1, kl[0], kl[1], kl[0] / K0l,
