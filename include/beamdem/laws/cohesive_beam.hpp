@@ -205,6 +205,25 @@ public:
     return k;
   }
 
+  /// Energy (J) of the beam of rest direction n under the affine strain t (x) t (unit
+  /// strain, unit t) with both end rotations held at zero: the ends separate by
+  /// L0 (t.n) t, so delta = L0 c^2 and the chord turns by c sqrt(1 - c^2) (c = t.n),
+  /// U = k_n L0^2 c^4 / 2 + 6 k_b c^2 (1 - c^2). Used by the surface correction
+  /// (packing/surface_correction.hpp).
+  static S uniaxial_energy(const state& s, const vector& n, const vector& t) {
+    const S c = n.dot(t), c2 = c * c;
+    return s.k_n * s.L0 * s.L0 * c2 * c2 / S(2) + S(6) * s.k_b * c2 * (S(1) - c2);
+  }
+
+  /// Multiplies the beam's elastic stiffnesses (k_n, k_b and, in 3D, k_t) by f > 0; the
+  /// geometry (L0, a) and hence the failure stresses' relation to the loads stay.
+  static void scale_stiffness(state& s, S f) {
+    if (!(f > S(0)) || !std::isfinite(f)) detail::fail("cohesive_beam: stiffness factor f = ", f, " must be finite and > 0");
+    s.k_n *= f;
+    s.k_b *= f;
+    if constexpr (D == 3) s.k_t *= f;
+  }
+
   /// Generalised deformations of one bond: delta = L - L0, end rotations theta_i,
   /// theta_j relative to the chord, twist phi (0 in 2D), chord n and length L.
   struct deformation {

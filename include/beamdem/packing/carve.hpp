@@ -17,15 +17,21 @@
 
 namespace beamdem {
 
-/// The particles of p whose centres lie in `body` (Domain: body.distance(x) >= 0), in
-/// their original order. O(N).
+/// Indices of the particles of p whose centres lie in `body` (Domain: body.distance(x)
+/// >= 0), increasing. O(N).
 template <Space Sp, class Dom>
-particles<Sp> carve(const particles<Sp>& p, const Dom& body) {
+std::vector<index> carve_indices(const particles<Sp>& p, const Dom& body) {
   std::vector<index> keep;
   keep.reserve(static_cast<std::size_t>(p.size()));
   for (index i = 0; i < p.size(); ++i)
     if (body.distance(typename Sp::vector(p.x.col(i))) >= 0) keep.push_back(i);
-  return subset(p, keep);
+  return keep;
+}
+
+/// The particles of p whose centres lie in `body`, in their original order. O(N).
+template <Space Sp, class Dom>
+particles<Sp> carve(const particles<Sp>& p, const Dom& body) {
+  return subset(p, carve_indices(p, body));
 }
 
 }  // namespace beamdem
