@@ -199,4 +199,27 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.05
 if(NOT rc EQUAL 0 OR NOT err MATCHES "warning: a halo at the hole edge holds only")
   message(FATAL_ERROR "a 1,000-disc tablet with lambda = 0.05 should warn about its empty halo; got status ${rc}: ${err}")
 endif()
+# --surface-correction: a drilled 2D ring stiffens a few beams at the cut, none softer,
+# and the summary says how many; without the flag the summary says off; with a packed
+# hole the option is refused (nothing was cut)
+string(JSON sc GET "${js}" surface_correction)
+if(sc)
+  message(FATAL_ERROR "z6: surface_correction is ${sc} without --surface-correction")
+endif()
+run_job(ring_sc --particles 2000 --lambda 0.4 --surface-correction)
+string(JSON sc GET "${js}" surface_correction)
+string(JSON nlost GET "${js}" surface_correction_lost_bonds)
+string(JSON nsc GET "${js}" surface_correction_beams_scaled)
+string(JSON fmean GET "${js}" surface_correction_mean_factor)
+string(JSON nb GET "${js}" bonds)
+math(EXPR tenth "${nb} / 10")
+if(NOT sc OR NOT nlost GREATER 0 OR NOT nsc GREATER 0 OR NOT nsc LESS tenth OR NOT fmean GREATER 1)
+  message(FATAL_ERROR "ring_sc: surface_correction ${sc}, ${nlost} lost bonds, ${nsc} of ${nb} beams scaled by ${fmean} on average")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.4 --packed-hole --surface-correction
+                        --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "surface_correction needs a drilled hole")
+  message(FATAL_ERROR "--packed-hole --surface-correction should be refused; got status ${rc}: ${err}")
+endif()
 message(STATUS "main job checks passed")

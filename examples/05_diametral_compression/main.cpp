@@ -73,6 +73,9 @@ const char* usage =
     "                   closed forms stay double; --to-failure needs double)\n"
     "  --packed-hole    pack against the hole wall instead of drilling the hole into a\n"
     "                   packed tablet (the default; docs/diametral-compression.md)\n"
+    "  --surface-correction  drilled hole: give the particles at the cut the stiffness of\n"
+    "                   the bonds the drill took (energy-based surface correction, docs/\n"
+    "                   model.md; bonds the undrilled tablet too); JSON surface_correction_*\n"
     "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
@@ -290,6 +293,12 @@ int run(const args& a) {
   const auto& p = test.get_scene().p;
   std::printf("  packing      %d particles (mean diameter %.4g m), %d bonds, Z = %.3f, phi = %.4f, %.1f s\n", p.size(),
               test.mean_diameter(), test.bond_count(), double(test.network().Z), double(rep.phi), rep.seconds);
+  if (o.surface_correction) {
+    const auto& sc = test.surface_correction();
+    std::printf("  surface correction  %d bonds cut by the drill, %d particles at the cut, %d beams stiffened "
+                "(mean x %.3f, max x %.3f)\n",
+                sc.lost_bonds, sc.skin_particles, sc.beams_scaled, sc.mean_factor, sc.max_factor);
+  }
   std::printf("  platens      %d + %d driven particles, contact half-angle alpha = %.4f rad\n", test.driven(1),
               test.driven(2), test.alpha());
 
@@ -347,6 +356,14 @@ int run(const args& a) {
   js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi)).set("phi_target", o.phi).set("compress_phi", o.compress_phi);
   js.set("min_bonds", o.min_bonds).set("bond_reach", o.bond_reach).set("fraction_below_3", double(test.network().fraction_below_3));
   if (with_hole) js.set("hole", o.carve_hole ? "carved" : "packed");
+  js.set("surface_correction", o.surface_correction);
+  if (o.surface_correction) {
+    const auto& sc = test.surface_correction();
+    js.set("surface_correction_lost_bonds", static_cast<long long>(sc.lost_bonds))
+        .set("surface_correction_beams_scaled", static_cast<long long>(sc.beams_scaled))
+        .set("surface_correction_mean_factor", sc.mean_factor)
+        .set("surface_correction_max_factor", sc.max_factor);
+  }
   js.set("alpha", alpha).set("halo_radius", R_h).set("halo_ratio", halo_ratio).set("halo_ratio_of", with_hole ? "a" : "R");
   if (D == 3) js.set("halo_height", shape.height);
   js.set("F", F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
@@ -568,6 +585,7 @@ int main(int argc, char** argv) {
   a.o.min_bonds = static_cast<int>(cl.get_int("min-bonds", a.o.min_bonds));
   a.o.bond_reach = cl.get("bond-reach", a.o.bond_reach);
   a.o.carve_hole = !cl.has("packed-hole");
+  a.o.surface_correction = cl.has("surface-correction");
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
   a.o.max_steps = cl.get_int("max-steps", a.o.max_steps);

@@ -39,6 +39,7 @@
 #include <beamdem/packing/domain.hpp>
 #include <beamdem/packing/pack.hpp>
 #include <beamdem/packing/sizes.hpp>
+#include <beamdem/packing/surface_correction.hpp>
 #include <beamdem/scene/scene.hpp>
 #include <beamdem/stress/halo.hpp>
 #include <beamdem/stress/zhou.hpp>
@@ -83,6 +84,10 @@ struct diametral_compression_options {
   /// in the hole (a drilled hole, packing/carve.hpp); false packs against the hole wall,
   /// whose ordered, softer wall layer lowers K0, K1 (docs/diametral-compression.md).
   bool carve_hole = true;
+  /// With a drilled hole: give the particles at the cut the stiffness of the bonds the
+  /// drill took (packing/surface_correction.hpp; bonds the uncut tablet too). No effect
+  /// without a hole; refused with a packed hole (carve_hole = false), where nothing was cut.
+  bool surface_correction = false;
   std::uint64_t seed = 1;
 };
 
@@ -133,19 +138,29 @@ public:
     po.compress_phi = S(o.compress_phi);
     po.seed = o.seed;
     po.density = S(o.density);
-    particles<Sp> p;
-    if (o.lambda > 0 && o.carve_hole) {  // drill the hole into a packed tablet (packing/carve.hpp)
-      diametral_compression_options solid = o;
-      solid.lambda = 0;
-      p = carve(pack(make_body(solid), sizes, po, report), body_);
-      if (report) report->particles = p.size();
-    } else {
-      p = pack(body_, sizes, po, report);
-    }
+    if (o.surface_correction && o.lambda > 0 && !o.carve_hole)
+      detail::fail("diametral_compression: surface_correction needs a drilled hole (carve_hole = true): a hole "
+                   "packed against its wall (lambda = ", o.lambda, ") cut no bonds to restore");
     bond_network_options<S> bo;
     bo.target_Z = S(o.Z);
     bo.min_bonds = o.min_bonds;
     bo.reach = S(o.bond_reach);
+    particles<Sp> p, whole;
+    std::vector<index> kept;
+    std::vector<bond_pair> whole_pairs;
+    if (o.lambda > 0 && o.carve_hole) {  // drill the hole into a packed tablet (packing/carve.hpp)
+      diametral_compression_options solid = o;
+      solid.lambda = 0;
+      const cylinder<Sp> solid_body = make_body(solid);
+      whole = pack(solid_body, sizes, po, report);
+      kept = carve_indices(whole, body_);
+      p = subset(whole, kept);
+      if (report) report->particles = p.size();
+      if (o.surface_correction) whole_pairs = bond_network(whole, solid_body, bo).pairs;
+      else whole = particles<Sp>{};
+    } else {
+      p = pack(body_, sizes, po, report);
+    }
     net_ = bond_network(p, body_, bo);
     mean_d_ = 2 * mean_r;
     alpha_ = o.alpha > 0 ? o.alpha : std::max(0.05, std::asin(std::min(1.0, 3 * mean_d_ / o.R)));
@@ -155,6 +170,7 @@ public:
     law l(S(o.E_mu), S(o.r_mu), S(o.nu_mu));
     bond_forces<law> bf(l);
     bf.connect(p, net_.pairs);
+    if (!kept.empty() && o.surface_correction) sc_ = restore_cut_stiffness(l, whole, whole_pairs, kept, p, bf.b);
     driven_groups<Sp> dg;
     dg.add(left_group, vector::Zero());
     dg.add(right_group, vector::Zero());
@@ -170,6 +186,8 @@ public:
   const bond_network_result<S>& network() const { return net_; }
   index bond_count() const { return static_cast<index>(net_.pairs.size()); }
   double alpha() const { return alpha_; }          ///< contact half-angle (rad)
+  /// What the surface correction changed (all zero without it or without a hole).
+  const surface_correction_report& surface_correction() const { return sc_; }
   double mean_diameter() const { return mean_d_; }  ///< m
   /// Number of particles in a platen group (left_group or right_group).
   index driven(std::int32_t group) const {
@@ -326,6 +344,7 @@ private:
   cylinder<Sp> body_;
   bond_network_result<S> net_;
   double mean_d_ = 0, alpha_ = 0;
+  surface_correction_report sc_;
   std::optional<scene_type> s_;
   typename particles<Sp>::template columns<D> x0_;
 };
