@@ -13,19 +13,20 @@
 //     and c_i(t) = (W_i(t) + W_lost_i(t)) / W_i(t), where W_lost_i are the bonds the same
 //     network made on the undrilled tablet gave i into the hole. Interior particles have
 //     c = 1 exactly. A beam (i, j) is scaled by (c_i(n_ij) + c_j(n_ij)) / 2.
-// It prints K0, K1 through the halo mean and the boundary-corrected halo for each, beside
-// the ring (point values and through the same estimator). Not built by CMake:
+// The correction is the scene option diametral_compression_options::surface_correction
+// (packing/surface_correction.hpp); this tool runs both builds on one packing and prints
+// K0, K1 through the halo mean and the boundary-corrected halo for each, beside the ring
+// (point values and through the same estimator). Not built by CMake:
 //
-//   g++ -std=c++20 -O2 -fopenmp -Iinclude -I/usr/include/eigen3 tools/surface_correction.cpp -o /tmp/surface_correction
+//   g++ -std=c++20 -O3 -march=native -DNDEBUG -fopenmp -Iinclude -I/usr/include/eigen3 tools/surface_correction.cpp -o /tmp/surface_correction
+// (the flags of the Release build: -O2 packs differently in the last bits, e.g. 19,935
+// discs instead of the main job's 19,934 at 20,000 seed 1 with --compress-phi 0.835)
 //   /tmp/surface_correction DIM PARTICLES SEED LAMBDA [COMPRESS_PHI=0] [HALOS=0.1,0.2,0.3] [ONLY=both]
 //
 // ONLY = drilled or corrected runs one of the two. PARTICLES = 0: the reference tablet's
 // 240 um spheres (the main job's --full).
 #include <beamdem/analytic/ring.hpp>
 #include <beamdem/calibration/reference_table.hpp>
-#include <beamdem/packing/bond_network.hpp>
-#include <beamdem/packing/carve.hpp>
-#include <beamdem/packing/pack.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
 
 #include <cmath>
@@ -41,7 +42,6 @@ template <int D>
 int run(long N, unsigned seed, double lambda, double compress_phi, const std::vector<double>& halos, int only) {
   using Sp = bd::space<D, double>;
   using vector = typename Sp::vector;
-  using law = bd::cohesive_beam<Sp>;
   const auto bp = bd::calibration::calibrate(5.1e9, 0.24, bd::calibration::reference_table(D));
   bd::diametral_compression_options o;
   o.particles = N;
@@ -55,90 +55,12 @@ int run(long N, unsigned seed, double lambda, double compress_phi, const std::ve
 
   for (int corrected = 0; corrected < 2; ++corrected) {
     if (only >= 0 && corrected != only) continue;
+    o.surface_correction = corrected;
     bd::diametral_compression<Sp> test(o);
-    auto& s = test.get_scene();
-    auto& st = s.template get<bd::bond_forces<law>>().b;
     const auto pref = test.reference_particles();
-    double cmax = 1, cmean = 0;
-    long ncorr = 0;
-    if (corrected) {
-      // the undrilled tablet, packed as the scene packed it, and its own network
-      const bd::radius_distribution<double> sizes(test.mean_diameter() / 2, o.cv);
-      bd::pack_options<double> po;
-      po.target_phi = o.phi;
-      po.compress_phi = o.compress_phi;
-      po.seed = o.seed;
-      po.density = o.density;
-      const bd::cylinder<Sp> solid = [&] {
-        if constexpr (D == 3) return bd::cylinder<Sp>(R, h, 0.0);
-        else return bd::cylinder<Sp>(R, 0.0);
-      }();
-      const auto full = bd::pack(solid, sizes, po);
-      std::vector<bd::index> keep;  // full index of each survivor, in order (carve keeps the order)
-      for (bd::index i = 0; i < full.size(); ++i)
-        if (test.body().distance(vector(full.x.col(i))) >= 0) keep.push_back(i);
-      if (bd::index(keep.size()) != pref.size()) {
-        std::fprintf(stderr, "survivors %zu != scene particles %d\n", keep.size(), pref.size());
-        return 1;
-      }
-      std::vector<bd::index> to_new(std::size_t(full.size()), -1);
-      for (std::size_t k = 0; k < keep.size(); ++k) {
-        to_new[std::size_t(keep[k])] = bd::index(k);
-        if ((full.x.col(keep[k]) - pref.x.col(bd::index(k))).norm() > 1e-12) {
-          std::fprintf(stderr, "survivor %zu moved\n", k);
-          return 1;
-        }
-      }
-      bd::bond_network_options<double> bo;
-      bo.target_Z = o.Z;
-      bo.min_bonds = o.min_bonds;
-      bo.reach = o.bond_reach;
-      const auto fullnet = bd::bond_network(full, solid, bo);
-      const law l(o.E_mu, o.r_mu, o.nu_mu);
-      struct lost {
-        vector n;
-        double kn_L2, kb;
-      };
-      std::vector<std::vector<lost>> lostb(std::size_t(pref.size()));
-      for (const auto& b : fullnet.pairs) {
-        const bd::index ni = to_new[std::size_t(b[0])], nj = to_new[std::size_t(b[1])];
-        if ((ni >= 0) == (nj >= 0)) continue;  // both kept or both drilled away
-        const auto ls = l.make_state(full, b[0], b[1]);
-        const vector n = (full.x.col(b[1]) - full.x.col(b[0])).normalized();
-        lostb[std::size_t(ni >= 0 ? ni : nj)].push_back({n, double(ls.k_n * ls.L0 * ls.L0), double(ls.k_b)});
-      }
-      auto e_dir = [](const vector& n, const vector& t, double kn_L2, double kb) {
-        const double c = n.dot(t);
-        return 0.5 * kn_L2 * c * c * c * c + 6 * kb * c * c * (1 - c * c);
-      };
-      auto bond_n = [&](bd::index b) {
-        return vector((pref.x.col(st.ends[b][1]) - pref.x.col(st.ends[b][0])).normalized());
-      };
-      auto c_of = [&](bd::index i, const vector& t) {
-        if (lostb[std::size_t(i)].empty()) return 1.0;
-        double W = 0, Wl = 0;
-        for (bd::index e = st.offset[std::size_t(i)]; e < st.offset[std::size_t(i) + 1]; ++e) {  // i's beams (CSR)
-          const bd::index b = st.entry[std::size_t(e)] >> 1;
-          W += e_dir(bond_n(b), t, double(st.state[b].k_n * st.state[b].L0 * st.state[b].L0), double(st.state[b].k_b));
-        }
-        for (const auto& lb : lostb[std::size_t(i)]) Wl += e_dir(lb.n, t, lb.kn_L2, lb.kb);
-        return W > 0 ? (W + Wl) / W : 1.0;
-      };
-      std::vector<double> factor(std::size_t(st.size()), 1.0);
-      for (bd::index b = 0; b < st.size(); ++b) {
-        const vector n = bond_n(b);
-        factor[std::size_t(b)] = 0.5 * (c_of(st.ends[b][0], n) + c_of(st.ends[b][1], n));
-      }
-      for (bd::index b = 0; b < st.size(); ++b) {
-        const double f = factor[std::size_t(b)];
-        if (f == 1.0) continue;
-        st.state[b].k_n *= f;
-        st.state[b].k_b *= f;
-        if constexpr (D == 3) st.state[b].k_t *= f;
-        cmax = std::max(cmax, f), cmean += f, ++ncorr;
-      }
-      if (ncorr) cmean /= double(ncorr);
-    }
+    const auto& sc = test.surface_correction();
+    const long ncorr = long(sc.beams_scaled);
+    const double cmean = sc.mean_factor, cmax = sc.max_factor;
     const auto res = test.solve();
     const double pu = test.stress_unit(res.F);
     const auto M = test.zhou();
