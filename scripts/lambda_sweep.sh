@@ -9,7 +9,8 @@
 # Defaults: build/release, BUILD_DIR/lambda_sweep, 3, 300000, "0.02 0.05 0.1 0.2 0.3 0.4
 # 0.5" (about 20 minutes on 2 cores; 2D at 20,000 discs takes 3 minutes, at 100,000
 # about 5 minutes per lambda). A run whose JSON exists is kept. PNG=path overrides the
-# plot's path.
+# plot's path. FLAGS="..." passes more options to every run (e.g. --surface-correction),
+# TAG=_x names those runs d<dim>_n<N>_x_l<lambda> and their plot k_vs_lambda_<dim>d_x.png.
 set -eu
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -17,13 +18,15 @@ out=${2:-$build/lambda_sweep}
 dim=${3:-3}
 n=${4:-300000}
 lambdas=${5:-0.02 0.05 0.1 0.2 0.3 0.4 0.5}
+tag=${TAG:-}
 exe="$build/examples/diametral_compression"
 mkdir -p "$out"
 for l in $lambdas; do
-  name="d${dim}_n${n}_l${l}"
+  name="d${dim}_n${n}${tag}_l${l}"
   [ -f "$out/$name.json" ] && continue
-  "$exe" --dim "$dim" --particles "$n" --lambda "$l" --halo-sweep 0.04,0.06,0.08,0.1,0.15,0.2,0.3 \
+  # shellcheck disable=SC2086 # FLAGS is a list of options
+  "$exe" --dim "$dim" --particles "$n" --lambda "$l" --halo-sweep 0.04,0.06,0.08,0.1,0.15,0.2,0.3 ${FLAGS:-} \
     --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" > "$out/$name.log" 2>&1 ||
     echo "run $name failed: see $out/$name.log" >&2
 done
-/usr/bin/python3 scripts/lambda_table.py "$out" "d${dim}_n${n}_l" "${PNG:-docs/img/k_vs_lambda_${dim}d.png}"
+/usr/bin/python3 scripts/lambda_table.py "$out" "d${dim}_n${n}${tag}_l" "${PNG:-docs/img/k_vs_lambda_${dim}d${tag}.png}"
