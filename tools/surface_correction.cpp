@@ -6,13 +6,9 @@
 // one side only: a skin softer than the bulk. This diagnostic builds the test twice on the
 // same packing:
 //   - as the scene does (drilled, bonded on the holed body);
-//   - the same, with every beam's stiffnesses (k_n, k_b, k_t) scaled by the energy-based
-//     surface correction of peridynamics (Le and Bobaru, Comput. Mech. 61, 2018): for a
-//     particle i and a direction t, W_i(t) is its beams' energy under the uniaxial strain
-//     t (x) t with the rotations held (normal stretch L eps_nn, chord rotation |eps n|_perp),
-//     and c_i(t) = (W_i(t) + W_lost_i(t)) / W_i(t), where W_lost_i are the bonds the same
-//     network made on the undrilled tablet gave i into the hole. Interior particles have
-//     c = 1 exactly. A beam (i, j) is scaled by (c_i(n_ij) + c_j(n_ij)) / 2.
+//   - the same with the energy-based surface correction of peridynamics (Le and Bobaru,
+//     Comput. Mech. 61, 2018), which gives the beams at the cut the stiffness of the bonds
+//     the drill took (method: packing/surface_correction.hpp, docs/model.md).
 // The correction is the scene option diametral_compression_options::surface_correction
 // (packing/surface_correction.hpp); this tool runs both builds on one packing and prints
 // K0, K1 through the halo mean and the boundary-corrected halo for each, beside the ring

@@ -1,5 +1,5 @@
 // beamdem/packing/surface_correction.hpp: give the particles at a cut the stiffness the cut
-// took from them (docs/model.md, "Surface correction").
+// took from them (docs/model.md, "Surface correction at a cut").
 //
 // Cutting a body out of a bonded packing (a drilled hole, packing/carve.hpp) leaves the
 // particles at the cut with neighbours on one side only: a skin softer than the bulk, which
