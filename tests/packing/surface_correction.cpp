@@ -4,10 +4,12 @@
 // it), on a drilled disc for what it must leave alone (beams away from the cut, bit for
 // bit; no factor below 1), and mechanically: under a homogeneous affine strain the halo
 // at the drilled edge reads the bulk's stress, which the soft skin of the uncorrected cut
-// does not.
+// does not. The stiffer skin stays inside the critical step estimate (an undamped run at
+// 0.95 of it stays bounded).
 #include "test_support.hpp"
 
 #include <beamdem/packing/carve.hpp>
+#include <beamdem/integrate/velocity_verlet.hpp>
 #include <beamdem/packing/surface_correction.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
 
@@ -15,6 +17,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 using namespace beamdem;
 
@@ -195,4 +198,36 @@ TEST_CASE("surface correction: under affine strain the drilled edge reads the bu
   CHECK(edge_error[0] < -0.08);                                     // the soft skin the correction is for
   CHECK(std::abs(edge_error[1]) < 0.5 * std::abs(edge_error[0]));  // it gives back most of it
   CHECK(std::abs(edge_error[1]) < 0.08);
+}
+
+TEST_CASE("surface correction: the stiffer skin is inside the critical step, and an undamped run at 0.95 of it stays bounded", "[pack][surface_correction][scenes][stability]") {
+  diametral_compression<S2> plain(drilled(false)), corr(drilled(true));
+  auto& s = corr.get_scene();
+  const double dt_p = plain.get_scene().critical_dt(), dt_c = s.critical_dt(), fmax = corr.surface_correction().max_factor;
+  INFO("dt_crit as drilled " << dt_p << " s, corrected " << dt_c << " s, largest factor " << fmax);
+  // the per-particle estimate is computed from the states: no beam grows stiffer than
+  // fmax, so no particle's step shrinks by more than sqrt(fmax)
+  CHECK(dt_c <= dt_p);
+  CHECK(dt_c >= dt_p / std::sqrt(fmax) * (1 - 1e-12));
+  // free particles displaced at random by 1e-3 mean diameters, at rest; the platens hold
+  // still, so the total energy is conserved up to the Verlet step's own oscillation
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double d = corr.mean_diameter();
+  for (beamdem::index i = 0; i < s.p.size(); ++i)
+    if (s.p.group[std::size_t(i)] == 0)
+      for (int k = 0; k < 2; ++k) s.p.x(k, i) += 1e-3 * d * u(gen);
+  velocity_verlet vv(s, 0.95 * dt_c);
+  const double E0 = s.total_energy();
+  REQUIRE(E0 > 0);
+  double Emax = E0;
+  const int steps = test::scale() < 1 ? 400 : 1500;
+  for (int n = 0; n < steps; ++n) {
+    vv.step();
+    Emax = std::max(Emax, double(s.total_energy()));
+  }
+  INFO("E0 " << E0 << " J, largest " << Emax << " J, end " << s.total_energy() << " J");
+  CHECK(std::isfinite(Emax));
+  CHECK(Emax < 1.5 * E0);  // an unstable mode would grow by orders of magnitude
+  CHECK(s.total_energy() > 0.5 * E0);
 }
