@@ -6,6 +6,7 @@
 // at the drilled edge reads the bulk's stress, which the soft skin of the uncorrected cut
 // does not. The stiffer skin stays inside the critical step estimate (an undamped run at
 // 0.95 of it stays bounded).
+#include "beam_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <beamdem/packing/carve.hpp>
@@ -22,21 +23,23 @@
 using namespace beamdem;
 
 namespace {
+using test::vec;
+
+/// Particle 0 at the origin, 1 at (1, 0), 2 at `third` (equal radii 0.4).
 template <class Sp>
-typename Sp::vector at(double x, double y) {
-  typename Sp::vector v = Sp::vector::Zero();
-  v(0) = x, v(1) = y;
-  return v;
+particles<Sp> chain(const typename Sp::vector& third) {
+  particles<Sp> p;
+  p.add(vec<Sp>(0, 0), 0.4, 1000);
+  p.add(vec<Sp>(1, 0), 0.4, 1000);
+  p.add(third, 0.4, 1000);
+  return p;
 }
 
-/// Particle 0 at the origin, 1 at (1, 0), 2 at `third`; bonds (0,1), (1,2); 2 is cut away.
+/// The chain bonded (0,1), (1,2), with 2 cut away: the corrected beam (0,1) and the report.
 template <class Sp>
 std::pair<typename cohesive_beam<Sp>::state, surface_correction_report> cut_chain(const typename Sp::vector& third) {
   using law = cohesive_beam<Sp>;
-  particles<Sp> full;
-  full.add(at<Sp>(0, 0), 0.4, 1000);
-  full.add(at<Sp>(1, 0), 0.4, 1000);
-  full.add(third, 0.4, 1000);
+  const particles<Sp> full = chain<Sp>(third);
   const std::vector<bond_pair> full_pairs{{0, 1}, {1, 2}};
   const std::vector<beamdem::index> kept{0, 1};
   const particles<Sp> cut = subset(full, kept);
@@ -50,12 +53,9 @@ std::pair<typename cohesive_beam<Sp>::state, surface_correction_report> cut_chai
 template <class Sp>
 void check_chain() {
   using law = cohesive_beam<Sp>;
-  particles<Sp> ref;
-  ref.add(at<Sp>(0, 0), 0.4, 1000);
-  ref.add(at<Sp>(1, 0), 0.4, 1000);
-  const auto s0 = law(1e9, 0.5).make_state(ref, 0, 1);
+  const auto s0 = law(1e9, 0.5).make_state(chain<Sp>(vec<Sp>(2, 0)), 0, 1);  // the uncorrected beam
   // collinear: c_1(x) = (W + W) / W = 2, c_0 = 1 (lost nothing): factor (2 + 1) / 2
-  const auto [s, rep] = cut_chain<Sp>(at<Sp>(2, 0));
+  const auto [s, rep] = cut_chain<Sp>(vec<Sp>(2, 0));
   CHECK(rep.lost_bonds == 1);
   CHECK(rep.skin_particles == 1);
   CHECK(rep.beams_scaled == 1);
@@ -67,7 +67,7 @@ void check_chain() {
   CHECK(rep.mean_factor == Approx(1.5));
   // perpendicular: the lost beam (along y) stores nothing under a strain along x with the
   // rotations held (c = 0), so the remaining beam along x is not scaled
-  const auto [sp, repp] = cut_chain<Sp>(at<Sp>(1, 1));
+  const auto [sp, repp] = cut_chain<Sp>(vec<Sp>(1, 1));
   CHECK(repp.lost_bonds == 1);
   CHECK(repp.beams_scaled == 0);
   CHECK(sp.k_n == s0.k_n);
@@ -83,10 +83,7 @@ TEST_CASE("surface correction: closed form on a cut chain", "[pack][surface_corr
 TEST_CASE("surface correction: bad input names the mismatch", "[pack][surface_correction][errors]") {
   using Sp = space<2, double>;
   using law = cohesive_beam<Sp>;
-  particles<Sp> full;
-  full.add(at<Sp>(0, 0), 0.4, 1000);
-  full.add(at<Sp>(1, 0), 0.4, 1000);
-  full.add(at<Sp>(2, 0), 0.4, 1000);
+  const particles<Sp> full = chain<Sp>(vec<Sp>(2, 0));
   const law l(1e9, 0.5);
   const particles<Sp> cut = subset(full, std::vector<beamdem::index>{0, 1});
   bonds<Sp, law> b;
@@ -179,8 +176,8 @@ TEST_CASE("surface correction: under affine strain the drilled edge reads the bu
       std::vector<S2::vector> edge, mid;
       for (int k = 0; k < 24; ++k) {
         const double th = 2 * std::numbers::pi * (k + 0.5) / 24;
-        edge.push_back(at<S2>(a * std::cos(th), a * std::sin(th)));
-        mid.push_back(at<S2>(0.7 * R * std::cos(th), 0.7 * R * std::sin(th)));
+        edge.push_back(vec<S2>(a * std::cos(th), a * std::sin(th)));
+        mid.push_back(vec<S2>(0.7 * R * std::cos(th), 0.7 * R * std::sin(th)));
       }
       double se = 0, sm = 0;
       for (const auto& v : h.at_points(edge)) se += v.stress(0, 0) / 24;
