@@ -11,6 +11,7 @@
 #include <beamdem/effects/driven_groups.hpp>
 #include <beamdem/effects/external_loads.hpp>
 #include <beamdem/effects/gravity.hpp>
+#include <beamdem/integrate/direct_static.hpp>
 #include <beamdem/integrate/relax.hpp>
 #include <beamdem/integrate/velocity_verlet.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>

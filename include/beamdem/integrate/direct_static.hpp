@@ -1,0 +1,315 @@
+// beamdem/integrate/direct_static.hpp: static equilibrium of a bonded scene by Newton
+// iterations on a sparse direct factorisation of the bond network's tangent stiffness, the
+// second quasi-static path next to FIRE (integrate/relax.hpp).
+//
+// The tangent K = -d g / d u of the generalised loads g = (f_i, t_i) of the particles with
+// respect to their generalised displacements u = (x_i, theta_i) is assembled bond by bond
+// by central differences of the law's static evaluate(state, x_i, x_j, q_i, q_j): any bond
+// law works, none needs a hand-written stiffness. A translation is perturbed by
+// h_x = cbrt(eps) L (L the bond's current length), a rotation by h_theta = cbrt(eps) rad
+// about a world axis, applied as the integrators turn orientations (q <- exp(h/2) q).
+// K is symmetrised and its lower triangle over the free degrees of freedom (inv_mass != 0
+// for translations, inv_inertia != 0 for rotations) is factorised once, by Eigen's
+// SimplicialLDLT with an AMD ordering. Each iteration then computes the scene's forces,
+// stops when the residual r = sqrt(sum_free |f_i|^2 + |t_i / R_i|^2) (as relax.hpp)
+// is below tolerance * force_scale, and otherwise moves the free particles by
+// du = K^-1 g (modified Newton: the tangent of the start state is reused, which converges
+// at a rate set by how far the loads are from linear, ~ the strain for small strains). It
+// stops, unconverged, at max_iterations or after three iterations without a 10 % gain
+// (the round-off floor of the positions: ~1e-9 F for 2D double tablets at strain 1e-5).
+//
+// What it does not see: loads of effects other than the bonds (contacts, gravity) enter
+// the residual but not the tangent, so they slow or stop convergence, which the residual
+// reports; broken bonds carry no stiffness. A free particle that no chain of bonds links
+// to a prescribed one (a floating cluster, a lone unbonded particle) would make K singular:
+// such particles are found on the bond graph before factorising, counted in the result,
+// and each of their dofs is tied to its place by a spring of floating_stiffness times the
+// mean diagonal of K. The spring resists only the cluster's rigid drift: its own loads
+// are self-equilibrated, so it relaxes to its stress-free shape where it is.
+#pragma once
+
+#include <beamdem/core/bonds.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+#include <beamdem/integrate/relax.hpp>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace beamdem {
+
+template <class S>
+struct direct_static_options {
+  S force_scale = S(1);    ///< N: the residual is compared with tolerance * force_scale
+  S tolerance = S(1e-8);   ///< relative residual at convergence
+  int max_iterations = 20; ///< Newton iterations (each one force evaluation and one solve)
+  double floating_stiffness = 1e-8;  ///< tie of a floating particle's dofs / mean diagonal of K
+  bool throw_if_not_converged = true;
+};
+
+struct direct_static_result {
+  std::int64_t dofs = 0;         ///< free degrees of freedom
+  std::int64_t matrix_nonzeros = 0;  ///< lower triangle of K_ff
+  std::int64_t factor_nonzeros = 0;  ///< of the LDLT factor L
+  std::int64_t floating = 0;     ///< free particles in clusters no bond links to a prescribed one
+  int iterations = 0;            ///< Newton iterations taken
+  double residual = 0;           ///< final relative residual r / force_scale
+  bool converged = false;
+  bool stalled = false;          ///< stopped after three iterations without progress
+  double assemble_seconds = 0, factor_seconds = 0, solve_seconds = 0;
+};
+
+namespace detail {
+
+/// Turns orientation coefficients by the rotation vector th (world frame), as drift() does.
+template <Space Sp, class Q, class Th>
+auto turned(const Q& q, const Th& th) {
+  using S = typename Sp::scalar;
+  Eigen::Matrix<S, Sp::orientation_dim, 1> r = q;
+  if constexpr (Sp::dim == 2) {
+    r(0) = wrap_angle(S(q(0) + th(0)));
+  } else {
+    const typename Sp::orientation o(q(3), q(0), q(1), q(2));
+    r = advance(o, typename Sp::angular(th), S(1)).coeffs();
+  }
+  return r;
+}
+
+}  // namespace detail
+
+/// Free degree of freedom of each (particle, component), -1 when prescribed; components
+/// 0..D-1 translation, D.. rotation.
+template <Space Sp>
+std::vector<std::int64_t> free_dofs(const particles<Sp>& p, std::int64_t& count) {
+  constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
+  std::vector<std::int64_t> dof(static_cast<std::size_t>(p.size()) * B, -1);
+  count = 0;
+  for (index i = 0; i < p.size(); ++i) {
+    const bool tr = p.inv_mass(i) != 0, rot = tr && p.inv_inertia(i) != 0;
+    for (int c = 0; c < B; ++c)
+      if (c < D ? tr : rot) dof[static_cast<std::size_t>(i) * B + c] = count++;
+  }
+  return dof;
+}
+
+/// Tangent stiffness K_ff (lower triangle, symmetrised) of the unbroken bonds at the
+/// particles' current configuration, over the free dofs numbered by free_dofs(); the dofs
+/// of the particles flagged in `tied` get a diagonal spring of tie times the mean diagonal
+/// (of the translation or rotation dofs).
+template <Space Sp, class Law>
+Eigen::SparseMatrix<double> bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
+                                         const std::vector<std::int64_t>& dof, std::int64_t n_free,
+                                         const std::vector<char>& tied = {}, double tie = 0) {
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A, E = 2 * B, O = Sp::orientation_dim;
+  using coeffs = Eigen::Matrix<S, O, 1>;
+  using angular = typename Sp::angular;
+  const S step = std::cbrt(std::numeric_limits<S>::epsilon());
+  std::vector<Eigen::Triplet<double, std::int64_t>> trip;
+  trip.reserve(static_cast<std::size_t>(b.size()) * (E * (E + 1) / 2));
+  Eigen::Matrix<double, E, E> K;
+  Eigen::Matrix<double, E, 1> gp, gm;
+  double diagonal[2] = {0, 0};  // rotation, translation dofs (their units differ)
+  std::int64_t count[2] = {0, 0};
+  for (index k = 0; k < b.size(); ++k) {
+    const auto& st = b.state[static_cast<std::size_t>(k)];
+    if (st.broken) continue;
+    const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
+    const vector x0[2] = {p.x.col(ends[0]), p.x.col(ends[1])};
+    const coeffs q0[2] = {p.q.col(ends[0]), p.q.col(ends[1])};
+    const S hx = step * (x0[1] - x0[0]).norm(), hr = step;
+    auto loads = [&](const vector* x, const coeffs* q, Eigen::Matrix<double, E, 1>& g) {
+      const bond_load<Sp> l = Law::evaluate(st, x[0], x[1], q[0], q[1]);
+      g.template segment<D>(0) = (-l.f).template cast<double>();
+      g.template segment<A>(D) = l.mi.template cast<double>();
+      g.template segment<D>(B) = l.f.template cast<double>();
+      g.template segment<A>(B + D) = l.mj.template cast<double>();
+    };
+    for (int c = 0; c < E; ++c) {
+      const int e = c / B, m = c % B;
+      vector x[2] = {x0[0], x0[1]};
+      coeffs q[2] = {q0[0], q0[1]};
+      S h;
+      if (m < D) {
+        h = hx;
+        x[e](m) += h;
+        loads(x, q, gp);
+        x[e](m) -= 2 * h;
+        loads(x, q, gm);
+      } else {
+        h = hr;
+        angular th = angular::Zero();
+        th(m - D) = h;
+        q[e] = detail::turned<Sp>(q0[e], th);
+        loads(x, q, gp);
+        q[e] = detail::turned<Sp>(q0[e], angular(-th));
+        loads(x, q, gm);
+      }
+      K.col(c) = -(gp - gm) / (2 * double(h));
+    }
+    const Eigen::Matrix<double, E, E> Ks = 0.5 * (K + K.transpose());
+    for (int c = 0; c < E; ++c) {
+      const std::int64_t dc = dof[static_cast<std::size_t>(ends[c / B]) * B + c % B];
+      if (dc < 0) continue;
+      for (int r = 0; r < E; ++r) {
+        const std::int64_t dr = dof[static_cast<std::size_t>(ends[r / B]) * B + r % B];
+        if (dr >= dc) trip.emplace_back(dr, dc, Ks(r, c));
+        if (dr == dc) diagonal[r % B < D] += Ks(r, c), ++count[r % B < D];
+      }
+    }
+  }
+  if (!tied.empty()) {
+    const double spring[2] = {tie * diagonal[0] / double(std::max<std::int64_t>(count[0], 1)),
+                              tie * diagonal[1] / double(std::max<std::int64_t>(count[1], 1))};
+    for (index i = 0; i < p.size(); ++i)
+      if (tied[static_cast<std::size_t>(i)])
+        for (int c = 0; c < B; ++c) {
+          const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+          if (d >= 0) trip.emplace_back(d, d, spring[c < D]);
+        }
+  }
+  Eigen::SparseMatrix<double> M(n_free, n_free);
+  M.setFromTriplets(trip.begin(), trip.end());
+  return M;
+}
+
+/// Flags the free particles no chain of unbroken bonds links to a particle with a
+/// prescribed translation (such a cluster makes the tangent singular).
+template <Space Sp, class Law>
+std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law>& b) {
+  const index n = p.size();
+  std::vector<index> head(static_cast<std::size_t>(n) + 1, 0), adj;
+  for (index k = 0; k < b.size(); ++k)
+    if (!b.state[static_cast<std::size_t>(k)].broken)
+      for (int s = 0; s < 2; ++s) ++head[static_cast<std::size_t>(b.ends[static_cast<std::size_t>(k)][s]) + 1];
+  for (std::size_t i = 1; i < head.size(); ++i) head[i] += head[i - 1];
+  adj.resize(static_cast<std::size_t>(head.back()));
+  std::vector<index> fill(head.begin(), head.end() - 1);
+  for (index k = 0; k < b.size(); ++k)
+    if (!b.state[static_cast<std::size_t>(k)].broken) {
+      const auto [i, j] = b.ends[static_cast<std::size_t>(k)];
+      adj[static_cast<std::size_t>(fill[static_cast<std::size_t>(i)]++)] = j;
+      adj[static_cast<std::size_t>(fill[static_cast<std::size_t>(j)]++)] = i;
+    }
+  std::vector<char> seen(static_cast<std::size_t>(n), 0);
+  std::vector<index> stack;
+  for (index i = 0; i < n; ++i)
+    if (p.inv_mass(i) == 0) {
+      seen[static_cast<std::size_t>(i)] = 1;
+      stack.push_back(i);
+    }
+  while (!stack.empty()) {
+    const index i = stack.back();
+    stack.pop_back();
+    for (index e = head[static_cast<std::size_t>(i)]; e < head[static_cast<std::size_t>(i) + 1]; ++e) {
+      const index j = adj[static_cast<std::size_t>(e)];
+      if (!seen[static_cast<std::size_t>(j)]) {
+        seen[static_cast<std::size_t>(j)] = 1;
+        stack.push_back(j);
+      }
+    }
+  }
+  for (auto& f : seen) f = !f;
+  return seen;
+}
+
+/// Brings the scene to static equilibrium by modified Newton on the tangent of the bonds
+/// `b` (the scene's bond effect's bonds) at the current configuration. Prescribed
+/// particles keep their positions and orientations.
+template <class Scene, class Law>
+direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
+                                   const direct_static_options<typename Scene::S>& o = {}) {
+  using Sp = typename Scene::space_type;
+  using S = typename Sp::scalar;
+  constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
+  require_positive("direct_static: force_scale (N)", o.force_scale);
+  require_positive("direct_static: tolerance", o.tolerance);
+  if (!(o.max_iterations >= 1))
+    detail::fail("direct_static: max_iterations = ", o.max_iterations, " must be >= 1");
+  auto& p = s.p;
+  s.prepare();
+  direct_static_result out;
+  const auto now = [] { return std::chrono::steady_clock::now(); };
+  const auto secs = [](auto a, auto z) { return std::chrono::duration<double>(z - a).count(); };
+  if (!(o.floating_stiffness > 0))
+    detail::fail("direct_static: floating_stiffness = ", o.floating_stiffness, " must be > 0");
+  auto t = now();
+  const std::vector<char> floating = floating_particles(p, b);
+  for (const char f : floating) out.floating += f;
+  if (out.floating == p.size()) detail::fail("direct_static: no particle is prescribed: nothing holds the body");
+  const std::vector<std::int64_t> dof = free_dofs(p, out.dofs);
+  if (out.dofs == 0) detail::fail("direct_static: no free degree of freedom");
+  const Eigen::SparseMatrix<double> K = bond_tangent(p, b, dof, out.dofs, floating, o.floating_stiffness);
+  out.matrix_nonzeros = K.nonZeros();
+  out.assemble_seconds = secs(t, now());
+  t = now();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+  ldlt.compute(K);
+  if (ldlt.info() != Eigen::Success)
+    detail::fail("direct_static: the factorisation of the ", out.dofs, "-dof tangent stiffness failed (info ",
+                 int(ldlt.info()), "): singular or indefinite stiffness");
+  out.factor_seconds = secs(t, now());
+  out.factor_nonzeros = ldlt.matrixL().nestedExpression().nonZeros();
+  Eigen::VectorXd g(out.dofs), du;
+  double best = std::numeric_limits<double>::infinity();
+  int idle = 0;
+  for (;;) {
+    s.compute_forces();
+    out.residual = double(residual_force(s) / o.force_scale);
+    if (!std::isfinite(out.residual))
+      detail::fail("direct_static: non-finite residual after ", out.iterations, " iterations");
+    if (out.residual <= double(o.tolerance)) {
+      out.converged = true;
+      break;
+    }
+    // three iterations in a row without a 10 % gain on the best residual: the round-off
+    // floor (or a start tangent that no longer describes the loads). One poor iteration
+    // is normal: a slender chain's second-order axial forces first rival its load.
+    if (out.residual < 0.9 * best) {
+      best = out.residual;
+      idle = 0;
+    } else if (++idle >= 3) {
+      out.stalled = true;
+      break;
+    }
+    if (out.iterations >= o.max_iterations) break;
+    t = now();
+    for (index i = 0; i < p.size(); ++i)
+      for (int c = 0; c < B; ++c) {
+        const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+        if (d >= 0) g(d) = c < D ? double(p.f(c, i)) : double(p.t(c - D, i));
+      }
+    du = ldlt.solve(g);
+    for (index i = 0; i < p.size(); ++i) {
+      typename Sp::angular th = Sp::angular::Zero();
+      bool turn = false;
+      for (int c = 0; c < B; ++c) {
+        const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+        if (d < 0) continue;
+        if (c < D) p.x(c, i) += S(du(d));
+        else th(c - D) = S(du(d)), turn = true;
+      }
+      if (turn) p.q.col(i) = detail::turned<Sp>(Eigen::Matrix<S, Sp::orientation_dim, 1>(p.q.col(i)), th);
+    }
+    out.solve_seconds += secs(t, now());
+    ++out.iterations;
+  }
+  if (!out.converged && o.throw_if_not_converged)
+    detail::fail("direct_static: relative residual ", out.residual, " above the tolerance ", o.tolerance, " after ",
+                 out.iterations, " Newton iterations",
+                 out.stalled ? " (stalled: three iterations without progress; the round-off floor of the scalar type, "
+                               "loads outside the bonds' tangent, or far from linear)"
+                             : " (max_iterations; loads far from linear)");
+  return out;
+}
+
+}  // namespace beamdem

@@ -1,0 +1,184 @@
+// The direct quasi-static path (integrate/direct_static.hpp) against Euler-Bernoulli closed
+// forms: a chain cantilever under a tip load (deflection P L^3 / (3 E I), rotation
+// P L^2 / (2 E I): the beam elements are exact for the cubic), a chain twisted at its tip
+// (torque G J theta / L, rotation linear along the chain), the same cantilever after a
+// large rigid rotation (objectivity of the finite-difference tangent around turned
+// orientations), floating clusters, and the errors.
+#include "beam_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace beamdem;
+
+namespace {
+
+template <int D>
+struct chain {
+  using Sp = space<D, double>;
+  using law = cohesive_beam<Sp>;
+  using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
+  static constexpr int n = 21;  // 20 beams
+  static constexpr double R = 1e-3, E = 2e9, r_mu = 0.5, nu = 0.3;
+  sc s{particles<Sp>{}, bond_forces<law>(law(E, r_mu, nu)), external_loads<Sp>{}};
+  double L = 2 * R * (n - 1), EI = E * test::section(r_mu * R).I;
+
+  explicit chain(int extra = 0) {
+    s.p.resize(n + extra);
+    std::vector<bond_pair> pairs;
+    for (int k = 0; k < n; ++k) {
+      s.p.set(k, test::vec<Sp>(2 * R * k, 0, 0), R, 1500);
+      if (k > 0) pairs.push_back({k - 1, k});
+    }
+    for (int k = 0; k < extra; ++k) {  // a detached row above the chain
+      s.p.set(n + k, test::vec<Sp>(2 * R * k, 10 * R, 0), R, 1500);
+      if (k > 0 && k < extra - 1) pairs.push_back({n + k - 1, n + k});  // the last one stays unbonded
+    }
+    s.p.prescribe(0);
+    s.template get<bond_forces<law>>().connect(s.p, pairs);
+  }
+  const bonds<Sp, law>& b() const { return s.template get<bond_forces<law>>().b; }
+};
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("direct_static: chain cantilever deflects P L^3 / (3 E I) and turns P L^2 / (2 E I)",
+                       "[integrate][direct]", ((int D), D), 2, 3) {
+  chain<D> c;
+  using Sp = typename chain<D>::Sp;
+  const double P = 1e-4 * 3 * c.EI / (c.L * c.L);  // tip deflection 1e-4 L: geometrically linear
+  const int dir = D == 3 ? 2 : 1;
+  typename Sp::vector F = Sp::vector::Zero();
+  F(dir) = P;
+  c.s.template get<external_loads<Sp>>().add(chain<D>::n - 1, F);
+  direct_static_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-6;  // the round-off floor of the residual is ~5e-7 P here (tests/integrate/relax.cpp)
+  const auto r = direct_static(c.s, c.b(), o);
+  const int tip = chain<D>::n - 1;
+  const double w = c.s.p.x(dir, tip), w_theory = P * c.L * c.L * c.L / (3 * c.EI);
+  // tip rotation about -y (3D: a deflection along +z turns the tip about -y) or +z (2D)
+  double theta;
+  if constexpr (D == 2)
+    theta = c.s.p.q(0, tip);
+  else
+    theta = -Eigen::AngleAxisd(c.s.p.orientation_of(tip)).angle() *
+            Eigen::AngleAxisd(c.s.p.orientation_of(tip)).axis().y();
+  const double theta_theory = P * c.L * c.L / (2 * c.EI);
+  INFO("iterations " << r.iterations << ", residual " << r.residual << ", w " << w << " vs " << w_theory
+                     << ", theta " << theta << " vs " << theta_theory);
+  CHECK(r.converged);
+  CHECK(r.iterations <= 6);
+  CHECK(r.dofs == (chain<D>::n - 1) * (D == 2 ? 3 : 6));
+  CHECK(r.floating == 0);
+  // geometric nonlinearity of a 1e-4 L deflection: relative terms ~1e-8; the rest is the
+  // finite-difference tangent, which only sets the Newton rate, not the answer
+  CHECK(std::abs(w - w_theory) / w_theory < 1e-5);
+  CHECK(std::abs(theta - theta_theory) / theta_theory < 1e-5);
+  // every node on the cubic w(x) = P x^2 (3 L - x) / (6 E I)
+  for (int k = 1; k < chain<D>::n; ++k) {
+    const double x = 2 * chain<D>::R * k, wk = P * x * x * (3 * c.L - x) / (6 * c.EI);
+    CHECK(std::abs(c.s.p.x(dir, k) - wk) < 1e-5 * w_theory);
+  }
+}
+
+TEST_CASE("direct_static: a chain twisted at its tip carries G J theta / L, its rotation linear", "[integrate][direct]") {
+  chain<3> c;
+  using Sp = chain<3>::Sp;
+  const int tip = chain<3>::n - 1;
+  const double theta = 1e-4;
+  c.s.p.prescribe(tip);
+  c.s.p.set_orientation(tip, test::turned<Sp>(theta, Eigen::Vector3d::UnitX()));
+  const double G = chain<3>::E / (2 * (1 + chain<3>::nu)), GJ = G * test::section(chain<3>::r_mu * chain<3>::R).J;
+  const double T = GJ * theta / c.L;
+  direct_static_options<double> o;
+  o.force_scale = T / chain<3>::R;  // the residual counts torques over the radius
+  o.tolerance = 1e-9;
+  const auto r = direct_static(c.s, c.b(), o);
+  CHECK(r.converged);
+  INFO("tip torque " << c.s.p.t(0, tip) << " vs " << -T);
+  CHECK(std::abs(c.s.p.t(0, tip) + T) / T < 1e-6);  // the body resists the twist
+  for (int k = 1; k < tip; ++k) {
+    const Eigen::AngleAxisd aa(c.s.p.orientation_of(k));
+    const double tk = aa.angle() * aa.axis().x();
+    CHECK(std::abs(tk - theta * k / tip) < 1e-6 * theta);
+    CHECK(std::abs(c.s.p.x(1, k)) + std::abs(c.s.p.x(2, k)) < 1e-12 * c.L);  // no coupling to bending
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("direct_static: a cantilever turned by a large rigid rotation deflects the same (objectivity)",
+                       "[integrate][direct]", ((int D), D), 2, 3) {
+  chain<D> c;
+  using Sp = typename chain<D>::Sp;
+  // turn the bonded, stress-free chain rigidly: positions about the root, orientations too
+  const auto Q = test::turned<Sp>(2.5, Eigen::Vector3d(1, -2, 3));
+  const Eigen::Matrix<double, D, D> Rm = Q.toRotationMatrix();
+  const auto x0 = c.s.p.x;
+  for (beamdem::index k = 0; k < c.s.p.size(); ++k) {
+    c.s.p.x.col(k) = Rm * x0.col(k);
+    if constexpr (D == 2) c.s.p.q(0, k) = 2.5;
+    else c.s.p.set_orientation(k, Q * c.s.p.orientation_of(k));
+  }
+  const double P = 1e-4 * 3 * c.EI / (c.L * c.L);
+  const int dir = D == 3 ? 2 : 1;
+  typename Sp::vector F = Sp::vector::Zero();
+  F(dir) = P;
+  c.s.template get<external_loads<Sp>>().add(chain<D>::n - 1, Rm * F);
+  direct_static_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-6;  // the round-off floor of the residual is ~5e-7 P here (tests/integrate/relax.cpp)
+  const auto r = direct_static(c.s, c.b(), o);
+  CHECK(r.converged);
+  const int tip = chain<D>::n - 1;
+  const typename Sp::vector u = Rm.transpose() * (c.s.p.x.col(tip) - Rm * x0.col(tip));
+  const double w_theory = P * c.L * c.L * c.L / (3 * c.EI);
+  INFO("tip displacement in the turned frame " << u.transpose() << ", theory " << w_theory);
+  CHECK(std::abs(u(dir) - w_theory) / w_theory < 1e-5);
+  CHECK(std::abs(u(0)) < 1e-3 * w_theory);  // axial shortening is second order (~1e-4 w)
+}
+
+TEST_CASE("direct_static: floating clusters are tied, counted and relax to their rest shape", "[integrate][direct]") {
+  chain<2> c(4);  // a bonded row of three and one lone particle, detached from the chain
+  using Sp = chain<2>::Sp;
+  const int n = chain<2>::n;
+  const double rest = (c.s.p.x.col(n + 1) - c.s.p.x.col(n)).norm();
+  c.s.p.x(0, n + 1) += 0.01 * rest;  // stretch the detached row's first beam by 1 %
+  const auto lone = c.s.p.x.col(n + 3).eval();
+  const double P = 1e-4 * 3 * c.EI / (c.L * c.L);
+  c.s.get<external_loads<Sp>>().add(n - 1, Sp::vector(0, P));
+  direct_static_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-6;
+  const auto r = direct_static(c.s, c.b(), o);
+  CHECK(r.converged);
+  CHECK(r.floating == 4);
+  CHECK(std::abs((c.s.p.x.col(n + 1) - c.s.p.x.col(n)).norm() - rest) < 1e-6 * 0.01 * rest);
+  CHECK(std::abs((c.s.p.x.col(n + 2) - c.s.p.x.col(n + 1)).norm() - rest) < 1e-6 * 0.01 * rest);
+  CHECK((c.s.p.x.col(n + 3) - lone).norm() == 0.0);
+  const double w_theory = P * c.L * c.L * c.L / (3 * c.EI);
+  CHECK(std::abs(c.s.p.x(1, n - 1) - w_theory) / w_theory < 1e-5);
+}
+
+TEST_CASE("direct_static: bad input and unreachable equilibria are errors", "[integrate][direct][errors]") {
+  chain<2> c;
+  using Sp = chain<2>::Sp;
+  direct_static_options<double> o;
+  SECTION("nothing prescribed") {
+    c.s.p.release(0);
+    CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("no particle is prescribed"));
+  }
+  SECTION("bad options") {
+    o.tolerance = -1;
+    CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("tolerance"));
+    o.tolerance = 1e-8;
+    o.max_iterations = 0;
+    CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("max_iterations = 0"));
+  }
+  SECTION("far from linear: the start tangent does not reach equilibrium in the budget") {
+    const double P = 0.5 * 3 * c.EI / (c.L * c.L);  // linear theory: tip deflection L / 2
+    c.s.get<external_loads<Sp>>().add(chain<2>::n - 1, Sp::vector(0, P));
+    o.force_scale = P;
+    o.max_iterations = 3;
+    CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("after 3 Newton iterations"));
+  }
+}
