@@ -139,6 +139,32 @@ if(rc EQUAL 0 OR NOT err MATCHES "no equilibrium after max_steps = 300" OR NOT e
   message(FATAL_ERROR "--max-steps 300 --tol 1e-8 should fail naming the budget and the tolerance; got status ${rc}: ${err}")
 endif()
 
+# the direct quasi-static path: it reaches a far tighter equilibrium than FIRE's default
+# 1e-4 F, reports its factorisation in the summary, and reads the Hondros centre within the
+# scatter of 2,000 discs (its agreement with FIRE: tests/scenes/diametral_compression_direct.cpp);
+# a bad solver name is refused
+run_job(disc_direct --particles 2000 --solver direct)
+foreach(key solver direct_dofs direct_factor_nonzeros direct_assemble_seconds direct_factor_seconds direct_floating)
+  string(JSON v ERROR_VARIABLE e GET "${js}" ${key})
+  if(e)
+    message(FATAL_ERROR "disc_direct: summary.json lacks ${key}")
+  endif()
+endforeach()
+string(JSON solver GET "${js}" solver)
+string(JSON res GET "${js}" equilibrium_residual)
+string(JSON sxx GET "${js}" sigma_xx_center)
+string(JSON syy GET "${js}" sigma_yy_center)
+if(NOT solver STREQUAL "direct" OR res GREATER 1e-6 OR sxx GREATER -2.25 OR sxx LESS -3.75 OR syy LESS 0.75
+   OR syy GREATER 1.25)
+  message(FATAL_ERROR "disc_direct: solver ${solver}, residual ${res}, sigma* ${sxx}, ${syy} (expected direct, <= 1e-6, "
+                      "-3 +- 25 %, 1 +- 25 %)")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --solver cholesky --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--solver cholesky: must be fire or direct")
+  message(FATAL_ERROR "--solver cholesky should be refused; got status ${rc}: ${err}")
+endif()
+
 # a bad list is an error naming the option
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --halo-sweep 0.1,x
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -80,6 +80,10 @@ const char* usage =
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
     "  --max-steps N    FIRE step budget; beyond it the run fails (default 2000000)\n"
+    "  --solver S       quasi-static path: fire (FIRE relaxation, default) or direct\n"
+    "                   (Newton on a sparse LDLT factor of the bonds' tangent stiffness,\n"
+    "                   integrate/direct_static.hpp: 2D runs in seconds, memory grows\n"
+    "                   with the factor; JSON direct_*)\n"
     "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
     "  --nu_M nu        material Poisson ratio (default 0.24)\n"
     "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
@@ -311,8 +315,17 @@ int run(const args& a) {
   });
   bar.done();
   const double F = res.F, pu = test.stress_unit(F);
-  std::printf("  equilibrium  F = %.6g N, |F_left + F_right| / F = %.2e, residual / F = %.2e, %ld FIRE steps, %.1f s\n",
-              F, res.balance, res.residual, res.steps, res.seconds);
+  const bool direct = o.solver == bd::diametral_compression_options::solver_kind::direct;
+  std::printf("  equilibrium  F = %.6g N, |F_left + F_right| / F = %.2e, residual / F = %.2e, %ld %s, %.1f s\n", F,
+              res.balance, res.residual, res.steps, direct ? "Newton iterations" : "FIRE steps", res.seconds);
+  if (direct) {
+    const auto& dr = test.direct_report();
+    std::printf("               direct: %lld dofs, %lld + %lld nonzeros (K, L), assembly %.1f s, factor %.1f s, "
+                "solves %.1f s, %lld floating particles tied\n",
+                static_cast<long long>(dr.dofs), static_cast<long long>(dr.matrix_nonzeros),
+                static_cast<long long>(dr.factor_nonzeros), dr.assemble_seconds, dr.factor_seconds, dr.solve_seconds,
+                static_cast<long long>(dr.floating));
+  }
   std::printf("               elastic energy %.6g J vs platen work F delta %.6g J (ratio %.5f)\n", res.elastic_energy,
               res.work, res.elastic_energy / res.work);
 
@@ -368,6 +381,15 @@ int run(const args& a) {
   if (D == 3) js.set("halo_height", shape.height);
   js.set("F", F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
   js.set("equilibrium_residual", res.residual).set("relax_steps", static_cast<long long>(res.steps));
+  js.set("solver", std::string(direct ? "direct" : "fire"));
+  if (direct) {
+    const auto& dr = test.direct_report();
+    js.set("direct_dofs", static_cast<long long>(dr.dofs))
+        .set("direct_factor_nonzeros", static_cast<long long>(dr.factor_nonzeros))
+        .set("direct_assemble_seconds", dr.assemble_seconds)
+        .set("direct_factor_seconds", dr.factor_seconds)
+        .set("direct_floating", static_cast<long long>(dr.floating));
+  }
   js.set("energy_ratio", res.elastic_energy / res.work);
   js.set("precision", std::is_same_v<T, float> ? "float" : "double").set("strain", o.strain).set("tolerance", o.tolerance);
 
@@ -589,6 +611,14 @@ int main(int argc, char** argv) {
   a.o.strain = cl.get("strain", 1e-5);
   a.o.tolerance = cl.get("tol", 1e-4);
   a.o.max_steps = cl.get_int("max-steps", a.o.max_steps);
+  {
+    const std::string sv = cl.get("solver", std::string("fire"));
+    if (sv == "direct") a.o.solver = bd::diametral_compression_options::solver_kind::direct;
+    else if (sv != "fire") {
+      std::fprintf(stderr, "error: --solver %s: must be fire or direct\n", sv.c_str());
+      return 2;
+    }
+  }
   // beam parameters from the shipped calibration of the reference packing
   // (calibration/reference_table.hpp, docs/calibration.md) unless given explicitly
   const double E_M = cl.get("E_M", 5.1e9), nu_M = cl.get("nu_M", 0.24);

@@ -32,6 +32,7 @@
 #include <beamdem/core/space.hpp>
 #include <beamdem/effects/bond_forces.hpp>
 #include <beamdem/effects/driven_groups.hpp>
+#include <beamdem/integrate/direct_static.hpp>
 #include <beamdem/integrate/relax.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/packing/bond_network.hpp>
@@ -88,6 +89,10 @@ struct diametral_compression_options {
   /// drill took (packing/surface_correction.hpp; bonds the uncut tablet too). No effect
   /// without a hole; refused with a packed hole (carve_hole = false), where nothing was cut.
   bool surface_correction = false;
+  /// Quasi-static path: fire relaxes (integrate/relax.hpp; memory O(N)); direct runs
+  /// Newton iterations on a sparse LDLT factor of the bonds' tangent
+  /// (integrate/direct_static.hpp; much faster in 2D, memory grows with the factor's fill).
+  enum class solver_kind { fire, direct } solver = solver_kind::fire;
   std::uint64_t seed = 1;
 };
 
@@ -100,7 +105,7 @@ struct diametral_compression_result {
   double residual = 0;     ///< ||f_free|| / F at the end of the relaxation
   double elastic_energy = 0;  ///< J
   double work = 0;         ///< F * 2 delta / 2: work of the platens (J), = energy in the linear range
-  long steps = 0;          ///< FIRE steps
+  long steps = 0;          ///< FIRE steps, or Newton iterations of the direct solver
   double seconds = 0;      ///< relaxation wall time (s)
 };
 
@@ -219,6 +224,7 @@ public:
     double F = std::max(std::abs(double(dg[right_group].reaction(0))), std::abs(double(dg[left_group].reaction(0))));
     if (!(F > 0)) detail::fail("diametral_compression: no load on the platens after the displacement");
     const double r0 = double(residual_force(s)) / F;
+    if (o_.solver == diametral_compression_options::solver_kind::direct) return solve_direct(t0, F, r0, progress);
     relax_options<S> ro;
     ro.throw_if_not_converged = false;
     const long chunk = 2000;
@@ -251,6 +257,50 @@ public:
                      " FIRE steps: relative residual ", res, " (tolerance ", o_.tolerance, "), |F_left + F_right| / F = ",
                      bal, " (limit ", o_.balance_tolerance / 2, ")");
     }
+    return finish(t0, res, steps);
+  }
+private:
+  /// The direct path: Newton on the bonds' tangent until the residual and the balance
+  /// hold (the force scale, unknown before the solution, refined as F emerges).
+  diametral_compression_result solve_direct(std::chrono::steady_clock::time_point t0, double F, double r0,
+                                            const std::function<void(const relax_progress&)>& progress) {
+    scene_type& s = *s_;
+    auto& dg = s.template get<driven_groups<Sp>>();
+    direct_static_options<S> dso;
+    dso.throw_if_not_converged = false;
+    double target = o_.tolerance / 100, res = r0;  // Newton is cheap past the factorisation
+    long iterations = 0;
+    for (int pass = 0;; ++pass) {
+      dso.force_scale = S(F);
+      dso.tolerance = S(target);
+      const direct_static_result r = direct_static(s, s.template get<bond_forces<law>>().b, dso);
+      iterations += r.iterations;
+      direct_ = r;
+      dg.measure_all(s);
+      const double Fr = double(dg[right_group].reaction(0)), Fl = double(dg[left_group].reaction(0));
+      F = std::abs(0.5 * (Fr - Fl));
+      res = double(residual_force(s)) / F;
+      const double bal = std::abs(Fr + Fl) / F;
+      if (progress)
+        progress({iterations, res, res <= o_.tolerance ? 1.0 : 0.0,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+      if (res <= o_.tolerance && bal <= o_.balance_tolerance / 2) break;
+      if (pass >= 3 || !r.converged)
+        detail::fail("diametral_compression: the direct solver reached no equilibrium: relative residual ", res,
+                     " (tolerance ", o_.tolerance, "), |F_left + F_right| / F = ", bal, " (limit ",
+                     o_.balance_tolerance / 2, ") after ", iterations, " Newton iterations");
+      target = std::min(target, res) / 4;
+    }
+    return finish(t0, res, iterations);
+  }
+
+  /// Reactions, energies and the balance check of the solved state.
+  diametral_compression_result finish(std::chrono::steady_clock::time_point t0, double res, long steps) {
+    scene_type& s = *s_;
+    auto& dg = s.template get<driven_groups<Sp>>();
+    const double delta = o_.strain * o_.R;
+    s.compute_forces();
+    dg.measure_all(s);
     diametral_compression_result out;
     out.F_right = double(dg[right_group].reaction(0));
     out.F_left = double(dg[left_group].reaction(0));
@@ -268,6 +318,10 @@ public:
                    " must be <= ", o_.balance_tolerance, " (F_left = ", out.F_left, " N, F_right = ", out.F_right, " N)");
     return out;
   }
+
+public:
+  /// Figures of the last direct solve (zero with FIRE): dofs, fill, phase times.
+  const direct_static_result& direct_report() const { return direct_; }
 
   /// The particles in the stress-free state the bonds were made in (as packed, at rest,
   /// unrotated; contact zones marked by group), e.g. to start another scene on them.
@@ -345,6 +399,7 @@ private:
   bond_network_result<S> net_;
   double mean_d_ = 0, alpha_ = 0;
   surface_correction_report sc_;
+  direct_static_result direct_;
   std::optional<scene_type> s_;
   typename particles<Sp>::template columns<D> x0_;
 };
