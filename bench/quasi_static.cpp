@@ -4,8 +4,8 @@
 //   fire_2d_double/<N>         solve() with FIRE (integrate/relax.hpp) to the main job's
 //                              tolerance 1e-4
 //   direct_2d_double/<N>       solve() with the direct solver (integrate/direct_static.hpp):
-//                              tangent assembly, LDLT factorisation, Newton iterations, to a
-//                              tolerance of 1e-8 (the direct path's residual is ~1e-8 anyway)
+//                              tangent assembly, LDLT factorisation, Newton iterations, at the
+//                              same tolerance (it aims at 1e-6 and ends near 1e-8)
 //   bond_tangent_2d_double/<N> the finite-difference tangent assembly alone
 //
 // items_per_second = particles solved per second (bonds for bond_tangent). Counters:
@@ -35,7 +35,7 @@ diametral_compression<Sp>& test(long n, solver_kind k) {
     o.E_mu = bp.E_mu;
     o.r_mu = bp.r_mu;
     o.solver = k;
-    o.tolerance = k == solver_kind::fire ? 1e-4 : 1e-8;
+    o.tolerance = 1e-4;  // the main job's default (the direct path aims at 1e-6, ends near 1e-8)
     t = std::make_unique<diametral_compression<Sp>>(o);
   }
   return *t;

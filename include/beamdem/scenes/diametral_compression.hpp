@@ -20,7 +20,9 @@
 //      balance within half the allowed imbalance (|F_1 + F_2| <= balance_tolerance F / 2:
 //      the net residual force grows with the particle count at a fixed residual norm, so
 //      the norm alone let 50,000-disc runs stop at a 1.6 % imbalance),
-// and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
+// (or, with options.solver = direct, replaces 3 by Newton iterations on a sparse LDLT
+// factor of the bonds' tangent, integrate/direct_static.hpp, to tolerance / 100 or the
+// round-off floor of the residual), and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
 // `balance_tolerance` * F) and the residual be below the tolerance, else beamdem::error
 // (a run never returns an unconverged field silently). Kinetic energy is exactly zero at
 // the end of a FIRE relaxation; the residual is the honest measure of what is left, and
@@ -288,7 +290,10 @@ private:
       if (pass >= 3 || !r.converged)
         detail::fail("diametral_compression: the direct solver reached no equilibrium: relative residual ", res,
                      " (tolerance ", o_.tolerance, "), |F_left + F_right| / F = ", bal, " (limit ",
-                     o_.balance_tolerance / 2, ") after ", iterations, " Newton iterations");
+                     o_.balance_tolerance / 2, ") after ", iterations, " Newton iterations",
+                     r.stalled ? ": stalled at the round-off floor of the residual (it grows with the particle count, "
+                                 "about 2e-8 at 200,000 discs); ask for a looser tolerance"
+                               : "");
       target = std::min(target, res) / 4;
     }
     return finish(t0, res, iterations);
