@@ -183,23 +183,12 @@ Eigen::SparseMatrix<double> bond_tangent(const particles<Sp>& p, const bonds<Sp,
 }
 
 /// Flags the free particles no chain of unbroken bonds links to a particle with a
-/// prescribed translation (such a cluster makes the tangent singular).
+/// prescribed translation (such a cluster makes the tangent singular). Walks the bonds'
+/// CSR adjacency (built by bonds::build_adjacency, which scene::prepare ensures).
 template <Space Sp, class Law>
 std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law>& b) {
   const index n = p.size();
-  std::vector<index> head(static_cast<std::size_t>(n) + 1, 0), adj;
-  for (index k = 0; k < b.size(); ++k)
-    if (!b.state[static_cast<std::size_t>(k)].broken)
-      for (int s = 0; s < 2; ++s) ++head[static_cast<std::size_t>(b.ends[static_cast<std::size_t>(k)][s]) + 1];
-  for (std::size_t i = 1; i < head.size(); ++i) head[i] += head[i - 1];
-  adj.resize(static_cast<std::size_t>(head.back()));
-  std::vector<index> fill(head.begin(), head.end() - 1);
-  for (index k = 0; k < b.size(); ++k)
-    if (!b.state[static_cast<std::size_t>(k)].broken) {
-      const auto [i, j] = b.ends[static_cast<std::size_t>(k)];
-      adj[static_cast<std::size_t>(fill[static_cast<std::size_t>(i)]++)] = j;
-      adj[static_cast<std::size_t>(fill[static_cast<std::size_t>(j)]++)] = i;
-    }
+  if (!b.adjacency_valid(n)) detail::fail("floating_particles: the bonds' adjacency is not built for ", n, " particles");
   std::vector<char> seen(static_cast<std::size_t>(n), 0);
   std::vector<index> stack;
   for (index i = 0; i < n; ++i)
@@ -210,8 +199,10 @@ std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law
   while (!stack.empty()) {
     const index i = stack.back();
     stack.pop_back();
-    for (index e = head[static_cast<std::size_t>(i)]; e < head[static_cast<std::size_t>(i) + 1]; ++e) {
-      const index j = adj[static_cast<std::size_t>(e)];
+    for (index e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
+      const index entry = b.entry[static_cast<std::size_t>(e)], k = entry / 2;
+      if (b.state[static_cast<std::size_t>(k)].broken) continue;
+      const index j = b.ends[static_cast<std::size_t>(k)][1 - entry % 2];
       if (!seen[static_cast<std::size_t>(j)]) {
         seen[static_cast<std::size_t>(j)] = 1;
         stack.push_back(j);
