@@ -299,13 +299,12 @@ private:
     return finish(t0, res, iterations);
   }
 
-  /// Reactions, energies and the balance check of the solved state.
+  /// Reactions, energies and the balance check of the solved state. Both paths leave the
+  /// forces of the final state computed and the reactions measured: nothing is recomputed.
   diametral_compression_result finish(std::chrono::steady_clock::time_point t0, double res, long steps) {
     scene_type& s = *s_;
     auto& dg = s.template get<driven_groups<Sp>>();
     const double delta = o_.strain * o_.R;
-    s.compute_forces();
-    dg.measure_all(s);
     diametral_compression_result out;
     out.F_right = double(dg[right_group].reaction(0));
     out.F_left = double(dg[left_group].reaction(0));
