@@ -15,9 +15,9 @@
 #   [SEEDS="1 2 ... 8"] [SIZES="20000 50000 200000"] [JOBS=2] \
 #     scripts/profile_noise.sh [BUILD_DIR] [OUT_DIR]
 #
-# One thread per run, JOBS runs at a time. Per run on one thread: about 5 s at 20,000
-# discs, 15 s at 50,000, 90 s at 200,000, 7 to 9 minutes and 5 GB at 1,000,000
-# (SIZES=1000000 SEEDS="1 2 3 4 5" JOBS=2: 25 minutes, 11 GB). A run whose JSON exists
+# One thread per run, JOBS runs at a time. Per run on a shared core (measured): 2 s at
+# 20,000 discs, 6 s at 50,000, 25 s at 100,000, 110 s at 200,000, 6 to 9 minutes and 5 GB
+# at 1,000,000 (8 seeds, JOBS=2: about 35 minutes, 11 GB). A run whose JSON exists
 # is kept.
 set -eu
 cd "$(dirname "$0")/.."
