@@ -23,6 +23,7 @@
 #include <beamdem/scenes/diametral_fracture.hpp>
 #include <beamdem/io/vtk.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
+#include <beamdem/stress/hole_fit.hpp>
 
 #include <algorithm>
 #include <array>
@@ -59,6 +60,12 @@ const char* usage =
     "                   form averaged over each halo; JSON keys halo_sweep_*\n"
     "  --halo-height-sweep Y,Z,...  3D: the same with these halo heights h_h / h at the\n"
     "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
+    "  --fit-outer X    with a hole, also fit the elastic field of a traction-free hole\n"
+    "                   (Michell series) to the annulus a <= r <= X R and read K0, K1 at\n"
+    "                   its edge (stress/hole_fit.hpp; default X = lambda + min(lambda,\n"
+    "                   (1 - lambda) / 2)); JSON K0_fit, K1_fit beside the ring through\n"
+    "                   the same fit\n"
+    "  --fit-modes N    Michell modes n = 2, 4, ..., 2N of that fit (default 8)\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
     "  --compress-phi C pack to fraction C > phi, then shrink the radii to phi: a\n"
@@ -119,6 +126,8 @@ struct args {
   int dim = 2;
   bd::diametral_compression_options o;
   double halo = 0, halo_height = 0.8;
+  double fit_outer = 0;  ///< hole-edge fit: r_out / R (0: the library default)
+  int fit_modes = 8;     ///< hole-edge fit: Michell modes
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
@@ -441,6 +450,21 @@ int run(const args& a) {
     std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0l, scf.K0, K0lh, K0l / scf.K0, K0l / K0lh);
     std::printf("    K1  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K1l, scf.K1, K1lh, K1l / scf.K1, K1l / K1lh);
     js.set("K0_linear", K0l).set("K1_linear", K1l).set("K0_linear_theory_halo", K0lh).set("K1_linear_theory_halo", K1lh);
+    // the hole-edge fit: the Michell field of a traction-free hole over the annulus
+    bd::hole_fit_options fo;
+    fo.outer_radius = a.fit_outer * R, fo.modes = a.fit_modes, fo.height = shape.height, fo.thickness = h;
+    const auto fit = bd::fit_hole_field(test.body(), p_ref, M, fo);
+    const auto fit_ring = bd::fit_hole_field(*ring, R, hole, fo);
+    const double K0f = fit.edge_hoop(0) / pu, K1f = -fit.edge_hoop(std::numbers::pi / 2) / pu;
+    const double K0ft = fit_ring.edge_hoop(0) / pu, K1ft = -fit_ring.edge_hoop(std::numbers::pi / 2) / pu;
+    std::printf("    hole-edge fit (Michell, %d modes, a <= r <= %.3g R, %lld particles, %d x %d bins, misfit %.3f):\n",
+                fit.modes(), fit.outer_radius() / R, static_cast<long long>(fit.particles), fit.radial_bins,
+                fit.angular_bins, fit.misfit);
+    std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0f, scf.K0, K0ft, K0f / scf.K0, K0f / K0ft);
+    std::printf("    K1  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K1f, scf.K1, K1ft, K1f / scf.K1, K1f / K1ft);
+    js.set("K0_fit", K0f).set("K1_fit", K1f).set("K0_fit_theory", K0ft).set("K1_fit_theory", K1ft);
+    js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
+    js.set("fit_particles", static_cast<long long>(fit.particles));
     const int fewest = std::min({v[0].count, v[1].count, v[2].count, v[3].count});
     if (fewest < 10)
       std::fprintf(stderr,
@@ -600,6 +624,8 @@ int main(int argc, char** argv) {
   a.halo_height = cl.get("halo-height", 0.8);
   a.halo_sweep = cl.get_list("halo-sweep");
   a.halo_height_sweep = cl.get_list("halo-height-sweep");
+  a.fit_outer = cl.get("fit-outer", 0.0);
+  a.fit_modes = static_cast<int>(cl.get_int("fit-modes", a.fit_modes));
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
   a.o.compress_phi = cl.get("compress-phi", 0.0);
@@ -660,6 +686,14 @@ int main(int argc, char** argv) {
                    x * base, a.o.R);
       return 2;
     }
+  }
+  if (cl.has("fit-outer") && !(a.fit_outer > a.o.lambda && a.fit_outer < 1)) {
+    std::fprintf(stderr, "error: --fit-outer %g: r_out / R must lie in (lambda, 1) = (%g, 1)\n", a.fit_outer, a.o.lambda);
+    return 2;
+  }
+  if (a.fit_modes < 1 || a.fit_modes > 64) {
+    std::fprintf(stderr, "error: --fit-modes %d: must lie in [1, 64]\n", a.fit_modes);
+    return 2;
   }
   if (a.sprung && !(a.to_failure && a.contacts)) {
     std::fprintf(stderr, "error: --sprung-platens needs --to-failure and --contacts (a loaded particle that loses its "
