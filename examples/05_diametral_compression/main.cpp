@@ -23,7 +23,7 @@
 #include <beamdem/scenes/diametral_fracture.hpp>
 #include <beamdem/io/vtk.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
-#include <beamdem/stress/hole_fit.hpp>
+#include <beamdem/stress/michell_fit.hpp>
 
 #include <algorithm>
 #include <array>
@@ -60,11 +60,12 @@ const char* usage =
     "                   form averaged over each halo; JSON keys halo_sweep_*\n"
     "  --halo-height-sweep Y,Z,...  3D: the same with these halo heights h_h / h at the\n"
     "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
-    "  --fit-outer X    with a hole, also fit the elastic field of a traction-free hole\n"
-    "                   (Michell series) to the annulus a <= r <= X R and read K0, K1 at\n"
-    "                   its edge (stress/hole_fit.hpp; default X = lambda + min(lambda,\n"
-    "                   (1 - lambda) / 2)); JSON K0_fit, K1_fit beside the ring through\n"
-    "                   the same fit\n"
+    "  --fit-outer X    also fit the plane elastic field (Michell series) to the region\n"
+    "                   r <= X R and read it at the centre (JSON sigma_*_center_fit), or\n"
+    "                   with a hole, the field of a traction-free hole to a <= r <= X R and\n"
+    "                   read K0, K1 at its edge (JSON K0_fit, K1_fit), each beside the\n"
+    "                   closed form through the same fit (stress/michell_fit.hpp; default\n"
+    "                   X = lambda + 0.6 (1 - lambda))\n"
     "  --fit-modes N    Michell modes n = 2, 4, ..., 2N of that fit (default 8)\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
@@ -126,8 +127,8 @@ struct args {
   int dim = 2;
   bd::diametral_compression_options o;
   double halo = 0, halo_height = 0.8;
-  double fit_outer = 0;  ///< hole-edge fit: r_out / R (0: the library default)
-  int fit_modes = 8;     ///< hole-edge fit: Michell modes
+  double fit_outer = 0;  ///< Michell fit: r_out / R (0: the library default)
+  int fit_modes = 8;     ///< Michell fit: modes
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
@@ -419,6 +420,23 @@ int run(const args& a) {
     js.set("sigma_xx_center_theory_arc", th.xx).set("sigma_yy_center_theory_arc", th.yy);
     js.set("sigma_xx_center_theory_halo", thh.xx).set("sigma_yy_center_theory_halo", thh.yy);
     js.set("center_halo_particles", static_cast<long long>(c.count));
+    // the Michell fit of the solid disc's field over r <= r_out, read at the centre
+    bd::michell_fit_options fo;
+    fo.outer_radius = a.fit_outer * R, fo.modes = a.fit_modes, fo.height = shape.height, fo.thickness = h;
+    const auto fit = bd::fit_michell_field(test.body(), p_ref, M, fo);
+    const auto fit_th = bd::fit_michell_field(disc_arc, R, 0.0, fo);
+    const auto sf = (1 / pu) * fit.stress(0, 0), sft = (1 / pu) * fit_th.stress(0, 0);
+    std::printf("  Michell fit (%d modes, r <= %.3g R, %lld particles, %d x %d bins, misfit %.3f):\n", fit.modes(),
+                fit.outer_radius() / R, static_cast<long long>(fit.particles), fit.radial_bins, fit.angular_bins,
+                fit.misfit);
+    std::printf("    sigma_xx*  %9.4f   %9.4f       %9.4f (through the fit)  %+6.2f %%\n", sf.xx, th.xx, sft.xx,
+                100 * (sf.xx + 3) / 3);
+    std::printf("    sigma_yy*  %9.4f   %9.4f       %9.4f (through the fit)  %+6.2f %%\n", sf.yy, th.yy, sft.yy,
+                100 * (sf.yy - 1));
+    js.set("sigma_xx_center_fit", sf.xx).set("sigma_yy_center_fit", sf.yy);
+    js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
+    js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
+    js.set("fit_particles", static_cast<long long>(fit.particles));
     if (c.count < 10)
       std::fprintf(stderr,
                    "warning: the centre halo holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
@@ -450,14 +468,14 @@ int run(const args& a) {
     std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0l, scf.K0, K0lh, K0l / scf.K0, K0l / K0lh);
     std::printf("    K1  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K1l, scf.K1, K1lh, K1l / scf.K1, K1l / K1lh);
     js.set("K0_linear", K0l).set("K1_linear", K1l).set("K0_linear_theory_halo", K0lh).set("K1_linear_theory_halo", K1lh);
-    // the hole-edge fit: the Michell field of a traction-free hole over the annulus
-    bd::hole_fit_options fo;
+    // the Michell fit: the field of a traction-free hole over the annulus, read at its edge
+    bd::michell_fit_options fo;
     fo.outer_radius = a.fit_outer * R, fo.modes = a.fit_modes, fo.height = shape.height, fo.thickness = h;
-    const auto fit = bd::fit_hole_field(test.body(), p_ref, M, fo);
-    const auto fit_ring = bd::fit_hole_field(*ring, R, hole, fo);
+    const auto fit = bd::fit_michell_field(test.body(), p_ref, M, fo);
+    const auto fit_ring = bd::fit_michell_field(*ring, R, hole, fo);
     const double K0f = fit.edge_hoop(0) / pu, K1f = -fit.edge_hoop(std::numbers::pi / 2) / pu;
     const double K0ft = fit_ring.edge_hoop(0) / pu, K1ft = -fit_ring.edge_hoop(std::numbers::pi / 2) / pu;
-    std::printf("    hole-edge fit (Michell, %d modes, a <= r <= %.3g R, %lld particles, %d x %d bins, misfit %.3f):\n",
+    std::printf("    Michell fit (%d modes, a <= r <= %.3g R, %lld particles, %d x %d bins, misfit %.3f):\n",
                 fit.modes(), fit.outer_radius() / R, static_cast<long long>(fit.particles), fit.radial_bins,
                 fit.angular_bins, fit.misfit);
     std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0f, scf.K0, K0ft, K0f / scf.K0, K0f / K0ft);

@@ -1,13 +1,14 @@
-// Hole-edge fit (stress/hole_fit.hpp): its Michell basis is an elastic field that is
-// traction-free on the hole (checked by finite differences, not by its own algebra), it
-// recovers the Kirsch solution exactly and the ring's K0, K1 to its truncation, from
-// closed-form bin integrals and from Zhou-like tensors on a lattice in 2D and in a 3D slab;
-// bad input fails with the value and the limit.
+// Michell fit (stress/michell_fit.hpp): its basis is an elastic field that is traction-free
+// on the hole (checked by finite differences, not by its own algebra); it recovers the
+// Kirsch solution exactly, the ring's K0, K1 and the Hondros centre stresses to its
+// truncation, from closed-form bin integrals and from Zhou-like tensors on a lattice in 2D
+// and in a 3D slab; bad input fails with the value and the limit.
 #include "test_support.hpp"
 
+#include <beamdem/analytic/brazilian_disc.hpp>
 #include <beamdem/analytic/ring.hpp>
 #include <beamdem/packing/domain.hpp>
-#include <beamdem/stress/hole_fit.hpp>
+#include <beamdem/stress/michell_fit.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -59,9 +60,9 @@ void lattice(double a, double r_max, double d, double zmax, const std::function<
 
 }  // namespace
 
-TEST_CASE("hole_fit: every basis field is plane elastic and traction-free on the hole", "[stress][hole_fit]") {
+TEST_CASE("michell_fit: every basis field is plane elastic and traction-free on the hole", "[stress][michell_fit]") {
   const double a = 0.3, r_out = 0.6;
-  const hole_field f(a, r_out, 6);
+  const michell_field f(a, r_out, 6);
   const double e = 1e-5;
   for (int k = 0; k < f.unknowns(); ++k) {
     // traction-free on r = a
@@ -94,11 +95,11 @@ TEST_CASE("hole_fit: every basis field is plane elastic and traction-free on the
   }
 }
 
-TEST_CASE("hole_fit: the Kirsch field is recovered exactly from its bin integrals", "[stress][hole_fit]") {
+TEST_CASE("michell_fit: the Kirsch field is recovered exactly from its bin integrals", "[stress][michell_fit]") {
   const double a = 0.2, s = 3.0;
-  hole_fit_options o;
+  michell_fit_options o;
   o.outer_radius = 0.5, o.modes = 3;
-  const auto f = fit_hole_field([&](double x, double y) { return kirsch(s, a, x, y); }, 1.0, a, o, 6, 64);
+  const auto f = fit_michell_field([&](double x, double y) { return kirsch(s, a, x, y); }, 1.0, a, o, 6, 64);
   CHECK(f.edge_hoop(pi / 2) == Approx(3 * s).epsilon(1e-10));  // the classic factor 3
   CHECK(f.edge_hoop(0) == Approx(-s).epsilon(1e-10));
   CHECK(f.misfit < 1e-10);
@@ -108,25 +109,57 @@ TEST_CASE("hole_fit: the Kirsch field is recovered exactly from its bin integral
   CHECK(g.xy == Approx(k.xy).epsilon(1e-10));
 }
 
-TEST_CASE("hole_fit: the ring's K0, K1 to the fit's truncation", "[stress][hole_fit]") {
+TEST_CASE("michell_fit: the ring's K0, K1 to the fit's truncation", "[stress][michell_fit]") {
   for (const double lambda : {0.2, 0.3, 0.4, 0.5}) {
     const analytic::ring<double> ring(1.0, 1.0, pi, lambda);
     const auto scf = ring.scf();
-    const auto f = fit_hole_field(ring, 1.0, lambda, hole_fit_options{});  // the defaults: 8 modes
+    const auto f = fit_michell_field(ring, 1.0, lambda, michell_fit_options{});  // the defaults: 8 modes
     CHECK(f.edge_hoop(0) == Approx(scf.K0).epsilon(1e-3));
     CHECK(-f.edge_hoop(pi / 2) == Approx(scf.K1).epsilon(1e-3));
     // too few modes leave a visible bias: the test can fail
-    hole_fit_options two;
+    michell_fit_options two;
     two.modes = 1;
-    const auto g = fit_hole_field(ring, 1.0, lambda, two);
+    const auto g = fit_michell_field(ring, 1.0, lambda, two);
     CHECK(std::abs(g.edge_hoop(0) / scf.K0 - 1) > 1e-3);
   }
 }
 
-TEST_CASE("hole_fit: particles on a lattice, 2D and a 3D slab", "[stress][hole_fit]") {
+TEST_CASE("michell_fit: the Hondros centre stresses of a solid disc", "[stress][michell_fit]") {
+  // point loads and a loaded arc: the fit over r <= R / 2 reads the centre's -3 and +1
+  // (arc: the closed form at the centre) to its truncation, 0.6^(2 modes) off the centre
+  for (const double alpha : {0.0, 0.1}) {
+    const analytic::brazilian_disc<double> disc(1.0, 1.0, pi, alpha);
+    const auto c = disc.normalised_stress(0, 0);
+    const auto f = fit_michell_field(disc, 1.0, 0.0, michell_fit_options{});
+    CHECK(f.outer_radius() == Approx(0.6));
+    CHECK(f.stress(0, 0).xx == Approx(c.xx).epsilon(1e-4));
+    CHECK(f.stress(0, 0).yy == Approx(c.yy).epsilon(1e-4));
+    CHECK(std::abs(f.stress(0, 0).xy) < 1e-8);
+    // the centre holds only the n = 0 and n = 2 modes, which the bins separate from the
+    // others exactly, so even one mode reads it; off the centre the modes above 2 N count
+    michell_fit_options one;
+    one.modes = 1;
+    CHECK(fit_michell_field(disc, 1.0, 0.0, one).stress(0, 0).xx == Approx(c.xx).epsilon(1e-4));
+    const auto q = disc.normalised_stress(0.3, 0.2);
+    CHECK(f.stress(0.3, 0.2).xx == Approx(q.xx).epsilon(1e-4));
+    CHECK(std::abs(fit_michell_field(disc, 1.0, 0.0, one).stress(0.3, 0.2).xx / q.xx - 1) > 1e-3);
+  }
+  // Zhou-like tensors of the point-load field on a lattice over r < 0.7 (bins to 0.6)
+  using Sp = space<2, double>;
+  const analytic::brazilian_disc<double> disc(1.0, 1.0, pi);
+  const cylinder<Sp> body(1.0);
+  particles<Sp> p;
+  std::vector<stress_tensor<2>> M;
+  lattice<2>(0.0, 0.7, 0.004, 0, [&](double x, double y) { return disc.normalised_stress(x, y); }, p, M);
+  const auto f = fit_michell_field(body, p, M, michell_fit_options{});
+  CHECK(f.stress(0, 0).xx == Approx(-3).epsilon(0.005));
+  CHECK(f.stress(0, 0).yy == Approx(1).epsilon(0.01));
+}
+
+TEST_CASE("michell_fit: particles on a lattice, 2D and a 3D slab", "[stress][michell_fit]") {
   const double a = 0.25, s = 2.0, d = 0.004, t = 0.016;
   auto field = [&](double x, double y) { return kirsch(s, a, x, y); };
-  hole_fit_options o;
+  michell_fit_options o;
   o.outer_radius = 0.5, o.modes = 3, o.thickness = t;
   {
     using Sp = space<2, double>;
@@ -134,7 +167,7 @@ TEST_CASE("hole_fit: particles on a lattice, 2D and a 3D slab", "[stress][hole_f
     particles<Sp> p;
     std::vector<stress_tensor<2>> M;
     lattice<2>(a, 0.6, d, 0, field, p, M, t);
-    const auto f = fit_hole_field(body, p, M, o);
+    const auto f = fit_michell_field(body, p, M, o);
     CHECK(f.particles > 10000);
     // bin membership of lattice cells is the only error: O(d / bin) at the bin edges
     CHECK(f.edge_hoop(pi / 2) == Approx(3 * s).epsilon(0.01));
@@ -151,39 +184,39 @@ TEST_CASE("hole_fit: particles on a lattice, 2D and a 3D slab", "[stress][hole_f
     o.height = 0.032;
     for (beamdem::index i = 0; i < p.size(); ++i)
       if (std::abs(p.x(2, i)) > 0.016) M[static_cast<std::size_t>(i)](0, 0) = std::numeric_limits<double>::quiet_NaN();
-    const auto f = fit_hole_field(body, p, M, o);
+    const auto f = fit_michell_field(body, p, M, o);
     // 4 layers of d^3 cells over a 0.032 slab: the volume matches
     CHECK(f.edge_hoop(pi / 2) == Approx(3 * s).epsilon(0.02));
     CHECK(f.edge_hoop(0) == Approx(-s).epsilon(0.04));
     o.height = h;  // the whole height now takes in the poisoned layers
-    CHECK_THROWS_WITH(fit_hole_field(body, p, M, o), Catch::Contains("not finite"));
+    CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("not finite"));
   }
 }
 
-TEST_CASE("hole_fit: bad input names the value and the limit", "[stress][hole_fit]") {
+TEST_CASE("michell_fit: bad input names the value and the limit", "[stress][michell_fit]") {
   using Sp2 = space<2, double>;
   using Sp3 = space<3, double>;
   particles<Sp2> p;
   std::vector<stress_tensor<2>> M;
   p.add(Sp2::vector(0.5, 0), 0.01, 1000);
   M.push_back(stress_tensor<2>::Zero());
-  hole_fit_options o;
-  CHECK_THROWS_WITH(fit_hole_field(cylinder<Sp2>(1.0), p, M, o), Catch::Contains("has no hole"));
+  michell_fit_options o;
+  CHECK_NOTHROW(fit_michell_field(cylinder<Sp2>(1.0), p, M, o));  // no hole: the solid disc's field
   const cylinder<Sp2> body(1.0, 0.3);
   o.outer_radius = 0.2;
-  CHECK_THROWS_WITH(fit_hole_field(body, p, M, o), Catch::Contains("r_out = 0.2") && Catch::Contains("(0.3, 1)"));
+  CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("r_out = 0.2") && Catch::Contains("(0.3, 1)"));
   o.outer_radius = 1.2;
-  CHECK_THROWS_WITH(fit_hole_field(body, p, M, o), Catch::Contains("r_out = 1.2"));
+  CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("r_out = 1.2"));
   o.outer_radius = 0, o.modes = 65;
-  CHECK_THROWS_WITH(fit_hole_field(body, p, M, o), Catch::Contains("modes = 65") && Catch::Contains("[1, 64]"));
+  CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("modes = 65") && Catch::Contains("[1, 64]"));
   o.modes = 0;
   std::vector<stress_tensor<2>> none;
-  CHECK_THROWS_WITH(fit_hole_field(body, p, none, o), Catch::Contains("0 Zhou tensors for 1 particles"));
+  CHECK_THROWS_WITH(fit_michell_field(body, p, none, o), Catch::Contains("0 Zhou tensors for 1 particles"));
   particles<Sp3> p3;
   std::vector<stress_tensor<3>> M3{stress_tensor<3>::Zero()};
   p3.add(Sp3::vector(0.5, 0, 0), 0.01, 1000);
   const cylinder<Sp3> tab(1.0, 0.5, 0.3);
-  CHECK_THROWS_WITH(fit_hole_field(tab, p3, M3, o), Catch::Contains("slab height h_h"));
+  CHECK_THROWS_WITH(fit_michell_field(tab, p3, M3, o), Catch::Contains("slab height h_h"));
   o.height = 0.6;
-  CHECK_THROWS_WITH(fit_hole_field(tab, p3, M3, o), Catch::Contains("exceeds the body height"));
+  CHECK_THROWS_WITH(fit_michell_field(tab, p3, M3, o), Catch::Contains("exceeds the body height"));
 }

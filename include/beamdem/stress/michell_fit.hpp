@@ -1,12 +1,14 @@
-// beamdem/stress/hole_fit.hpp: the stress at the edge of a circular hole from a fit of the
-// elastic field around it, instead of one halo (docs/model-stress.md, "Hole-edge fit").
+// beamdem/stress/michell_fit.hpp: the stress at a point from a least-squares fit of the
+// plane elastic field over a region, instead of one halo (docs/model-stress.md, "Michell
+// fit"): at the edge of a circular hole (K0, K1) or at the centre of a solid disc.
 //
 // A halo centred on the edge of a hole averages a steep field over a half disc, so it
 // reads below the point value (17 % for K0 at R_h = 0.1 a, lambda = 0.4), and what it
 // holds is a few hundred particles, so one run scatters by 5-10 %. This estimator uses
-// every particle of the annulus a <= r <= r_out around the hole instead:
+// every particle of the annulus a <= r <= r_out around the hole (a = 0: the disc r <= r_out
+// around the centre) instead:
 //
-//   1. The annulus (3D: the slab |z| <= h_h / 2 of it) is cut into polar bins b of about
+//   1. The region (3D: the slab |z| <= h_h / 2 of it) is cut into polar bins b of about
 //      `particles_per_bin` particles; S_b = sum of the Zhou tensors M_i of the particles
 //      whose centres lie in b, V_b the bin's exact volume, so S_b / V_b is the halo
 //      estimate of the bin (the halo estimator's premise, stress/halo.hpp).
@@ -18,17 +20,24 @@
 //        n = 2, 4, ..., 2 modes: phi = (A r^n + B r^-n + C r^(n+2) + D r^(2-n)) cos(n theta)
 //      with t = a / r and (B, D) eliminated by sigma_rr = sigma_rt = 0 on r = a, so that
 //      every term is traction-free on the hole exactly and has two free coefficients.
-//   3. The edge stress is the fitted hoop stress sigma_tt(a, theta): K0 = sigma_tt(a, 0),
-//      K1 = -sigma_tt(a, pi / 2), over the stress unit F / (pi R h).
+//      With a = 0 the singular terms vanish and the series is the regular field of a
+//      solid disc (uniform biaxial, and A r^n, C r^(n+2)).
+//   3. The point value is read off the fitted field: the hoop stress sigma_tt(a, theta) at
+//      the edge (K0 = sigma_tt(a, 0), K1 = -sigma_tt(a, pi / 2), over F / (pi R h)), or
+//      stress(0, 0) at the centre.
 //
-// What the fit assumes, and what it therefore measures: that the DEM's field in the annulus
-// is that of a plane elastic continuum with a traction-free hole. It returns the edge
-// stress of the continuum that best matches the DEM over the annulus, not a reading of the
-// particles next to the edge; a softer particle layer at the edge (docs/diametral-
+// What the fit assumes, and what it therefore measures: that the DEM's field in the region
+// is that of a plane elastic continuum (with a traction-free hole). It returns the point
+// stress of the continuum that best matches the DEM over the region, not a reading of the
+// particles at that point; a softer particle layer at the edge of a hole (docs/diametral-
 // compression.md, "The hole in 3D") pulls it down only by its share of the annulus.
-// Truncation: the far field of the two point loads at r = R converges like (r_out / R)^n,
-// so r_out must stay well inside the rim; `fit_field` applies the same fit to a closed-form
-// field (the ring) and so measures the fit's own bias.
+// Truncation: the bins cover full circles, uniformly in theta, so the Fourier modes
+// decouple, and every mode of a regular plane elastic field in the region is exactly its
+// two-term Michell form. The fit is therefore exact for the modes it holds, whatever r_out;
+// what it leaves is the modes above 2 `modes` at the read-out point (at the centre, none).
+// r_out sets the noise (how many particles) and how much of the field near the loads and
+// the rim, where the DEM is least like the continuum, enters. `fit_michell_field(field,
+// ...)` applies the same fit to a closed-form field (the ring, Hondros): its own bias.
 #pragma once
 
 #include <beamdem/analytic/plane_stress.hpp>
@@ -49,9 +58,9 @@
 
 namespace beamdem {
 
-/// Options of the hole-edge fit. Zeros pick the documented defaults.
-struct hole_fit_options {
-  double outer_radius = 0;     ///< r_out (m); 0: a + min(a, (R - a) / 2)
+/// Options of the Michell fit. Zeros pick the documented defaults.
+struct michell_fit_options {
+  double outer_radius = 0;     ///< r_out (m); 0: a + 0.6 (R - a) (0.6 R without a hole)
   int modes = 0;               ///< Michell modes n = 2, 4, ..., 2 modes; 0: 8
   double particles_per_bin = 0;  ///< target particles per polar bin; 0: 30
   double height = 0;           ///< 3D: slab height h_h (m) about the mid-plane z = 0 (required in 3D)
@@ -59,10 +68,10 @@ struct hole_fit_options {
 };
 
 /// The fitted field around the hole: the Michell coefficients and the fit's diagnostics.
-class hole_field {
+class michell_field {
 public:
-  hole_field() = default;
-  hole_field(double a, double r_out, int modes) : a_(a), r_out_(r_out), modes_(modes), c_(1 + 2 * modes, 0.0) {}
+  michell_field() = default;
+  michell_field(double a, double r_out, int modes) : a_(a), r_out_(r_out), modes_(modes), c_(1 + 2 * modes, 0.0) {}
 
   double hole_radius() const { return a_; }
   double outer_radius() const { return r_out_; }
@@ -90,9 +99,9 @@ public:
   }
 
   /// Polar components (rr, tt, rt) of basis field k at (r, theta); every one is
-  /// traction-free on r = a (tests/stress/hole_fit.cpp checks it).
+  /// traction-free on r = a (tests/stress/michell_fit.cpp checks it).
   std::array<double, 3> basis(int k, double r, double th) const {
-    const double t = a_ / r, t2 = t * t;
+    const double t = a_ > 0 ? a_ / r : 0.0, t2 = t * t;  // a = 0: the solid disc, regular at r = 0
     if (k == 0) return {1 - t2, 1 + t2, 0.0};
     const int mode = (k + 1) / 2;  // 1, 1, 2, 2, ...
     const bool is_c = (k % 2) == 0;
@@ -126,7 +135,7 @@ private:
 namespace detail {
 
 /// The polar bins of the fit: n_r x n_t over a <= r <= r_out, 0 <= theta < 2 pi.
-struct hole_bins {
+struct michell_bins {
   double a, r_out;
   int nr, nt;
   double dr() const { return (r_out - a) / nr; }
@@ -145,7 +154,7 @@ struct hole_bins {
   }
 };
 
-inline hole_bins make_hole_bins(double a, double r_out, double expected_particles, double per_bin) {
+inline michell_bins make_michell_bins(double a, double r_out, double expected_particles, double per_bin) {
   const double area = std::numbers::pi * (r_out * r_out - a * a);
   const double nbins = std::clamp(expected_particles / per_bin, 64.0, 16384.0);
   const double side = std::sqrt(area / nbins);
@@ -157,8 +166,8 @@ inline hole_bins make_hole_bins(double a, double r_out, double expected_particle
 
 /// Least-squares fit of the Michell field to bin sums S (3 in-plane components per bin:
 /// xx, yy, xy) over bin volumes V (= area * depth). Returns the field with its misfit.
-inline hole_field fit_hole_bins(const hole_bins& g, int modes, double depth, const std::vector<Eigen::Vector3d>& S) {
-  hole_field f(g.a, g.r_out, modes);
+inline michell_field fit_michell_bins(const michell_bins& g, int modes, double depth, const std::vector<Eigen::Vector3d>& S) {
+  michell_field f(g.a, g.r_out, modes);
   f.radial_bins = g.nr, f.angular_bins = g.nt;
   const int nb = g.nr * g.nt, nu = f.unknowns();
   // bin means of each basis field by 4 x 4 Gauss-Legendre in (r, theta), area weighted
@@ -200,9 +209,8 @@ inline hole_field fit_hole_bins(const hole_bins& g, int modes, double depth, con
   return f;
 }
 
-inline void check_hole_fit(const char* who, double R, double a, double r_out, int modes) {
-  if (!(a > 0))
-    fail(who, ": the body has no hole (hole radius a = ", a, " m); the hole-edge fit needs a > 0");
+inline void check_michell_fit(const char* who, double R, double a, double r_out, int modes) {
+  if (!(a >= 0)) fail(who, ": hole radius a = ", a, " m must be >= 0");
   if (!(r_out > a && r_out < R))
     fail(who, ": fit outer radius r_out = ", r_out, " m must lie in (a, R) = (", a, ", ", R, ") m");
   if (modes < 1 || modes > 64) fail(who, ": modes = ", modes, " must lie in [1, 64]");
@@ -210,32 +218,35 @@ inline void check_hole_fit(const char* who, double R, double a, double r_out, in
 
 }  // namespace detail
 
-/// Default outer radius of the fit: a + min(a, (R - a) / 2).
-inline double default_hole_fit_radius(double R, double a) { return a + std::min(a, 0.5 * (R - a)); }
+/// Default outer radius of the fit: a + 0.6 (R - a), 0.6 R around the centre of a solid
+/// disc (a = 0). Chosen on the DEM's scatter (docs/diametral-compression.md, "The Michell
+/// fit"): a wider region holds more particles, and beyond it the loads and the rim come in.
+inline double default_michell_fit_radius(double R, double a) { return a + 0.6 * (R - a); }
 
-/// The hole-edge fit of the DEM field: body (with its hole), particles p at their reference
-/// positions and their Zhou tensors M (zhou_tensors(p, bonds)).
+/// The Michell fit of the DEM field around the body's hole (or its centre, without a hole):
+/// body, particles p at their reference positions and their Zhou tensors M
+/// (zhou_tensors(p, bonds)).
 template <Space Sp>
-hole_field fit_hole_field(const cylinder<Sp>& body, const particles<Sp>& p, const std::vector<stress_tensor<Sp::dim>>& M,
-                          hole_fit_options o) {
+michell_field fit_michell_field(const cylinder<Sp>& body, const particles<Sp>& p, const std::vector<stress_tensor<Sp::dim>>& M,
+                          michell_fit_options o) {
   constexpr int D = Sp::dim;
   const double R = double(body.radius()), a = double(body.hole_radius());
-  const double r_out = o.outer_radius > 0 ? o.outer_radius : default_hole_fit_radius(R, a);
+  const double r_out = o.outer_radius > 0 ? o.outer_radius : default_michell_fit_radius(R, a);
   const int modes = o.modes > 0 ? o.modes : 8;
-  detail::check_hole_fit("fit_hole_field", R, a, r_out, modes);
+  detail::check_michell_fit("fit_michell_field", R, a, r_out, modes);
   if (M.size() != static_cast<std::size_t>(p.size()))
-    detail::fail("fit_hole_field: ", M.size(), " Zhou tensors for ", p.size(), " particles");
+    detail::fail("fit_michell_field: ", M.size(), " Zhou tensors for ", p.size(), " particles");
   double depth = o.thickness;
   if constexpr (D == 3) {
-    require_positive("fit_hole_field: slab height h_h (m)", o.height);
+    require_positive("fit_michell_field: slab height h_h (m)", o.height);
     if (o.height > double(body.height()) * (1 + 1e-12))
-      detail::fail("fit_hole_field: slab height h_h = ", o.height, " m exceeds the body height h = ", double(body.height()), " m");
+      detail::fail("fit_michell_field: slab height h_h = ", o.height, " m exceeds the body height h = ", double(body.height()), " m");
     depth = o.height;
   } else {
-    require_positive("fit_hole_field: 2D body thickness t (m)", o.thickness);
+    require_positive("fit_michell_field: 2D body thickness t (m)", o.thickness);
   }
   const double per_bin = o.particles_per_bin > 0 ? o.particles_per_bin : 30.0;
-  require_finite("fit_hole_field: particles per bin", per_bin);
+  require_finite("fit_michell_field: particles per bin", per_bin);
 
   auto in_slab = [&](index i) {
     if constexpr (D == 3) return std::abs(double(p.x(2, i))) <= 0.5 * depth;
@@ -246,7 +257,7 @@ hole_field fit_hole_field(const cylinder<Sp>& body, const particles<Sp>& p, cons
     const double r = std::hypot(double(p.x(0, i)), double(p.x(1, i)));
     if (r >= a && r < r_out && in_slab(i)) ++count;
   }
-  const auto g = detail::make_hole_bins(a, r_out, double(count), per_bin);
+  const auto g = detail::make_michell_bins(a, r_out, double(count), per_bin);
   std::vector<Eigen::Vector3d> S(static_cast<std::size_t>(g.nr * g.nt), Eigen::Vector3d::Zero());
   for (index i = 0; i < p.size(); ++i) {
     if (!in_slab(i)) continue;
@@ -257,8 +268,8 @@ hole_field fit_hole_field(const cylinder<Sp>& body, const particles<Sp>& p, cons
     S[static_cast<std::size_t>(b)] += Eigen::Vector3d(m(0, 0), m(1, 1), m(0, 1));
   }
   for (const auto& s : S)
-    if (!s.allFinite()) detail::fail("fit_hole_field: a Zhou tensor in the fitted annulus is not finite (NaN or inf)");
-  auto f = detail::fit_hole_bins(g, modes, depth, S);
+    if (!s.allFinite()) detail::fail("fit_michell_field: a Zhou tensor in the fitted annulus is not finite (NaN or inf)");
+  auto f = detail::fit_michell_bins(g, modes, depth, S);
   f.particles = count;
   return f;
 }
@@ -267,12 +278,12 @@ hole_field fit_hole_field(const cylinder<Sp>& body, const particles<Sp>& p, cons
 /// [Pa] (for example analytic::ring): the bin sums are its exact integrals (Gauss-Legendre,
 /// 4 x 4 per bin) on an nr x nt grid. It measures the fit's own truncation bias.
 template <class Field>
-hole_field fit_hole_field(const Field& field, double R, double a, hole_fit_options o, int nr = 8, int nt = 128) {
-  const double r_out = o.outer_radius > 0 ? o.outer_radius : default_hole_fit_radius(R, a);
+michell_field fit_michell_field(const Field& field, double R, double a, michell_fit_options o, int nr = 8, int nt = 128) {
+  const double r_out = o.outer_radius > 0 ? o.outer_radius : default_michell_fit_radius(R, a);
   const int modes = o.modes > 0 ? o.modes : 8;
-  detail::check_hole_fit("fit_hole_field", R, a, r_out, modes);
-  if (nr < 1 || nt < 4) detail::fail("fit_hole_field: ", nr, " x ", nt, " bins; need at least 1 x 4");
-  const detail::hole_bins g{a, r_out, nr, nt};
+  detail::check_michell_fit("fit_michell_field", R, a, r_out, modes);
+  if (nr < 1 || nt < 4) detail::fail("fit_michell_field: ", nr, " x ", nt, " bins; need at least 1 x 4");
+  const detail::michell_bins g{a, r_out, nr, nt};
   std::vector<Eigen::Vector3d> S(static_cast<std::size_t>(nr * nt), Eigen::Vector3d::Zero());
   const auto& gl = detail::gauss_legendre<4>();
   for (int ir = 0; ir < nr; ++ir)
@@ -286,7 +297,7 @@ hole_field fit_hole_field(const Field& field, double R, double a, hole_fit_optio
         }
       S[static_cast<std::size_t>(ir * nt + it)] = s;
     }
-  auto f = detail::fit_hole_bins(g, modes, 1.0, S);
+  auto f = detail::fit_michell_bins(g, modes, 1.0, S);
   return f;
 }
 
