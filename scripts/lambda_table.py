@@ -44,22 +44,38 @@ for d in runs:
           f"| {at(d, 'K0', 0.3):.2f}, {at(d, 'K1', 0.3):.2f} "
           f"| {at(d, 'K0_theory_halo', 0.3):.2f}, {at(d, 'K1_theory_halo', 0.3):.2f} | {d['wall_seconds']:.0f} |")
 
+def table(intro, header, rows):
+    """A markdown table after a blank line, its intro line and a blank line."""
+    print()
+    print(intro)
+    print()
+    print(header)
+    print("|" + "---|" * (header.count("|") - 1))
+    for r in rows:
+        print(r)
+
+
 lin = [d for d in runs if "K0_linear" in d]
 if lin:
-    print()
-    print("Boundary-corrected (local linear) halo, R_h = 0.1 a and 0.2 a (DEM / ring point value in brackets; "
-          "the ring seen through the same estimator beside it):")
-    print()
-    print("| lambda | K0 at 0.1 a | K1 at 0.1 a | ring through it | K0 at 0.2 a | K1 at 0.2 a | ring through it |")
-    print("|---|---|---|---|---|---|---|")
-    for d in lin:
-        k0, k1 = d["K0_theory"], d["K1_theory"]
-        l0, l1 = at(d, "K0_linear", 0.2), at(d, "K1_linear", 0.2)
-        print(f"| {d['lambda']:g} | {d['K0_linear']:.2f} ({d['K0_linear'] / k0:.2f}) "
-              f"| {d['K1_linear']:.2f} ({d['K1_linear'] / k1:.2f}) "
-              f"| {d['K0_linear_theory_halo']:.2f}, {d['K1_linear_theory_halo']:.2f} "
-              f"| {l0:.2f} ({l0 / k0:.2f}) | {l1:.2f} ({l1 / k1:.2f}) "
-              f"| {at(d, 'K0_linear_theory_halo', 0.2):.2f}, {at(d, 'K1_linear_theory_halo', 0.2):.2f} |")
+    table("Boundary-corrected (local linear) halo, R_h = 0.1 a and 0.2 a (DEM / ring point value in brackets; "
+          "the ring seen through the same estimator beside it):",
+          "| lambda | K0 at 0.1 a | K1 at 0.1 a | ring through it | K0 at 0.2 a | K1 at 0.2 a | ring through it |",
+          [f"| {d['lambda']:g} | {d['K0_linear']:.2f} ({d['K0_linear'] / d['K0_theory']:.2f}) "
+           f"| {d['K1_linear']:.2f} ({d['K1_linear'] / d['K1_theory']:.2f}) "
+           f"| {d['K0_linear_theory_halo']:.2f}, {d['K1_linear_theory_halo']:.2f} "
+           f"| {at(d, 'K0_linear', 0.2):.2f} ({at(d, 'K0_linear', 0.2) / d['K0_theory']:.2f}) "
+           f"| {at(d, 'K1_linear', 0.2):.2f} ({at(d, 'K1_linear', 0.2) / d['K1_theory']:.2f}) "
+           f"| {at(d, 'K0_linear_theory_halo', 0.2):.2f}, {at(d, 'K1_linear_theory_halo', 0.2):.2f} |" for d in lin])
+
+fit = [d for d in runs if "K0_fit" in d]
+if fit:
+    table("Michell fit over a <= r <= r_out (stress/michell_fit.hpp; DEM / ring point value in brackets; "
+          "the ring through the same fit beside it):",
+          "| lambda | r_out / R | particles fitted | K0_fit | K1_fit | ring through the fit |",
+          [f"| {d['lambda']:g} | {d['fit_outer_radius'] / d['R']:.2f} | {d['fit_particles']} "
+           f"| {d['K0_fit']:.2f} ({d['K0_fit'] / d['K0_theory']:.3f}) "
+           f"| {d['K1_fit']:.2f} ({d['K1_fit'] / d['K1_theory']:.3f}) "
+           f"| {d['K0_fit_theory']:.2f}, {d['K1_fit_theory']:.2f} |" for d in fit])
 
 lam = [d["lambda"] for d in runs]
 fig, ax = plt.subplots(1, 2, figsize=(10, 4))
@@ -74,6 +90,9 @@ for i, k in enumerate(("K0", "K1")):
                    label="DEM, boundary-corrected, 0.1 a")
         ax[i].plot([d["lambda"] for d in lin], [d[k + "_linear_theory_halo"] for d in lin], "-.", color="tab:green",
                    label="ring through the boundary-corrected 0.1 a halo")
+    if fit:
+        ax[i].plot([d["lambda"] for d in fit], [d[k + "_fit"] for d in fit], "D", color="tab:purple",
+                   label="DEM, Michell fit")
     ax[i].set_xlabel("lambda = a / R")
     ax[i].set_ylabel(k)
     ax[i].grid(alpha=0.3)

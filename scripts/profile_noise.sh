@@ -10,7 +10,9 @@
 #     counted as error): the mean and the rms of (DEM / theory - 1). Eleven halos per
 #     profile and run, neighbours overlapping (0.16 R wide at 0.1 R spacing).
 # The last column fits rms ~ N^-p between consecutive sizes: p = 0.5 is counting noise
-# (the error falls as 1 / sqrt(particles in the halo)).
+# (the error falls as 1 / sqrt(particles in the halo)). A second table gives the same
+# runs' centre read by the Michell fit (stress/michell_fit.hpp, r <= 0.6 R): mean, sd of
+# one run, runs with both within 2 % (docs/diametral-compression.md, "The Michell fit").
 #
 #   [SEEDS="1 2 ... 8"] [SIZES="20000 50000 200000"] [JOBS=2] \
 #     scripts/profile_noise.sh [BUILD_DIR] [OUT_DIR]
@@ -77,7 +79,7 @@ for n in sizes:
                      nh=st.mean(r[0]["center_halo_particles"] for r in runs),
                      xx=st.mean(xx), yy=st.mean(yy), sxx=st.stdev(xx) / 3, syy=st.stdev(yy), within=within,
                      bx=st.mean(ex), by=st.mean(ey), rx=rms(ex), ry=rms(ey), nx=len(ex),
-                     wall=st.mean(r[0]["wall_seconds"] for r in runs)))
+                     wall=st.mean(r[0]["wall_seconds"] for r in runs), fit=[r[0] for r in runs]))
 
 print("| discs | seeds | particles in the centre halo | centre: mean xx / yy | centre: sd of one run, xx / yy "
       "| runs with both within 2 % | profiles: halos | profiles: mean of DEM / theory over the halo - 1, xx / yy "
@@ -93,4 +95,22 @@ for r in rows:
           f"{100 * r['bx']:+.1f} / {100 * r['by']:+.1f} % | {100 * r['rx']:.1f} / {100 * r['ry']:.1f} % | {p} | "
           f"{r['wall']:.0f} |")
     prev = r
+
+fits = [r for r in rows if all("sigma_xx_center_fit" in d for d in r["fit"])]
+if fits:
+    print()
+    print("The same runs, the centre read by the Michell fit:")
+    print()
+    print("| discs | seeds | r_out / R | particles fitted | centre: mean xx / yy | centre: sd of one run, xx / yy "
+          "| runs with both within 2 % | largest error of one run, xx / yy |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in fits:
+        xx = [d["sigma_xx_center_fit"] for d in r["fit"]]
+        yy = [d["sigma_yy_center_fit"] for d in r["fit"]]
+        within = sum(abs(a / -3 - 1) <= 0.02 and abs(b - 1) <= 0.02 for a, b in zip(xx, yy))
+        d0 = r["fit"][0]
+        print(f"| {r['n']} | {r['seeds']} | {d0['fit_outer_radius'] / d0['R']:.2f} "
+              f"| {st.mean(d['fit_particles'] for d in r['fit']):.0f} | {st.mean(xx):.3f} / {st.mean(yy):.3f} "
+              f"| {100 * st.stdev(xx) / 3:.1f} / {100 * st.stdev(yy):.1f} % | {within} of {r['seeds']} "
+              f"| {100 * max(abs(a / -3 - 1) for a in xx):.1f} / {100 * max(abs(b - 1) for b in yy):.1f} % |")
 PY
