@@ -42,6 +42,7 @@ void lattice(double a, double r_max, double d, double zmax, const std::function<
   using V = typename space<D, double>::vector;
   const int n = static_cast<int>(std::ceil(r_max / d));
   const int nz = D == 3 ? std::max(1, static_cast<int>(std::lround(2 * zmax / d))) : 1;
+  std::vector<V> pos;
   for (int kz = 0; kz < nz; ++kz)
     for (int i = -n; i <= n; ++i)
       for (int j = -n; j <= n; ++j) {
@@ -50,12 +51,18 @@ void lattice(double a, double r_max, double d, double zmax, const std::function<
         V c = V::Zero();
         c(0) = x, c(1) = y;
         if constexpr (D == 3) c(2) = -zmax + (kz + 0.5) * d;
-        p.add(c, 0.4 * d, 1000);
-        const auto s = f(x, y);
-        stress_tensor<D> m = stress_tensor<D>::Zero();
-        m(0, 0) = s.xx, m(1, 1) = s.yy, m(0, 1) = m(1, 0) = s.xy;
-        M.push_back(m * (D == 3 ? d * d * d : d * d * t));
+        pos.push_back(c);
       }
+  // resize once, then set (add() re-allocates every column per call: O(N^2))
+  const auto first = p.size();
+  p.resize(first + static_cast<beamdem::index>(pos.size()));
+  for (std::size_t k = 0; k < pos.size(); ++k) {
+    p.set(first + static_cast<beamdem::index>(k), pos[k], 0.4 * d, 1000);
+    const auto s = f(pos[k](0), pos[k](1));
+    stress_tensor<D> m = stress_tensor<D>::Zero();
+    m(0, 0) = s.xx, m(1, 1) = s.yy, m(0, 1) = m(1, 0) = s.xy;
+    M.push_back(m * (D == 3 ? d * d * d : d * d * t));
+  }
 }
 
 }  // namespace
