@@ -80,7 +80,8 @@ public:
   const std::vector<double>& coefficients() const { return c_; }
   std::vector<double>& coefficients() { return c_; }
 
-  /// Stress [Pa] of the fitted field at (x, y) [m].
+  /// Stress [Pa] of the fitted field at (x, y) [m]: meaningful for a <= r <= r_out (inside
+  /// the hole, r < a, it is not finite; beyond r_out the series is extrapolated).
   analytic::plane_stress<double> stress(double x, double y) const {
     const double r = std::hypot(x, y), th = std::atan2(y, x);
     double rr = 0, tt = 0, rt = 0;
