@@ -14,8 +14,12 @@
 # runs' centre read by the Michell fit (stress/michell_fit.hpp, r <= 0.6 R): mean, sd of
 # one run, runs with both within 2 % (docs/diametral-compression.md, "The Michell fit").
 #
-#   [SEEDS="1 2 ... 8"] [SIZES="20000 50000 200000"] [JOBS=2] \
+#   [SEEDS="1 2 ... 8"] [SIZES="20000 50000 200000"] [JOBS=2] [FLAGS=...] [TAG=...] \
 #     scripts/profile_noise.sh [BUILD_DIR] [OUT_DIR]
+#
+# FLAGS adds options to every run (for instance FLAGS="--compress-phi 0.835" for the
+# deflated packing, or FLAGS="--fit-outer 0.8"); TAG names those runs n<N><TAG>_s<seed>,
+# so runs with other options sit beside the plain ones.
 #
 # One thread per run, JOBS runs at a time. Per run on a shared core (measured): 2 s at
 # 20,000 discs, 6 s at 50,000, 25 s at 100,000, 110 s at 200,000, 6 to 9 minutes and 5 GB
@@ -28,6 +32,8 @@ out=${2:-$build/profile_noise}
 seeds=${SEEDS:-$(seq -s ' ' 1 8)}
 sizes=${SIZES:-20000 50000 200000}
 jobs=${JOBS:-2}
+flags=${FLAGS:-}
+tag=${TAG:-}
 exe="$build/examples/diametral_compression"
 [ -x "$exe" ] || { echo "profile_noise.sh: $exe not built (tools/test builds it)" >&2; exit 1; }
 mkdir -p "$out"
@@ -35,17 +41,17 @@ export OMP_NUM_THREADS=1
 list="$out/runs.txt"
 : > "$list"
 for n in $sizes; do for s in $seeds; do
-  [ -s "$out/n${n}_s${s}.json" ] || echo "$n $s" >> "$list"
+  [ -s "$out/n${n}${tag}_s${s}.json" ] || echo "$n $s" >> "$list"
 done; done
 # shellcheck disable=SC2016
 xargs -r -P "$jobs" -L 1 sh -c '
-  n=$0; s=$1; b="'"$out"'/n${n}_s${s}"
-  "'"$exe"'" --particles "$n" --seed "$s" --solver direct --no-plot --no-vtk \
+  n=$0; s=$1; b="'"$out"'/n${n}'"$tag"'_s${s}"
+  "'"$exe"'" --particles "$n" --seed "$s" --solver direct --no-plot --no-vtk '"$flags"' \
     --out "$b.d" --json "$b.json.tmp" > "$b.log" 2>&1 && mv "$b.json.tmp" "$b.json" \
     || echo "profile_noise.sh: run N=$n seed $s failed, see $b.log" >&2' < "$list"
-/usr/bin/python3 - "$out" "$sizes" "$seeds" <<'PY'
+/usr/bin/python3 - "$out" "$sizes" "$seeds" "$tag" <<'PY'
 import csv, json, math, statistics as st, sys
-out, sizes, seeds = sys.argv[1], [int(n) for n in sys.argv[2].split()], sys.argv[3].split()
+out, sizes, seeds, tag = sys.argv[1], [int(n) for n in sys.argv[2].split()], sys.argv[3].split(), sys.argv[4]
 
 def on_grid(c):  # the halos at |c| <= 0.5 R on the 0.1 R grid
     return abs(c) <= 0.5 + 1e-9 and abs(round(c * 10) - c * 10) < 1e-6
@@ -62,11 +68,11 @@ for n in sizes:
     runs = []
     for s in seeds:
         try:
-            d = json.load(open(f"{out}/n{n}_s{s}.json"))
+            d = json.load(open(f"{out}/n{n}{tag}_s{s}.json"))
         except OSError:
             continue
-        runs.append((d, profile(f"{out}/n{n}_s{s}.d/profile_y.csv", "y_over_R", "sigma_xx"),
-                     profile(f"{out}/n{n}_s{s}.d/profile_x.csv", "x_over_R", "sigma_yy")))
+        runs.append((d, profile(f"{out}/n{n}{tag}_s{s}.d/profile_y.csv", "y_over_R", "sigma_xx"),
+                     profile(f"{out}/n{n}{tag}_s{s}.d/profile_x.csv", "x_over_R", "sigma_yy")))
     if len(runs) < 2:
         continue
     xx = [r[0]["sigma_xx_center"] for r in runs]
