@@ -18,8 +18,9 @@
 // A diagnostic, not built by CMake. From the repository root:
 //   g++ -std=c++20 -O2 -fopenmp -Iinclude -I/usr/include/eigen3 tools/platen_bias.cpp -o build/platen_bias
 //   [COMPRESS_PHI=0.835] [Z=6] [K_FACTOR=1] OMP_NUM_THREADS=1 build/platen_bias N SEED ALPHA rigid|sprung
-// At 20,000 discs and alpha 0.1: rigid about 1 minute (4,000 FIRE steps), sprung about
-// 10 (64,000 steps: the free zones relax slowly).
+// At 20,000 discs and alpha 0.1, each mode takes about a minute on one thread (2,600 to
+// 5,900 FIRE steps, seeds 1 to 8), after the scene's own direct solve, which sets the
+// force scale.
 #include <beamdem/analytic/brazilian_disc.hpp>
 #include <beamdem/calibration/reference_table.hpp>
 #include <beamdem/integrate/relax.hpp>
