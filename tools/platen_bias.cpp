@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
   o.particles = std::atol(argv[1]);
   o.seed = std::strtoull(argv[2], nullptr, 10);
   o.alpha = std::atof(argv[3]);
+  // 0 would silently mean "the scene's defaults" (240 um particles, alpha from d): refuse
+  if (!(o.particles > 0) || !(o.alpha > 0)) {
+    std::fprintf(stderr, "platen_bias: N = %s and ALPHA = %s must both be > 0\n", argv[1], argv[3]);
+    return 2;
+  }
   o.compress_phi = env("COMPRESS_PHI", 0.835);
   o.Z = env("Z", 6);
   const auto bp = bd::calibration::calibrate(5.1e9, 0.24, bd::calibration::reference_table(2));
@@ -63,16 +68,15 @@ int main(int argc, char** argv) {
   bd::diametral_compression<Sp> test(o);
   const double R = o.R, h = o.h, delta = o.strain * R;
 
-  bd::particles<Sp> p = test.reference_particles();
   const bd::particles<Sp> p_ref = test.reference_particles();
+  bd::particles<Sp> p = p_ref;
   bd::bond_forces<law> bf(law(o.E_mu, o.r_mu, o.nu_mu));
   bf.connect(p, test.network().pairs);
   bf.b.build_adjacency(p.size());
   double kn = 0;
   for (bd::index k = 0; k < bf.b.size(); ++k) kn += law::stiffness(bf.b.state[static_cast<std::size_t>(k)]).axial;
   kn /= double(bf.b.size());
-  const auto zone = [&](int id) { return double(std::count(p.group.begin(), p.group.end(), id)); };
-  const double k = env("K_FACTOR", 1) * zone(1) * kn;
+  const double k = env("K_FACTOR", 1) * double(std::count(p.group.begin(), p.group.end(), 1)) * kn;
   bd::driven_groups<Sp> dg;
   if (sprung) {
     dg.add_sprung(1, Sp::vector::Zero(), k);
