@@ -159,6 +159,56 @@ TEST_CASE("direct_static: floating clusters are tied, counted and relax to their
   CHECK(std::abs(c.s.p.x(1, n - 1) - w_theory) / w_theory < 1e-5);
 }
 
+// Two particles joined by one beam along x, each the only member of a sprung platen
+// (driven_groups::add_sprung) of stiffness k, the platens moved by +d and -d: nothing is
+// prescribed, the springs hold the body (mark_held) and enter the tangent
+// (add_stiffness). Springs and beam in series: each end moves by u = k d / (k + 2 k_n),
+// with k_n = E S / L, and the load is F = k (d - u) = 2 k k_n d / (k + 2 k_n). (2D: in 3D
+// the two particles could turn together about the beam's axis, a mode no spring on a
+// mean position holds.)
+TEST_CASE("direct_static: a beam between two sprung platens carries the series load, nothing prescribed",
+          "[integrate][direct]") {
+  constexpr int D = 2;
+  using Sp = space<D, double>;
+  using law = cohesive_beam<Sp>;
+  using sc = scene<Sp, bond_forces<law>, driven_groups<Sp>>;
+  const double R = 1e-3, E = 2e9, r_mu = 0.5, L = 2 * R;
+  const double kn = E * test::section(r_mu * R).S / L;
+  const double k = GENERATE(0.3, 1.0, 5.0) * kn;
+  const double d = 1e-5 * L;
+  particles<Sp> p;
+  p.resize(2);
+  p.set(0, test::vec<Sp>(0, 0, 0), R, 1500);
+  p.set(1, test::vec<Sp>(L, 0, 0), R, 1500);
+  p.group[0] = 1;
+  p.group[1] = 2;
+  driven_groups<Sp> dg;
+  dg.add_sprung(1, Sp::vector::Zero(), k);
+  dg.add_sprung(2, Sp::vector::Zero(), k);
+  sc s(std::move(p), bond_forces<law>(law(E, r_mu, 0.3)), std::move(dg));
+  s.template get<bond_forces<law>>().connect(s.p, std::vector<bond_pair>{{0, 1}});
+  s.prepare();
+  auto& g = s.template get<driven_groups<Sp>>();
+  g[1].displacement(0) = d;
+  g[2].displacement(0) = -d;
+  direct_static_options<double> o;
+  o.force_scale = k * d;
+  o.tolerance = 1e-9;  // the round-off floor: positions ~ L carry 1e-16 L, ~1e-11 of d
+  const auto r = direct_static(s, s.template get<bond_forces<law>>().b, o);
+  const double u = k * d / (k + 2 * kn), F = 2 * k * kn * d / (k + 2 * kn);
+  INFO("k / k_n " << k / kn << ": u0 " << s.p.x(0, 0) << ", u1 " << s.p.x(0, 1) - L << ", theory " << u);
+  CHECK(r.converged);
+  CHECK(r.floating == 0);
+  CHECK(r.iterations <= 3);  // the tangent is exact for the linear springs and the beam
+  CHECK(s.p.x(0, 0) == Approx(u).epsilon(1e-6));
+  CHECK(s.p.x(0, 1) - L == Approx(-u).epsilon(1e-6));
+  CHECK(g[2].reaction(0) == Approx(F).epsilon(1e-6));
+  CHECK(g[1].reaction(0) == Approx(-F).epsilon(1e-6));
+  for (int c = 1; c < D; ++c) CHECK(std::abs(s.p.x(c, 0)) + std::abs(s.p.x(c, 1)) < 1e-12 * d);
+  // Clapeyron: beam and springs store the platens' work F d (each platen F d / 2)
+  CHECK(double(s.stored_energy()) == Approx(F * d).epsilon(1e-5));
+}
+
 TEST_CASE("direct_static: bad input and unreachable equilibria are errors", "[integrate][direct][errors]") {
   chain<2> c;
   using Sp = chain<2>::Sp;

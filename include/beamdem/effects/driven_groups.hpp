@@ -16,7 +16,11 @@
 //     zone's mean position across the load, because loads fixed to the particles would
 //     otherwise let the tablet turn away between them (two opposed loads on a turning
 //     disc make a couple that turns it further). The reaction is -F_s; the spring's
-//     energy 1/2 k |s|^2 is stored energy (energy()).
+//     energy 1/2 k |s|^2 is stored energy (energy()). The rest position u_0 is taken at
+//     the first prepare() and kept by later ones (relax() prepares at every call, and a
+//     relaxation in chunks must not move the spring's rest with the particles).
+//     For integrate/direct_static.hpp a sprung group holds the body (mark_held()) and
+//     adds its stiffness k w w^T on each axis to the tangent (add_stiffness()).
 //
 // In both, the platen displacement d_p is the integral of the velocity and the work is
 // -integral of reaction . velocity dt (trapezoid rule).
@@ -50,8 +54,9 @@ struct driven_groups {
     S work = S(0);                          ///< work done by the group on the body (J)
     S spring = S(0);                        ///< sprung platen: stiffness k (N/m); 0 = rigid
     std::vector<S> weight;                  ///< sprung platen: w_i, sum 1 (prepare())
-    vector u0 = vector::Zero();             ///< sprung platen: sum_i w_i x_i at prepare()
+    vector u0 = vector::Zero();             ///< sprung platen: sum_i w_i x_i at the first prepare()
     vector stretch = vector::Zero();        ///< sprung platen: s = d_p - (u - u_0) (m), set with the forces
+    bool rest_taken = false;                ///< sprung platen: weights and u_0 set (first prepare())
   };
   std::vector<group> groups;
 
@@ -86,10 +91,15 @@ struct driven_groups {
   void prepare(Scene& s) {
     auto& p = s.p;
     for (auto& g : groups) {
+      const std::vector<index> before = std::move(g.members);
       g.members.clear();
       for (index i = 0; i < p.size(); ++i)
         if (p.group[static_cast<std::size_t>(i)] == g.id) g.members.push_back(i);
       if (g.members.empty()) detail::fail("driven_groups: group id ", g.id, " has no particles");
+      if (g.spring > S(0) && g.rest_taken && g.members == before) {
+        for (index i : g.members) p.release(i);
+        continue;  // keep the rest position of the first prepare()
+      }
       if (g.spring > S(0)) {
         g.weight.assign(g.members.size(), S(0));
         S sum = S(0);
@@ -105,6 +115,7 @@ struct driven_groups {
         }
         for (index i : g.members) p.release(i);  // copied from a test that held them rigid
         g.stretch = g.displacement;
+        g.rest_taken = true;
         continue;
       }
       for (index i : g.members) {
@@ -126,6 +137,30 @@ struct driven_groups {
       const vector F = g.spring * g.stretch;
       for (std::size_t k = 0; k < g.members.size(); ++k) s.p.f.col(g.members[k]) += g.weight[k] * F;
       g.reaction = -F;
+    }
+  }
+
+  /// Marks the members of sprung groups: their springs tie them to the ground, so a body
+  /// they belong to is held without a prescribed particle (integrate/direct_static.hpp).
+  template <class Scene>
+  void mark_held(const Scene&, std::vector<char>& held) const {
+    for (const auto& g : groups)
+      if (g.spring > S(0))
+        for (index i : g.members) held[static_cast<std::size_t>(i)] = 1;
+  }
+
+  /// Stiffness of the sprung platens for a tangent: the force w_a k s on member a depends
+  /// on member b's position through -k w_a w_b on each axis, so add(i, c, j, c, k w_a w_b)
+  /// for every pair of members and axis c (add(i, ci, j, cj, K) adds -d f_(i,ci) / d x_(j,cj)).
+  /// A dense block over each group: m^2 D entries for m members.
+  template <class Scene, class Add>
+  void add_stiffness(const Scene&, Add&& add) const {
+    for (const auto& g : groups) {
+      if (g.spring == S(0)) continue;
+      for (std::size_t a = 0; a < g.members.size(); ++a)
+        for (std::size_t b = 0; b < g.members.size(); ++b)
+          for (int c = 0; c < Sp::dim; ++c)
+            add(g.members[a], c, g.members[b], c, double(g.spring) * double(g.weight[a]) * double(g.weight[b]));
     }
   }
 

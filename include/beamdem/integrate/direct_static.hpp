@@ -18,10 +18,13 @@
 // stops, unconverged, at max_iterations or after three iterations without a 10 % gain
 // (the round-off floor of the positions: ~1e-9 F for 2D double tablets at strain 1e-5).
 //
-// What it does not see: loads of effects other than the bonds (contacts, gravity) enter
-// the residual but not the tangent, so they slow or stop convergence, which the residual
-// reports; broken bonds carry no stiffness. A free particle that no chain of bonds links
-// to a prescribed one (a floating cluster, a lone unbonded particle) would make K singular:
+// Effects other than the bonds enter the tangent only if they offer their stiffness
+// (add_stiffness(); sprung platens do, and hold the body through mark_held(), so a body
+// pushed by sprung platens needs no prescribed particle). The loads of the others
+// (contacts, gravity) enter the residual but not the tangent, so they slow or stop
+// convergence, which the residual reports; broken bonds carry no stiffness. A free
+// particle that no chain of bonds links to a prescribed or held one (a floating cluster,
+// a lone unbonded particle) would make K singular:
 // such particles are found on the bond graph before factorising, counted in the result,
 // and each of their dofs is tied to its place by a spring of floating_stiffness times the
 // mean diagonal of K. The spring resists only the cluster's rigid drift: its own loads
@@ -183,16 +186,20 @@ Eigen::SparseMatrix<double> bond_tangent(const particles<Sp>& p, const bonds<Sp,
 }
 
 /// Flags the free particles no chain of unbroken bonds links to a particle with a
-/// prescribed translation (such a cluster makes the tangent singular). Walks the bonds'
-/// CSR adjacency (built by bonds::build_adjacency, which scene::prepare ensures).
+/// prescribed translation, or to one flagged in `held` (tied to the ground by an effect,
+/// as a sprung platen's members are): such a cluster makes the tangent singular. Walks the
+/// bonds' CSR adjacency (built by bonds::build_adjacency, which scene::prepare ensures).
 template <Space Sp, class Law>
-std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law>& b) {
+std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law>& b,
+                                     const std::vector<char>& held = {}) {
   const index n = p.size();
   if (!b.adjacency_valid(n)) detail::fail("floating_particles: the bonds' adjacency is not built for ", n, " particles");
+  if (!held.empty() && held.size() != static_cast<std::size_t>(n))
+    detail::fail("floating_particles: held has ", held.size(), " flags for ", n, " particles");
   std::vector<char> seen(static_cast<std::size_t>(n), 0);
   std::vector<index> stack;
   for (index i = 0; i < n; ++i)
-    if (p.inv_mass(i) == 0) {
+    if (p.inv_mass(i) == 0 || (!held.empty() && held[static_cast<std::size_t>(i)])) {
       seen[static_cast<std::size_t>(i)] = 1;
       stack.push_back(i);
     }
@@ -214,8 +221,11 @@ std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law
 }
 
 /// Brings the scene to static equilibrium by modified Newton on the tangent of the bonds
-/// `b` (the scene's bond effect's bonds) at the current configuration. Prescribed
-/// particles keep their positions and orientations.
+/// `b` (the scene's bond effect's bonds) at the current configuration, plus the stiffness
+/// of any effect that offers one (add_stiffness(scene, add), e.g. sprung platens); an
+/// effect with mark_held(scene, flags) ties the particles it flags to the ground, so they
+/// hold the body as prescribed particles do. Prescribed particles keep their positions
+/// and orientations.
 template <class Scene, class Law>
 direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
                                    const direct_static_options<typename Scene::S>& o = {}) {
@@ -234,12 +244,28 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
   if (!(o.floating_stiffness > 0))
     detail::fail("direct_static: floating_stiffness = ", o.floating_stiffness, " must be > 0");
   auto t = now();
-  const std::vector<char> floating = floating_particles(p, b);
+  std::vector<char> held(static_cast<std::size_t>(p.size()), 0);
+  s.for_each([&](const auto& e) { if constexpr (requires { e.mark_held(s, held); }) e.mark_held(s, held); });
+  const std::vector<char> floating = floating_particles(p, b, held);
   for (const char f : floating) out.floating += f;
-  if (out.floating == p.size()) detail::fail("direct_static: no particle is prescribed: nothing holds the body");
+  if (out.floating == p.size())
+    detail::fail("direct_static: no particle is prescribed or held by an effect: nothing holds the body");
   const std::vector<std::int64_t> dof = free_dofs(p, out.dofs);
   if (out.dofs == 0) detail::fail("direct_static: no free degree of freedom");
-  const Eigen::SparseMatrix<double> K = bond_tangent(p, b, dof, out.dofs, floating, o.floating_stiffness);
+  Eigen::SparseMatrix<double> K = bond_tangent(p, b, dof, out.dofs, floating, o.floating_stiffness);
+  {  // the effects' own stiffness (lower triangle over the free dofs)
+    std::vector<Eigen::Triplet<double, std::int64_t>> trip;
+    const auto add = [&](index i, int ci, index j, int cj, double k) {
+      const std::int64_t r = dof[static_cast<std::size_t>(i) * B + ci], c = dof[static_cast<std::size_t>(j) * B + cj];
+      if (r >= 0 && c >= 0 && r >= c) trip.emplace_back(r, c, k);
+    };
+    s.for_each([&](const auto& e) { if constexpr (requires { e.add_stiffness(s, add); }) e.add_stiffness(s, add); });
+    if (!trip.empty()) {
+      Eigen::SparseMatrix<double> Ke(out.dofs, out.dofs);
+      Ke.setFromTriplets(trip.begin(), trip.end());
+      K += Ke;
+    }
+  }
   out.matrix_nonzeros = K.nonZeros();
   out.assemble_seconds = secs(t, now());
   t = now();
