@@ -167,8 +167,22 @@ if(rc EQUAL 0 OR NOT err MATCHES "double precision only")
 endif()
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --sprung-platens --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "--sprung-platens needs --to-failure and --contacts")
+if(rc EQUAL 0 OR NOT err MATCHES "--sprung-platens with --to-failure needs --contacts")
   message(FATAL_ERROR "--sprung-platens without --contacts should be refused; got status ${rc}: ${err}")
+endif()
+# --sprung-platens on the elastic solve: the summary says so, the energy closes with the
+# springs' energy (U / (F d_p) = 1, Clapeyron), and the 3D direct path refuses it
+run_job(sprung --particles 2000 --solver direct --sprung-platens)
+string(JSON platens GET "${js}" platens)
+string(JSON er GET "${js}" energy_ratio)
+to_micro(${er} er_micro)
+if(NOT platens STREQUAL "sprung" OR er_micro LESS 999000 OR er_micro GREATER 1001000)
+  message(FATAL_ERROR "--sprung-platens: platens = ${platens}, energy_ratio = ${er} (expected sprung, 1 within 1e-3)")
+endif()
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --dim 3 --particles 2000 --solver direct --sprung-platens --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "sprung platens on the direct solver need dimension 2, not 3")
+  message(FATAL_ERROR "--dim 3 --solver direct --sprung-platens should be refused; got status ${rc}: ${err}")
 endif()
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --to-failure --criterion rankine --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

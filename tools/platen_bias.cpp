@@ -10,7 +10,8 @@
 //   * sprung: the zones free, pulled by driven_groups::add_sprung (a spring of
 //             K_FACTOR x zone particles x the mean axial beam stiffness on the zone's
 //             radius-weighted mean position): a uniform traction, as in the closed form.
-//             Relaxed by FIRE (no prescribed particle, so the direct solver does not apply).
+//             Relaxed by FIRE. (The scene now offers the same platens itself,
+//             options.platens = sprung, main job --sprung-platens, on both solvers.)
 // The packing is deflated (compress_phi 0.835) at Z = 6 unless COMPRESS_PHI or Z say
 // otherwise, the setting whose scatter is smallest (docs/diametral-compression.md, "One
 // run's centre: the platens' bias and the packing").
@@ -73,9 +74,7 @@ int main(int argc, char** argv) {
   bd::bond_forces<law> bf(law(o.E_mu, o.r_mu, o.nu_mu));
   bf.connect(p, test.network().pairs);
   bf.b.build_adjacency(p.size());
-  double kn = 0;
-  for (bd::index k = 0; k < bf.b.size(); ++k) kn += law::stiffness(bf.b.state[static_cast<std::size_t>(k)]).axial;
-  kn /= double(bf.b.size());
+  const double kn = bd::mean_axial_stiffness(bf.b);
   const double k = env("K_FACTOR", 1) * double(std::count(p.group.begin(), p.group.end(), 1)) * kn;
   bd::driven_groups<Sp> dg;
   if (sprung) {

@@ -119,8 +119,11 @@ const char* usage =
     "  --stop-after N   with --to-failure: stop once N beams broke (initiation studies)\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
-    "  --sprung-platens with --to-failure and --contacts: push the contact zones through\n"
-    "                   springs as a uniform traction instead of rigid, stuck zones\n"
+    "  --sprung-platens push the contact zones through springs as a uniform traction (the\n"
+    "                   load of the closed form) instead of rigid, stuck zones, which read\n"
+    "                   the centre low by about 1 % at alpha 0.05 (docs/diametral-\n"
+    "                   compression.md, \"Sprung platens\"); with --to-failure it needs\n"
+    "                   --contacts\n"
     "  --help";
 
 struct args {
@@ -313,8 +316,8 @@ int run(const args& a) {
                 "(mean x %.3f, max x %.3f)\n",
                 sc.lost_bonds, sc.skin_particles, sc.beams_scaled, sc.mean_factor, sc.max_factor);
   }
-  std::printf("  platens      %d + %d driven particles, contact half-angle alpha = %.4f rad\n", test.driven(1),
-              test.driven(2), test.alpha());
+  std::printf("  platens      %s, %d + %d driven particles, contact half-angle alpha = %.4f rad\n",
+              test.sprung() ? "sprung (uniform traction)" : "rigid and stuck", test.driven(1), test.driven(2), test.alpha());
 
   progress_bar bar("relaxing");
   std::fflush(stdout);
@@ -392,6 +395,7 @@ int run(const args& a) {
   js.set("F", F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
   js.set("equilibrium_residual", res.residual).set("relax_steps", static_cast<long long>(res.steps));
   js.set("solver", std::string(direct ? "direct" : "fire"));
+  js.set("platens", test.sprung() ? "sprung" : "rigid");
   if (direct) {
     const auto& dr = test.direct_report();
     js.set("direct_dofs", static_cast<long long>(dr.dofs))
@@ -687,6 +691,7 @@ int main(int argc, char** argv) {
   a.vtk = !cl.has("no-vtk");
   a.to_failure = cl.has("to-failure");
   a.sprung = cl.has("sprung-platens");
+  if (a.sprung) a.o.platens = bd::diametral_compression_options::platen_kind::sprung;
   a.sigma_f = cl.get("sigma-f", a.sigma_f);
   a.weibull_m = cl.get("weibull-m", a.weibull_m);
   a.rate = cl.get("rate", a.rate);
@@ -713,8 +718,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: --fit-modes %d: must lie in [1, 64]\n", a.fit_modes);
     return 2;
   }
-  if (a.sprung && !(a.to_failure && a.contacts)) {
-    std::fprintf(stderr, "error: --sprung-platens needs --to-failure and --contacts (a loaded particle that loses its "
+  if (a.sprung && a.to_failure && !a.contacts) {
+    std::fprintf(stderr, "error: --sprung-platens with --to-failure needs --contacts (a loaded particle that loses its "
                          "beams would otherwise be pushed through the tablet)\n");
     return 2;
   }

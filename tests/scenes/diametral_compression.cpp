@@ -156,4 +156,8 @@ TEST_CASE("diametral_compression: bad input and no equilibrium are errors", "[sc
   o = small(500);
   o.alpha = 1e-4;  // narrower than a particle: nobody to drive
   CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("contact zone is empty"));
+  o = small(500);
+  o.platens = diametral_compression_options::platen_kind::sprung;
+  o.platen_stiffness = -2;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("platen_stiffness") && Catch::Contains("-2"));
 }

@@ -5,7 +5,13 @@
 // disc of discs, with h the thickness used for normalisation), central hole a = lambda R.
 // The particles of the outer layer within the half-angle alpha of the x axis at x = +-R
 // form two groups (ids 1 at x = -R, 2 at x = +R) driven along x: the platens, rigid and
-// stuck (no slip, no rotation). F is the reaction of the body on the driven particles.
+// stuck (no slip, no rotation), as the test names them, or with
+// options.platens = sprung, pulled through springs that spread their force over the zone
+// as a uniform traction (driven_groups::add_sprung), the load of the closed form
+// (analytic/brazilian_disc.hpp: a uniform pressure on the arc). Rigid, stuck zones read
+// the centre low by an amount that grows with alpha and with the zone's width in
+// particles (docs/diametral-compression.md, "One run's centre"); sprung zones do not.
+// F is the reaction of the body on the driven particles (rigid) or of the springs.
 //
 // The quasi-static path. The reference test moves the platens at 1 mm/min; integrating
 // that explicitly would take ~1e9 steps. The elastic problem is linear for the small
@@ -83,6 +89,12 @@ struct diametral_compression_options {
   double balance_tolerance = 0.01;  ///< |F_1 + F_2| / F allowed
   long max_steps = 2000000;  ///< FIRE step budget
   bool affine_guess = true;  ///< start from u_x = -delta x / R
+  /// The contact zones: rigid and stuck (prescribed particles, moved by strain * R), or
+  /// sprung: free particles pulled by a platen moved by 2 strain * R through a spring of
+  /// platen_stiffness x (zone particles) x (mean beam axial stiffness) on the zone's
+  /// weighted mean position, its force spread as a uniform traction.
+  enum class platen_kind { rigid, sprung } platens = platen_kind::rigid;
+  double platen_stiffness = 1;  ///< sprung platens: spring stiffness in the units above
   /// With a hole: true packs the whole tablet and removes the particles whose centres lie
   /// in the hole (a drilled hole, packing/carve.hpp); false packs against the hole wall,
   /// whose ordered, softer wall layer lowers K0, K1 (docs/diametral-compression.md).
@@ -120,6 +132,21 @@ struct relax_progress {
   double seconds;
 };
 
+/// Mean axial stiffness k_n of the unbroken bonds (N/m), the unit of the sprung platens'
+/// stiffness; a network without bonds is an error.
+template <Space Sp, class Law>
+double mean_axial_stiffness(const bonds<Sp, Law>& b) {
+  double sum = 0;
+  index n = 0;
+  for (index k = 0; k < b.size(); ++k) {
+    if (b.state[static_cast<std::size_t>(k)].broken) continue;
+    sum += double(Law::stiffness(b.state[static_cast<std::size_t>(k)]).axial);
+    ++n;
+  }
+  if (!(n > 0 && sum > 0)) detail::fail("mean_axial_stiffness: the tablet has no unbroken bonds");
+  return sum / double(n);
+}
+
 template <Space Sp>
 class diametral_compression {
 public:
@@ -138,6 +165,12 @@ public:
     require_positive("diametral_compression: strain", o.strain);
     require_positive("diametral_compression: tolerance", o.tolerance);
     require_positive("diametral_compression: balance_tolerance", o.balance_tolerance);
+    require_positive("diametral_compression: platen_stiffness", o.platen_stiffness);
+    if (D == 3 && o.platens == diametral_compression_options::platen_kind::sprung &&
+        o.solver == diametral_compression_options::solver_kind::direct)
+      detail::fail("diametral_compression: sprung platens on the direct solver need dimension 2, not ", D,
+                   ": the springs hold the zones' mean positions, which leaves the tablet free to turn about the "
+                   "line through them (a singular tangent); use the fire solver");
     const double mean_r = mean_radius(o);
     const radius_distribution<S> sizes(S(mean_r), S(o.cv));
     pack_options<S> po;
@@ -179,8 +212,14 @@ public:
     bf.connect(p, net_.pairs);
     if (!kept.empty() && o.surface_correction) sc_ = restore_cut_stiffness(l, whole, whole_pairs, kept, p, bf.b);
     driven_groups<Sp> dg;
-    dg.add(left_group, vector::Zero());
-    dg.add(right_group, vector::Zero());
+    if (sprung()) {
+      const double kn = mean_axial_stiffness(bf.b);
+      for (const std::int32_t id : {left_group, right_group})
+        dg.add_sprung(id, vector::Zero(), S(o.platen_stiffness * double(std::count(p.group.begin(), p.group.end(), id)) * kn));
+    } else {
+      dg.add(left_group, vector::Zero());
+      dg.add(right_group, vector::Zero());
+    }
     s_.emplace(std::move(p), std::move(bf), std::move(dg));
     s_->prepare();
     x0_ = s_->p.x;
@@ -193,6 +232,10 @@ public:
   const bond_network_result<S>& network() const { return net_; }
   index bond_count() const { return static_cast<index>(net_.pairs.size()); }
   double alpha() const { return alpha_; }          ///< contact half-angle (rad)
+  bool sprung() const { return o_.platens == diametral_compression_options::platen_kind::sprung; }
+  /// Displacement of each platen towards the centre (m): strain R rigid, 2 strain R sprung
+  /// (the zone itself moves by less: the spring takes the rest).
+  double platen_displacement() const { return (sprung() ? 2 : 1) * o_.strain * o_.R; }
   /// What the surface correction changed (all zero without it or without a hole).
   const surface_correction_report& surface_correction() const { return sc_; }
   double mean_diameter() const { return mean_d_; }  ///< m
@@ -205,7 +248,7 @@ public:
   /// Stress unit p = F / (pi R h) (Pa) of a load F (N).
   double stress_unit(double F) const { return F / (std::numbers::pi * o_.R * o_.h); }
 
-  /// Moves the platens by strain * R each and relaxes to equilibrium; checks it.
+  /// Moves the platens by platen_displacement() each and relaxes to equilibrium; checks it.
   diametral_compression_result solve(const std::function<void(const relax_progress&)>& progress = {}) {
     const auto t0 = std::chrono::steady_clock::now();
     scene_type& s = *s_;
@@ -213,11 +256,19 @@ public:
     auto& dg = s.template get<driven_groups<Sp>>();
     const double delta = o_.strain * o_.R;
     p.x = x0_;
+    for (index i = 0; i < p.size(); ++i) p.set_orientation(i, particles<Sp>::identity());
+    const bool rigid = !sprung();
     for (index i = 0; i < p.size(); ++i) {
       const auto g = p.group[static_cast<std::size_t>(i)];
-      if (g == left_group) p.x(0, i) += S(delta);
-      else if (g == right_group) p.x(0, i) -= S(delta);
+      if (rigid && g == left_group) p.x(0, i) += S(delta);
+      else if (rigid && g == right_group) p.x(0, i) -= S(delta);
       else if (o_.affine_guess) p.x(0, i) -= S(delta * double(x0_(0, i)) / o_.R);
+    }
+    if (!rigid) {  // the springs' rest is the reference (taken at construction)
+      dg[left_group].displacement = vector::Zero();
+      dg[right_group].displacement = vector::Zero();
+      dg[left_group].displacement(0) = S(platen_displacement());
+      dg[right_group].displacement(0) = S(-platen_displacement());
     }
     // The force scale is not known before the solution: estimate it from the affine
     // start (a uniform strain of delta / R over the section) and refine it as F emerges.
@@ -304,7 +355,6 @@ private:
   diametral_compression_result finish(std::chrono::steady_clock::time_point t0, double res, long steps) {
     scene_type& s = *s_;
     auto& dg = s.template get<driven_groups<Sp>>();
-    const double delta = o_.strain * o_.R;
     diametral_compression_result out;
     out.F_right = double(dg[right_group].reaction(0));
     out.F_left = double(dg[left_group].reaction(0));
@@ -315,7 +365,7 @@ private:
     out.residual = res;
     out.steps = steps;
     out.elastic_energy = double(s.stored_energy());
-    out.work = out.F * delta;  // (1/2) F (2 delta)
+    out.work = out.F * platen_displacement();  // (1/2) F (2 d_p); sprung: the springs' energy is in elastic_energy
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!(out.balance <= o_.balance_tolerance))
       detail::fail("diametral_compression: the platen reactions do not balance: |F_left + F_right| / F = ", out.balance,
@@ -380,11 +430,34 @@ private:
   }
 
   /// Outer-layer particles (rim clearance below half a mean radius) within alpha of the
-  /// x axis join the platen groups.
+  /// x axis join the platen groups. Sprung platens take only particles of the bonded body
+  /// (its largest bonded cluster): an unbonded particle in the zone would take its share
+  /// of the traction with nothing to hold it (a rigid zone prescribes it, and it carries
+  /// nothing).
   void mark_contact_zones(particles<Sp>& p) const {
     const double R = o_.R;
+    std::vector<index> root;
+    index body_root = -1;
+    if (sprung()) {  // union-find over the bonds; the largest cluster is the body
+      root.resize(static_cast<std::size_t>(p.size()));
+      for (index i = 0; i < p.size(); ++i) root[static_cast<std::size_t>(i)] = i;
+      const auto find = [&](index i) {
+        while (root[static_cast<std::size_t>(i)] != i)
+          i = root[static_cast<std::size_t>(i)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
+        return i;
+      };
+      for (const auto& e : net_.pairs) root[static_cast<std::size_t>(find(e[0]))] = find(e[1]);
+      std::vector<index> size(static_cast<std::size_t>(p.size()), 0);
+      for (index i = 0; i < p.size(); ++i) {
+        root[static_cast<std::size_t>(i)] = find(i);
+        if (++size[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])] >
+            (body_root < 0 ? 0 : size[static_cast<std::size_t>(body_root)]))
+          body_root = root[static_cast<std::size_t>(i)];
+      }
+    }
     index nl = 0, nr = 0;
     for (index i = 0; i < p.size(); ++i) {
+      if (body_root >= 0 && root[static_cast<std::size_t>(i)] != body_root) continue;
       const double x = double(p.x(0, i)), y = double(p.x(1, i));
       const double rho = std::hypot(x, y);
       if (R - rho - double(p.radius(i)) > 0.25 * mean_d_) continue;

@@ -144,7 +144,7 @@ public:
     e(0) = S(v_);
     if (o.sprung_platens) {
       require_positive("diametral_fracture: platen_stiffness", o.platen_stiffness);
-      const double kn = mean_axial_stiffness(bf);
+      const double kn = mean_axial_stiffness(bf.b);
       for (const std::int32_t id : {left_group, right_group}) {
         const auto n = std::count(p.group.begin(), p.group.end(), id);
         dg.add_sprung(id, id == left_group ? e : vector(-e), S(o.platen_stiffness * double(n) * kn));
@@ -236,14 +236,6 @@ public:
   }
 
 private:
-  static double mean_axial_stiffness(const bond_forces<law>& bf) {
-    double sum = 0;
-    for (index k = 0; k < bf.b.size(); ++k)
-      sum += double(law::stiffness(bf.b.state[static_cast<std::size_t>(k)]).axial);
-    if (!(sum > 0)) detail::fail("diametral_fracture: the tablet has no bonds");
-    return sum / double(bf.b.size());
-  }
-
   /// c = mean over bonds of L sqrt(k_n / m), m the mean mass of the two ends.
   static double wave_speed(const particles<Sp>& p, const bond_forces<law>& bf) {
     double sum = 0;
