@@ -135,7 +135,7 @@ TEST_CASE("diametral_compression: sprung platens reach one equilibrium on both p
   using tablet3 = diametral_compression<space<3, double>>;
   CHECK_THROWS_WITH(tablet3(o3), Catch::Contains("need dimension 2, not 3"));
   // ... and FIRE relaxes the 3D tablet under sprung platens to a checked equilibrium
-  o3 = small(1500, 0);
+  o3 = small(2000, 0);  // as the 3D direct test: smaller tablets jam before 0.6 at the sanitizer's scale
   o3.phi = 0.6;
   o3.platens = diametral_compression_options::platen_kind::sprung;
   o3.tolerance = 1e-6;
