@@ -56,6 +56,7 @@ const char* usage =
     "    --seed S         seed of the verification sample (default 1001)\n"
     "    --axes K         tension along the first K axes (default 1; D for the isotropy check)\n"
     "    --min-bonds K    densified bond network: every particle first takes its K nearest candidates\n"
+    "    --compress-phi C the deflated packing: pack to C > phi, then shrink the radii to phi\n"
     "    --tolerance t    relax residual / reaction (default 1e-5)\n"
     "    --json FILE      write the result as JSON\n"
     "    --help";
@@ -108,10 +109,18 @@ measured measure(const cal::sample<D>& s, double E_mu, double r_mu, int axes, do
 
 template <int D>
 int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
-  const auto& ref = cal::reference_table(D);
   auto pd = cal::packing_description::reference(D);
   pd.min_bonds = int(c.get_int("min-bonds", pd.min_bonds));
-  const long long n = c.get_int("particles", ref.particles > 0 ? ref.particles : (D == 3 ? 5000 : 5000));
+  pd.compress_phi = c.get("compress-phi", 0.0);
+  // the shipped table of this packing (nullptr: none; --sweep makes one)
+  const cal::table* shipped = cal::shipped_table(pd);
+  auto table_of_packing = [&]() -> const cal::table& {
+    if (!shipped)
+      throw beamdem::error("calibration: no shipped table for the packing (" + pd.str() +
+                           "); make one with --sweep, or give --E_mu and --r_mu");
+    return *shipped;
+  };
+  const long long n = c.get_int("particles", shipped ? shipped->particles : 20000);
   const auto seed = static_cast<std::uint64_t>(c.get_int("seed", 1001));
   const int axes = int(c.get_int("axes", 1));
   const double tol = c.get("tolerance", 1e-5);
@@ -179,7 +188,7 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
     double E_mu = c.get("E_mu", 0.0), r_mu = c.get("r_mu", 0.0);
     c.check_unknown();
     if (!(c.has("E_mu") && c.has("r_mu"))) {
-      const auto b = cal::calibrate(E_M_t, nu_M_t, cal::fit_table(ref));
+      const auto b = cal::calibrate(E_M_t, nu_M_t, cal::fit_table(table_of_packing()));
       if (!c.has("E_mu")) E_mu = b.E_mu;
       if (!c.has("r_mu")) r_mu = b.r_mu;
     }
@@ -234,7 +243,7 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
   const bool forward = c.has("forward");
   c.check_unknown();
   if (!forward) {
-    if (ref.points.empty()) throw beamdem::error("calibration: no shipped table for " + pd.str());
+    const cal::table& ref = table_of_packing();
     const cal::fit F = cal::fit_table(ref);
     const auto b = cal::calibrate(E_M_target, nu_M_target, F);
     E_mu = b.E_mu;

@@ -1,7 +1,7 @@
 // Calibration in 2D (plane stress, thickness one mean diameter; calibration/elastic.hpp):
-// the shipped 2D table (phi 0.82, Z 5.0, CV 0.3) calibrates beams that reproduce the
-// target on an independent sample (seed 1001), and fits and the calibrate() round trip
-// reproduce the table's own points.
+// the shipped 2D tables (phi 0.82, Z 5.0, CV 0.3, packed straight or deflated from 0.835)
+// calibrate beams that reproduce the target on independent samples (seeds 1001, 1002), and
+// fits and the calibrate() round trip reproduce the tables' own points.
 //
 // Why this sample size suffices: 2D samples of the table's size (about 20,000 discs) relax
 // in 700 to 1,000 FIRE steps (2 to 5 s per test, loaded machine: the file takes 30 to 90 s); the two-axis mean of one sample scatters by
@@ -26,12 +26,16 @@ TEST_CASE("polynomial fits recover a polynomial and calibrate() inverts the tabl
   CHECK(c[0] == Approx(0.3).margin(1e-12));
   CHECK(c[1] == Approx(-0.1).margin(1e-12));
   CHECK(c[2] == Approx(0).margin(1e-12));
-  for (int dim : {2, 3}) {
-    const auto& t = cal::reference_table(dim);
+  for (const cal::table* tp : {&cal::reference_table(2), &cal::reference_table(3), &cal::deflated_table_2d()}) {
+    const auto& t = *tp;
     const cal::fit F = cal::fit_table(t);
-    INFO(dim << "D: f rms " << F.f_rms << " h rms " << F.h_rms);
+    INFO(t.packing.str() << ": f rms " << F.f_rms << " h rms " << F.h_rms);
+    // the lookup by description finds each table, and only its own
+    REQUIRE(cal::shipped_table(t.packing) == tp);
     CHECK(F.f_max < 0.02);   // r_mu
-    CHECK(F.h_max < 0.01);   // relative
+    // relative; the deflated table's unweighted fit misses its r_mu = 0.2 point by 1.2 %
+    // (nu_M 0.45) and every other point by at most 0.21 %
+    CHECK(F.h_max < (tp == &cal::deflated_table_2d() ? 0.015 : 0.01));
     for (const auto& pt : t.points) {
       const auto b = cal::calibrate(1e9, std::clamp(pt.nu_M, F.nu_min, F.nu_max), F);
       CHECK(b.r_mu == Approx(pt.r_mu).margin(0.02));
@@ -40,9 +44,12 @@ TEST_CASE("polynomial fits recover a polynomial and calibrate() inverts the tabl
   }
 }
 
-TEST_CASE("calibrated beams reproduce E_M and nu_M on independent 2D samples", "[calibration][2d]") {
-  const auto& t = cal::reference_table(2);
+namespace {
+// tolerance: the relaxation's residual / reaction. 1e-4 instead of the table's 1e-5 moves
+// E_M by 0.03 %, nu_M by 0.2 % on the straight packing and saves a third of the steps
+void verify_on_independent_samples(const cal::table& t, double tolerance) {
   const cal::fit F = cal::fit_table(t);
+  INFO(t.packing.str());
   const beamdem::index n = test::scale() < 1 ? 2000 : t.particles;
   const double tol = test::scale() < 1 ? 0.08 : 0.02;
   const double nu_mid = 0.5 * (F.nu_min + F.nu_max);
@@ -55,11 +62,11 @@ TEST_CASE("calibrated beams reproduce E_M and nu_M on independent 2D samples", "
       for (int a = 0; a < 2; ++a) {
         cal::elastic_options o;
         o.axis = a;
-        o.tolerance = 1e-4;  // 2D: 1e-4 instead of 1e-5 moves E_M by 0.03 %, nu_M by 0.2 %, saves a third of the steps
+        o.tolerance = tolerance;
         const auto r = cal::elastic_test(s, b.E_mu, b.r_mu, o);
         REQUIRE(r.converged);
         CHECK(std::abs(r.energy_balance) < 1e-3);
-        CHECK(r.kinetic_ratio < 2e-3);  // K / U is 2e-4 to 7e-4 at this tolerance, 2e-8 at 1e-5
+        CHECK(r.kinetic_ratio < 2e-3);  // K / U is 2e-4 to 7e-4 at 1e-4, 2e-8 at 1e-5
         E += r.E_M / 4;
         nu += r.nu_M / 4;
       }
@@ -67,4 +74,18 @@ TEST_CASE("calibrated beams reproduce E_M and nu_M on independent 2D samples", "
     CHECK(std::abs(E / E_M - 1) < tol);
     CHECK(std::abs(nu / nu_M - 1) < tol);
   }
+}
+}  // namespace
+
+TEST_CASE("calibrated beams reproduce E_M and nu_M on independent 2D samples", "[calibration][2d]") {
+  verify_on_independent_samples(cal::reference_table(2), 1e-4);
+}
+
+TEST_CASE("the deflated 2D packing's table reproduces E_M and nu_M on independent samples", "[calibration][2d][deflated]") {
+  // the samples are deflated as the table's were: make_sample packs to compress_phi and
+  // shrinks the radii back to phi
+  REQUIRE(cal::deflated_table_2d().packing.compress_phi > cal::deflated_table_2d().packing.phi);
+  // at 1e-4 one deflated sample stops with |U / W - 1| = 1.02e-3, above the 1e-3 that
+  // tells an equilibrium here: relax to the table's own 1e-5
+  verify_on_independent_samples(cal::deflated_table_2d(), 1e-5);
 }

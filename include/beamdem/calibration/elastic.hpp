@@ -160,8 +160,12 @@ sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed
   double g_prev = 0, c_prev = 0, best = 1;
   particles<Sp> best_p;
   double g = pd.phi * (1 - double(D) * 0.5 * 2.0 / side);
+  if (pd.compress_phi > 0 && !(pd.compress_phi > pd.phi && pd.compress_phi < 1))
+    beamdem::detail::fail("calibration::make_sample: compress_phi = ", pd.compress_phi, " must lie in (phi = ", pd.phi, ", 1)");
   for (int it = 0;; ++it) {
     po.target_phi = g;
+    // the deflated packing: the same compression ratio compress_phi / phi as the body's
+    po.compress_phi = pd.compress_phi > 0 ? g * pd.compress_phi / pd.phi : 0.0;
     auto p = pack(body, sizes, po);
     const double c = detail::core_phi<D>(p, s.lo, s.hi, margin);
     if (std::abs(c - pd.phi) < std::abs(best - pd.phi)) best = c, best_p = std::move(p);

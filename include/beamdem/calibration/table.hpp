@@ -31,20 +31,31 @@ struct packing_description {
   double Z = 7.5;     ///< 3D reference 7.5; 2D default 5.0
   double cv = 0.3;
   int min_bonds = 0;  ///< densification (bond_network_options::min_bonds); 0: bonds by gap only
+  /// > phi: packed to this fraction, then deflated to phi (pack_options::compress_phi, the
+  /// "deflated" packing); 0: packed straight to phi
+  double compress_phi = 0;
 
   /// The reference packing of the tablet study (3D), or its 2D counterpart.
   static packing_description reference(int dim = 3) {
     if (dim == 2) return {2, default_target_phi<2>, default_target_Z<2>, 0.3, default_min_bonds};
     return {3, default_target_phi<3>, default_target_Z<3>, 0.3, default_min_bonds};
   }
+  /// The 2D reference packing packed to 0.835, then deflated to phi (the main job's 2D
+  /// packing; calibration/reference_table.hpp ships its table).
+  static packing_description deflated_2d() {
+    packing_description p = reference(2);
+    p.compress_phi = 0.835;
+    return p;
+  }
   bool matches(const packing_description& o, double tol = 1e-6) const {
     return dim == o.dim && std::abs(phi - o.phi) <= tol && std::abs(Z - o.Z) <= tol && std::abs(cv - o.cv) <= tol &&
-           min_bonds == o.min_bonds;
+           min_bonds == o.min_bonds && std::abs(compress_phi - o.compress_phi) <= tol;
   }
   std::string str() const {
     std::ostringstream os;
     os << dim << "D, phi " << phi << ", Z " << Z << ", CV " << cv;
     if (min_bonds > 0) os << ", min bonds " << min_bonds;
+    if (compress_phi > 0) os << ", deflated from " << compress_phi;
     return os.str();
   }
 };
