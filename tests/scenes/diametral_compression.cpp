@@ -157,6 +157,13 @@ TEST_CASE("diametral_compression: bad input and no equilibrium are errors", "[sc
   o.alpha = 1e-4;  // narrower than a particle: nobody to drive
   CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("contact zone is empty"));
   o = small(500);
+  o.alpha_min = 0;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("alpha_min = 0 rad must be > 0"));
+  // the default half-angle is max(alpha_min, asin(3 d / R)): a floor above 3 d / R is taken
+  o = small(500);
+  o.alpha_min = 0.4;
+  CHECK(diametral_compression<Sp>(o).alpha() == 0.4);
+  o = small(500);
   o.platens = diametral_compression_options::platen_kind::sprung;
   o.platen_stiffness = -2;
   CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("platen_stiffness") && Catch::Contains("-2"));

@@ -83,7 +83,8 @@ struct diametral_compression_options {
   double E_mu = 2.469e9;     ///< beam Young's modulus (Pa)
   double r_mu = 0.5;         ///< dimensionless beam radius
   double nu_mu = 0.3;        ///< beam Poisson ratio (torsion only)
-  double alpha = 0;          ///< contact half-angle (rad); 0: max(0.05, 3 mean diameters / R)
+  double alpha = 0;          ///< contact half-angle (rad); 0: max(alpha_min, 3 mean diameters / R)
+  double alpha_min = 0.05;   ///< the default half-angle's floor (rad), used when alpha = 0
   double strain = 1e-5;      ///< platen displacement / R (each side)
   double tolerance = 1e-6;   ///< relative residual ||f_free|| / F at equilibrium
   double balance_tolerance = 0.01;  ///< |F_1 + F_2| / F allowed
@@ -203,7 +204,7 @@ public:
     }
     net_ = bond_network(p, body_, bo);
     mean_d_ = 2 * mean_r;
-    alpha_ = o.alpha > 0 ? o.alpha : std::max(0.05, std::asin(std::min(1.0, 3 * mean_d_ / o.R)));
+    alpha_ = o.alpha > 0 ? o.alpha : std::max(o.alpha_min, std::asin(std::min(1.0, 3 * mean_d_ / o.R)));
     if (!(alpha_ > 0 && alpha_ < std::numbers::pi / 2))
       detail::fail("diametral_compression: contact half-angle alpha = ", alpha_, " rad must lie in (0, pi/2)");
     mark_contact_zones(p);
@@ -407,6 +408,8 @@ private:
     require_positive("diametral_compression: tablet height h (m)", o.h);
     if (!(o.lambda >= 0 && o.lambda < 1))
       detail::fail("diametral_compression: hole ratio lambda = ", o.lambda, " must lie in [0, 1)");
+    // checked before packing, as lambda is (make_body runs first)
+    if (!(o.alpha_min > 0)) detail::fail("diametral_compression: alpha_min = ", o.alpha_min, " rad must be > 0");
     if constexpr (D == 3)
       return cylinder<Sp>(S(o.R), S(o.h), S(o.lambda));
     else
