@@ -12,6 +12,7 @@ function(run_job name)
   endif()
   file(READ ${OUT}/${name}.json js)
   set(js "${js}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
 endfunction()
 
 # The sweep repeats the same arithmetic on the same data: the JSON text must be identical.
@@ -80,6 +81,28 @@ math(EXPR diff "${f_u} - ${a_u}")
 string(REGEX REPLACE "^-" "" diff "${diff}")
 if(diff GREATER 1000)
   message(FATAL_ERROR "disc: Hondros through the Michell fit, sigma_yy* = ${fitted}, differs from its centre value ${arc}")
+endif()
+# the 2D defaults (docs/diametral-compression.md, "The 2D defaults"): the direct solve, the
+# deflated packing with the beams of its own shipped calibration, the Michell fit over
+# r <= 0.8 R, a contact half-angle of at least 0.025 (3 mean diameters at 2,000 discs)
+string(JSON solver GET "${js}" solver)
+string(JSON cphi GET "${js}" compress_phi)
+string(JSON calp GET "${js}" calibration_packing)
+string(JSON fo GET "${js}" fit_outer_radius)
+string(JSON R GET "${js}" R)
+string(JSON alpha GET "${js}" alpha)
+string(JSON d GET "${js}" mean_diameter)
+to_micro("${fo}" fo_u)
+to_micro("${R}" R_u)
+math(EXPR fo_pc "100 * ${fo_u} / ${R_u}")
+to_micro("${alpha}" alpha_u)
+to_micro("${d}" d_u)
+math(EXPR floor_u "3000000 * ${d_u} / ${R_u}")
+if(NOT solver STREQUAL "direct" OR NOT cphi EQUAL 0.835 OR NOT calp MATCHES "deflated from 0.835" OR NOT fo_pc EQUAL 80
+   OR alpha_u LESS 25000 OR alpha_u LESS floor_u)
+  message(FATAL_ERROR "disc: the 2D defaults: solver ${solver}, compress_phi ${cphi}, calibration of (${calp}), "
+                      "fit r_out ${fo} m of R ${R} m, alpha ${alpha} with 3 d / R = ${floor_u} micro (expected direct, "
+                      "0.835, a deflated table, 0.8 R, alpha >= 0.025 and >= 3 d / R)")
 endif()
 # Hondros over a halo of 0.2 R is less compressive than over 0.05 R (|sigma_xx| falls off the centre)
 string(JSON small GET "${js}" halo_sweep_sigma_xx_center_theory_halo 0)
@@ -154,6 +177,14 @@ endif()
 # single precision: the run completes at a strain float can resolve, and the centre is
 # still the Hondros one within the scatter of 1,000 discs
 run_job(disc_float --float --particles 1000 --strain 1e-2 --tol 3e-3)
+# (1,000 discs jam before the deflated packing's 0.835: packed straight, with the straight
+# packing's calibration, and a note says so)
+string(JSON calp GET "${js}" calibration_packing)
+string(JSON cphi GET "${js}" compress_phi)
+if(NOT cphi EQUAL 0 OR calp MATCHES "deflated" OR NOT err MATCHES "jams in this disc")
+  message(FATAL_ERROR "disc_float: compress_phi ${cphi}, calibration of (${calp}), stderr ${err} (expected the "
+                      "straight packing, its calibration, and a note)")
+endif()
 string(JSON precision GET "${js}" precision)
 string(JSON sxx GET "${js}" sigma_xx_center)
 string(JSON syy GET "${js}" sigma_yy_center)
@@ -200,7 +231,7 @@ if(rc EQUAL 0 OR NOT err MATCHES "--smoothing 9: the local criterion's bond ring
   message(FATAL_ERROR "--smoothing 9 should be refused; got status ${rc}: ${err}")
 endif()
 # an equilibrium out of reach within the step budget is an error naming both
-execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --tol 1e-8 --max-steps 300 --out ${OUT}/bad
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --solver fire --tol 1e-8 --max-steps 300 --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "no equilibrium after max_steps = 300" OR NOT err MATCHES "tolerance 1e-08")
   message(FATAL_ERROR "--max-steps 300 --tol 1e-8 should fail naming the budget and the tolerance; got status ${rc}: ${err}")
@@ -232,6 +263,12 @@ if(rc EQUAL 0 OR NOT err MATCHES "--solver cholesky: must be fire or direct")
   message(FATAL_ERROR "--solver cholesky should be refused; got status ${rc}: ${err}")
 endif()
 
+# a contact half-angle floor outside (0, 1.5) rad is refused before packing
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --alpha-min 0 --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "--alpha-min 0: the half-angle floor must lie in \\(0, 1.5\\) rad" OR out MATCHES "packing")
+  message(FATAL_ERROR "--alpha-min 0 should fail before packing; got status ${rc}: ${out} ${err}")
+endif()
 # a bad list is an error naming the option
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --out ${OUT}/bad --halo-sweep 0.1,x
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -27,10 +27,19 @@ for flag in "${3:-}" "${4:-}"; do
 done
 exe="$build/examples/diametral_compression"
 mkdir -p "$out"
+# The 2D runs keep the settings their tables were measured with, the 2D defaults before
+# session 21: FIRE, the straight packing, alpha >= 0.05, the centre's fit over 0.6 R. The
+# current 2D defaults are measured in docs/diametral-compression.md, "The 2D defaults".
+old2d="--solver fire --compress-phi 0 --alpha-min 0.05"
 run() {  # name, options...; a run whose JSON exists is kept (delete OUT_DIR to redo all)
   name=$1; shift
   [ -f "$out/$name.json" ] && return 0
-  "$exe" --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" "$@" > "$out/$name.log" 2>&1 ||
+  case " $* " in
+    *" --dim 3 "* | *" --full "*) pre= ;;
+    *) pre="$old2d --fit-outer 0" ;;
+  esac
+  # shellcheck disable=SC2086
+  "$exe" --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" $pre "$@" > "$out/$name.log" 2>&1 ||
     echo "run $name failed: see $out/$name.log" >&2
 }
 sizes="1000 3000 10000 30000 100000"

@@ -28,6 +28,11 @@ jobs=${JOBS:-2}
 dim=${DIM:-2}
 flags=${FLAGS-"--surface-correction --solver direct"}
 tag=${TAG:-}
+# The runs keep the settings this script's tables were measured with, the 2D defaults
+# before session 21 (FIRE, the straight packing, alpha >= 0.05, the library's fit region);
+# they are also the 3D defaults. The current 2D defaults: docs/diametral-compression.md,
+# "The 2D defaults".
+pinned="--solver fire --compress-phi 0 --alpha-min 0.05 --fit-outer 0"
 exe="$build/examples/diametral_compression"
 [ -x "$exe" ] || { echo "k_seeds.sh: $exe not built (tools/test builds it)" >&2; exit 1; }
 mkdir -p "$out"
@@ -40,7 +45,7 @@ done; done
 # shellcheck disable=SC2016
 xargs -r -P "$jobs" -L 1 sh -c '
   l=$0; s=$1; b="'"$out"'/n'"$n$tag"'_l${l}_s${s}"
-  "'"$exe"'" --dim '"$dim"' --particles '"$n"' --lambda "$l" --seed "$s" '"$flags"' \
+  "'"$exe"'" '"$pinned"' --dim '"$dim"' --particles '"$n"' --lambda "$l" --seed "$s" '"$flags"' \
     --no-plot --no-vtk --out "$b.d" --json "$b.json.tmp" > "$b.log" 2>&1 && mv "$b.json.tmp" "$b.json" \
     || echo "k_seeds.sh: run lambda $l seed $s failed, see $b.log" >&2' < "$list"
 /usr/bin/python3 - "$out" "$n$tag" "$lambdas" "$seeds" <<'PY'

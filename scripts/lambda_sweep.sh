@@ -19,13 +19,18 @@ dim=${3:-3}
 n=${4:-300000}
 lambdas=${5:-0.02 0.05 0.1 0.2 0.3 0.4 0.5}
 tag=${TAG:-}
+# The runs keep the settings this script's tables were measured with, the 2D defaults
+# before session 21 (FIRE, the straight packing, alpha >= 0.05, the library's fit region);
+# they are also the 3D defaults. The current 2D defaults: docs/diametral-compression.md,
+# "The 2D defaults".
+pinned="--solver fire --compress-phi 0 --alpha-min 0.05 --fit-outer 0"
 exe="$build/examples/diametral_compression"
 mkdir -p "$out"
 for l in $lambdas; do
   name="d${dim}_n${n}${tag}_l${l}"
   [ -f "$out/$name.json" ] && continue
   # shellcheck disable=SC2086 # FLAGS is a list of options
-  "$exe" --dim "$dim" --particles "$n" --lambda "$l" --halo-sweep 0.04,0.06,0.08,0.1,0.15,0.2,0.3 ${FLAGS:-} \
+  "$exe" $pinned --dim "$dim" --particles "$n" --lambda "$l" --halo-sweep 0.04,0.06,0.08,0.1,0.15,0.2,0.3 ${FLAGS:-} \
     --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" > "$out/$name.log" 2>&1 ||
     echo "run $name failed: see $out/$name.log" >&2
 done

@@ -34,6 +34,11 @@ sizes=${SIZES:-20000 50000 200000}
 jobs=${JOBS:-2}
 flags=${FLAGS:-}
 tag=${TAG:-}
+# The runs keep the settings this script's tables were measured with, the 2D defaults
+# before session 21 (the straight packing, alpha >= 0.05, the library's fit region);
+# they are also the 3D defaults. The current 2D defaults: docs/diametral-compression.md,
+# "The 2D defaults".
+pinned="--compress-phi 0 --alpha-min 0.05 --fit-outer 0"
 exe="$build/examples/diametral_compression"
 [ -x "$exe" ] || { echo "profile_noise.sh: $exe not built (tools/test builds it)" >&2; exit 1; }
 mkdir -p "$out"
@@ -46,7 +51,7 @@ done; done
 # shellcheck disable=SC2016
 xargs -r -P "$jobs" -L 1 sh -c '
   n=$0; s=$1; b="'"$out"'/n${n}'"$tag"'_s${s}"
-  "'"$exe"'" --particles "$n" --seed "$s" --solver direct --no-plot --no-vtk '"$flags"' \
+  "'"$exe"'" '"$pinned"' --particles "$n" --seed "$s" --solver direct --no-plot --no-vtk '"$flags"' \
     --out "$b.d" --json "$b.json.tmp" > "$b.log" 2>&1 && mv "$b.json.tmp" "$b.json" \
     || echo "profile_noise.sh: run N=$n seed $s failed, see $b.log" >&2' < "$list"
 /usr/bin/python3 - "$out" "$sizes" "$seeds" "$tag" <<'PY'

@@ -34,6 +34,11 @@ lambda=${LAMBDA:-0}
 case $lambda in 0 | 0.0) tag=bra ;; *) tag="scf_l$lambda" ;; esac
 sweep=${HALO_SWEEP:-}
 [ -z "$sweep" ] || { [ "$tag" = bra ] || { echo "seed_ensemble.sh: HALO_SWEEP needs LAMBDA=0" >&2; exit 2; }; tag=bra_hs; }
+# The runs keep the settings this script's tables were measured with, the 2D defaults
+# before session 21 (FIRE, the straight packing, alpha >= 0.05, the library's fit region);
+# they are also the 3D defaults. The current 2D defaults: docs/diametral-compression.md,
+# "The 2D defaults".
+pinned="--solver fire --alpha-min 0.05 --fit-outer 0"
 exe="$build/examples/diametral_compression"
 [ -x "$exe" ] || { echo "seed_ensemble.sh: $exe not built (tools/test builds it)" >&2; exit 1; }
 mkdir -p "$out"
@@ -49,7 +54,7 @@ xargs -r -P "$jobs" -L 1 sh -c '
   case $m in c835*) c=0.835 ;; esac
   case $m in *_z*) z=${m##*_z} ;; esac
   b="'"$out/$tag"'_${m}_n${n}_s${s}"
-  "'"$exe"'" --particles "$n" --seed "$s" --compress-phi "$c" --Z "$z" --lambda '"$lambda"' '"${sweep:+--halo-sweep $sweep}"' --no-plot --no-vtk \
+  "'"$exe"'" '"$pinned"' --particles "$n" --seed "$s" --compress-phi "$c" --Z "$z" --lambda '"$lambda"' '"${sweep:+--halo-sweep $sweep}"' --no-plot --no-vtk \
     --out "$b.d" --json "$b.json.tmp" > "$b.log" 2>&1 && mv "$b.json.tmp" "$b.json" \
     || echo "seed_ensemble.sh: run N=$n seed $s $m failed, see $b.log" >&2' < "$list"
 /usr/bin/python3 - "$out" "$sizes" "$modes" "$tag" <<'PY'

@@ -17,13 +17,19 @@ build=${1:-build/release}
 out=${2:-$build/strength}
 n=${3:-3000}
 seeds=${4:-"1 2 3"}
+# The runs keep the settings this script's tables were measured with, the 2D defaults
+# before session 21 (FIRE, the straight packing, alpha >= 0.05, the library's fit region);
+# they are also the 3D defaults. The current 2D defaults: docs/diametral-compression.md,
+# "The 2D defaults".
+pinned="--solver fire --compress-phi 0 --alpha-min 0.05 --fit-outer 0"
 exe="$build/examples/diametral_compression"
 mkdir -p "$out"
 run() {
   name=$1
   shift
   [ -f "$out/$name.json" ] && return 0
-  "$exe" --particles "$n" --to-failure "$@" --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" \
+  # shellcheck disable=SC2086
+  "$exe" $pinned --particles "$n" --to-failure "$@" --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" \
     > "$out/$name.log" 2>&1 || echo "run $name failed: see $out/$name.log" >&2
 }
 for s in $seeds; do

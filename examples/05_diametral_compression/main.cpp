@@ -2,7 +2,7 @@
 // test of a tablet, with or without a central hole: pack, bond, load quasi-statically,
 // estimate the stress field with the halo, and compare with the closed forms.
 //
-//   diametral_compression                          2D disc of 20,000 discs, no hole (~1 min)
+//   diametral_compression                          2D disc of 100,000 discs, no hole (~1 min)
 //   diametral_compression --lambda 0.4             with a hole: K0, K1 against the ring
 //   diametral_compression --dim 3 --particles 20000
 //   diametral_compression --full                   the 2M-particle reference tablet (hours)
@@ -51,7 +51,8 @@ const char* usage =
     "  --R R            tablet radius in m (default 0.02)\n"
     "  --h h            tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
     "  --lambda L       hole radius / tablet radius in [0, 1) (default 0)\n"
-    "  --particles N    about N particles (default 20000); sets the mean diameter\n"
+    "  --particles N    about N particles (default 100000 in 2D, 20000 in 3D); sets the\n"
+    "                   mean diameter\n"
     "  --halo X         halo radius: R_h = X R without hole (default 0.08),\n"
     "                   R_h = X a with a hole (default 0.1)\n"
     "  --halo-height Y  3D halo height h_h = Y h (default 0.8)\n"
@@ -65,16 +66,19 @@ const char* usage =
     "                   with a hole, the field of a traction-free hole to a <= r <= X R and\n"
     "                   read K0, K1 at its edge (JSON K0_fit, K1_fit), each beside the\n"
     "                   closed form through the same fit (stress/michell_fit.hpp; default\n"
-    "                   X = lambda + 0.6 (1 - lambda))\n"
+    "                   X = 0.8 in 2D without a hole, else lambda + 0.6 (1 - lambda); 0:\n"
+    "                   that second, the library's)\n"
     "  --fit-modes N    Michell modes n = 2, 4, ..., 2N of that fit (default 8)\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
     "  --compress-phi C pack to fraction C > phi, then shrink the radii to phi: a\n"
     "                   homogeneous packing without the voids left below jamming\n"
-    "                   (docs/packing.md, \"Compress, then deflate\"; 0: off)\n"
+    "                   (docs/packing.md, \"Compress, then deflate\"; default 0.835 in\n"
+    "                   2D without --phi, whose calibration is shipped; 0: off, the 3D\n"
+    "                   default)\n"
     "  --Z Z            target mean cardinal number of the bonds (default 5 in 2D, 7.5\n"
-    "                   in 3D); the shipped calibration is for the default, so another Z\n"
-    "                   keeps the normalised stresses but not F (a note says so)\n"
+    "                   in 3D); calibrations are shipped for the default packings, so\n"
+    "                   another Z keeps the normalised stresses but not F (a note says so)\n"
     "  --min-bonds K    every particle first takes its K nearest candidates (default 3)\n"
     "  --bond-reach G   ... each within gap G = distance / (R_i + R_j) - 1 (default 0.3)\n"
     "  --float          run packing, relaxation and stress in single precision (the\n"
@@ -84,14 +88,16 @@ const char* usage =
     "  --surface-correction  drilled hole: give the particles at the cut the stiffness of\n"
     "                   the bonds the drill took (energy-based surface correction, docs/\n"
     "                   model.md; bonds the undrilled tablet too); JSON surface_correction_*\n"
-    "  --alpha A        contact half-angle in rad (default max(0.05, 3 mean diameters / R))\n"
+    "  --alpha A        contact half-angle in rad (default max(A0, 3 mean diameters / R),\n"
+    "                   A0 = 0.025 in 2D, 0.05 in 3D)\n"
+    "  --alpha-min A0   that floor A0 in rad\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
     "  --max-steps N    FIRE step budget; beyond it the run fails (default 2000000)\n"
-    "  --solver S       quasi-static path: fire (FIRE relaxation, default) or direct\n"
-    "                   (Newton on a sparse LDLT factor of the bonds' tangent stiffness,\n"
-    "                   integrate/direct_static.hpp: 2D runs in seconds, memory grows\n"
-    "                   with the factor; JSON direct_*)\n"
+    "  --solver S       quasi-static path: direct (Newton on a sparse LDLT factor of the\n"
+    "                   bonds' tangent stiffness, integrate/direct_static.hpp: 2D runs in\n"
+    "                   seconds, memory grows with the factor; JSON direct_*; the 2D\n"
+    "                   default) or fire (FIRE relaxation, the 3D default)\n"
     "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
     "  --nu_M nu        material Poisson ratio (default 0.24)\n"
     "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
@@ -128,6 +134,12 @@ const char* usage =
 
 struct args {
   int dim = 2;
+  std::string calibration_packing;  ///< the packing of the shipped table the beams come from
+  struct {
+    bool set = false;  ///< 2D default deflated packing: pack straight if it jams
+    double E_mu = 0, r_mu = 0;
+    std::string calibration;
+  } plain_fallback;
   bd::diametral_compression_options o;
   double halo = 0, halo_height = 0.8;
   double fit_outer = 0;  ///< Michell fit: r_out / R (0: the library default)
@@ -135,7 +147,7 @@ struct args {
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
-  bool to_failure = false, contacts = false, sprung = false;
+  bool to_failure = false, contacts = false;
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
   std::string criterion = "beam";
@@ -195,12 +207,12 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
   if (a.weibull_m != 0) crit.factor = bd::weibull_factors<double>(test.network().pairs.size(), a.weibull_m, a.o.seed);
   bd::fracture_options fo;
   fo.rate = a.rate;
-  fo.sprung_platens = a.sprung;
+  fo.sprung_platens = test.sprung();
   fo.stop_after_broken = a.stop_after;
   bd::diametral_fracture<Sp, Crit, Extra...> f(test, std::move(crit), fo, std::move(extra)...);
   std::printf("\n  to failure   %s strength sigma_f = %.4g Pa%s, %s platen speed %.4g m/s (%.2g R per transit of %.3g s)\n",
               a.criterion == "local" ? "local tensile stress" : "beam", a.sigma_f, a.weibull_m != 0 ? " (Weibull)" : "",
-              a.sprung ? "sprung (uniform traction)" : "rigid", f.platen_speed(), a.rate, f.transit_time());
+              test.sprung() ? "sprung (uniform traction)" : "rigid", f.platen_speed(), a.rate, f.transit_time());
   progress_bar bar("loading");
   const auto r = f.run([&](const bd::fracture_point& q) {
     char extra_s[96];
@@ -234,7 +246,7 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
   js.set("F_max", r.F_max).set("sigma_t", r.sigma_t).set("broken_bonds", static_cast<long long>(r.broken_bonds));
   js.set("energy_balance_error", r.energy_balance_error).set("F_first", r.F_first).set("failed", r.failed);
   js.set("delta_at_peak", r.delta_at_peak).set("sigma_f", a.sigma_f).set("weibull_m", a.weibull_m).set("rate", a.rate);
-  js.set("platens", a.sprung ? "sprung" : "rigid").set("criterion", a.criterion);
+  js.set("platens", test.sprung() ? "sprung" : "rigid").set("criterion", a.criterion);
   if (a.criterion == "local") js.set("smoothing", static_cast<long long>(a.smoothing));
   js.set("contacts", a.contacts).set("fracture_steps", static_cast<long long>(r.steps)).set("fracture_seconds", r.seconds);
 }
@@ -287,12 +299,26 @@ int run(const args& a) {
   bd::pack_report<T> rep;
   // 3D without --phi: 0.64, the reference fraction, where the packing reaches it; small
   // tablets (a large share of looser wall layers) jam below it and step down to 0.62, 0.60.
-  std::vector<double> phis{o.phi};
-  if (D == 3 && o.phi == 0 && o.compress_phi == 0) phis = {0.64, 0.62, 0.60};  // with --compress-phi: no retry, its error names it
+  // 2D with the default deflated packing: a small disc (about 1,000 discs, a large share
+  // of wall layer) jams before 0.835 and is packed straight to phi instead, with the
+  // beams of that packing's calibration
+  struct attempt {
+    double phi, compress_phi;
+  };
+  std::vector<attempt> tries{{o.phi, o.compress_phi}};
+  if (D == 3 && o.phi == 0 && o.compress_phi == 0)  // with --compress-phi: no retry, its error names it
+    tries = {{0.64, 0}, {0.62, 0}, {0.60, 0}};
+  if (a.plain_fallback.set) tries.push_back({o.phi, 0});
+  std::string calibration_packing = a.calibration_packing;
   std::optional<bd::diametral_compression<Sp>> built;
   double pack_seconds = 0;
-  for (std::size_t k = 0; k < phis.size(); ++k) {
-    o.phi = phis[k];
+  for (std::size_t k = 0; k < tries.size(); ++k) {
+    o.phi = tries[k].phi;
+    if (tries[k].compress_phi != o.compress_phi) {
+      o.compress_phi = tries[k].compress_phi;
+      o.E_mu = a.plain_fallback.E_mu, o.r_mu = a.plain_fallback.r_mu;
+      calibration_packing = a.plain_fallback.calibration;
+    }
     const auto t_try = clock_type::now();
     try {
       built.emplace(o, &rep);
@@ -300,9 +326,15 @@ int run(const args& a) {
       break;
     } catch (const bd::pack_jammed& e) {
       pack_seconds += std::chrono::duration<double>(clock_type::now() - t_try).count();
-      if (k + 1 == phis.size()) throw;
-      std::fprintf(stderr, "  phi = %.2f is not reached by this tablet (jammed at %.4f); packing again at phi = %.2f\n",
-                   phis[k], e.phi_reached, phis[k + 1]);
+      if (k + 1 == tries.size()) throw;
+      if (tries[k + 1].compress_phi != tries[k].compress_phi)
+        std::fprintf(stderr,
+                     "  note: the deflated packing (compress_phi = %.3f) jams in this disc (at %.4f); packed straight "
+                     "to phi instead, with the beams of its calibration: E_mu = %g Pa, r_mu = %g\n",
+                     tries[k].compress_phi, e.phi_reached, a.plain_fallback.E_mu, a.plain_fallback.r_mu);
+      else
+        std::fprintf(stderr, "  phi = %.2f is not reached by this tablet (jammed at %.4f); packing again at phi = %.2f\n",
+                     tries[k].phi, e.phi_reached, tries[k + 1].phi);
     }
   }
   rep.seconds = pack_seconds;
@@ -379,6 +411,7 @@ int run(const args& a) {
   bd::io::json_object js;
   js.set("dim", D).set("particles", static_cast<long long>(p.size())).set("bonds", static_cast<long long>(test.bond_count()));
   js.set("R", R).set("h", h).set("lambda", lambda).set("mean_diameter", test.mean_diameter());
+  if (!calibration_packing.empty()) js.set("calibration_packing", calibration_packing);
   js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.phi)).set("phi_target", o.phi).set("compress_phi", o.compress_phi);
   js.set("min_bonds", o.min_bonds).set("bond_reach", o.bond_reach).set("fraction_below_3", double(test.network().fraction_below_3));
   if (with_hole) js.set("hole", o.carve_hole ? "carved" : "packed");
@@ -437,6 +470,9 @@ int run(const args& a) {
                 100 * (sf.xx + 3) / 3);
     std::printf("    sigma_yy*  %9.4f   %9.4f       %9.4f (through the fit)  %+6.2f %%\n", sf.yy, th.yy, sft.yy,
                 100 * (sf.yy - 1));
+    if (D == 2)
+      std::printf("  (one 2D run scatters by 2 to 7 %% through the 0.08 R halo, by 0.6 to 1.1 %% through the fit:\n"
+                  "   docs/diametral-compression.md, \"The 2D defaults\")\n");
     js.set("sigma_xx_center_fit", sf.xx).set("sigma_yy_center_fit", sf.yy);
     js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
@@ -640,17 +676,21 @@ int main(int argc, char** argv) {
   a.o.R = cl.get("R", 0.02);
   a.o.h = cl.get("h", 0.016);
   a.o.lambda = cl.get("lambda", 0.0);
-  a.o.particles = cl.get_int("particles", a.full ? 0 : 20000);
+  a.o.particles = cl.get_int("particles", a.full ? 0 : a.dim == 2 ? 100000 : 20000);
   if (a.full) a.o.mean_diameter = 240e-6;
   a.halo = cl.get("halo", 0.0);
   a.halo_height = cl.get("halo-height", 0.8);
   a.halo_sweep = cl.get_list("halo-sweep");
   a.halo_height_sweep = cl.get_list("halo-height-sweep");
-  a.fit_outer = cl.get("fit-outer", 0.0);
+  // 2D defaults, measured in docs/diametral-compression.md ("The 2D defaults"): the
+  // centre is read through the Michell fit over r <= 0.8 R, a narrower loaded arc, and the
+  // deflated packing, whose calibration is shipped
+  a.fit_outer = cl.get("fit-outer", a.dim == 2 && a.o.lambda == 0 ? 0.8 : 0.0);
+  a.o.alpha_min = cl.get("alpha-min", a.dim == 2 ? 0.025 : 0.05);
   a.fit_modes = static_cast<int>(cl.get_int("fit-modes", a.fit_modes));
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
-  a.o.compress_phi = cl.get("compress-phi", 0.0);
+  a.o.compress_phi = cl.get("compress-phi", a.dim == 2 && !cl.has("phi") ? 0.835 : 0.0);
   a.o.Z = cl.get("Z", 0.0);
   a.o.min_bonds = static_cast<int>(cl.get_int("min-bonds", a.o.min_bonds));
   a.o.bond_reach = cl.get("bond-reach", a.o.bond_reach);
@@ -660,20 +700,42 @@ int main(int argc, char** argv) {
   a.o.tolerance = cl.get("tol", 1e-4);
   a.o.max_steps = cl.get_int("max-steps", a.o.max_steps);
   {
-    const std::string sv = cl.get("solver", std::string("fire"));
+    // 2D: the direct solve (seconds at 100,000 discs, where FIRE's tail takes minutes);
+    // 3D: FIRE (the direct factor of a 3D tablet outgrows memory)
+    const std::string sv = cl.get("solver", std::string(a.dim == 2 ? "direct" : "fire"));
     if (sv == "direct") a.o.solver = bd::diametral_compression_options::solver_kind::direct;
     else if (sv != "fire") {
       std::fprintf(stderr, "error: --solver %s: must be fire or direct\n", sv.c_str());
       return 2;
     }
   }
-  // beam parameters from the shipped calibration of the reference packing
-  // (calibration/reference_table.hpp, docs/calibration.md) unless given explicitly
+  // beam parameters from the shipped calibration of this run's packing, else of the
+  // dimension's reference packing with a note (calibration/reference_table.hpp,
+  // docs/calibration.md), unless given explicitly
   const double E_M = cl.get("E_M", 5.1e9), nu_M = cl.get("nu_M", 0.24);
   const bool explicit_beam = cl.has("E_mu") || cl.has("r_mu");
   double E_mu_cal = 0, r_mu_cal = 0;
+  beamdem::calibration::packing_description run_packing;
+  const beamdem::calibration::table* cal_table = nullptr;
+  if (a.dim == 2 || a.dim == 3) {
+    run_packing = beamdem::calibration::packing_description::reference(a.dim);
+    if (a.o.phi > 0) run_packing.phi = a.o.phi;
+    if (a.o.Z > 0) run_packing.Z = a.o.Z;
+    run_packing.min_bonds = a.o.min_bonds;
+    run_packing.compress_phi = a.o.compress_phi;
+    cal_table = beamdem::calibration::shipped_table(run_packing);
+  }
+  // without a table of its own: the shipped table of the same packing at the default Z
+  // and densification, else the dimension's reference table (a note below says which)
+  const beamdem::calibration::table* fallback = nullptr;
+  if (!cal_table && (a.dim == 2 || a.dim == 3)) {
+    auto p = beamdem::calibration::packing_description::reference(a.dim);
+    p.phi = run_packing.phi, p.compress_phi = run_packing.compress_phi;
+    fallback = beamdem::calibration::shipped_table(p);
+    if (!fallback) fallback = &beamdem::calibration::reference_table(a.dim);
+  }
   try {
-    const auto bp = beamdem::calibration::calibrate(E_M, nu_M, beamdem::calibration::reference_table(a.dim));
+    const auto bp = beamdem::calibration::calibrate(E_M, nu_M, cal_table ? *cal_table : *fallback);
     E_mu_cal = bp.E_mu;
     r_mu_cal = bp.r_mu;
   } catch (const beamdem::error& e) {
@@ -684,14 +746,27 @@ int main(int argc, char** argv) {
   }
   a.o.E_mu = cl.get("E_mu", E_mu_cal);
   a.o.r_mu = cl.get("r_mu", r_mu_cal);
+  if (a.dim == 2 && !cl.has("compress-phi") && a.o.compress_phi > 0) {
+    a.plain_fallback.set = true;
+    a.plain_fallback.E_mu = a.o.E_mu, a.plain_fallback.r_mu = a.o.r_mu;
+    auto pp = run_packing;
+    pp.compress_phi = 0;
+    const auto* t = beamdem::calibration::shipped_table(pp);
+    if (!t) t = &beamdem::calibration::reference_table(2);
+    try {
+      const auto bp = beamdem::calibration::calibrate(E_M, nu_M, *t);
+      a.plain_fallback.E_mu = cl.get("E_mu", bp.E_mu), a.plain_fallback.r_mu = cl.get("r_mu", bp.r_mu);
+      if (!explicit_beam) a.plain_fallback.calibration = t->packing.str();
+    } catch (const beamdem::error&) {  // explicit beams outside the table's range: kept as given
+    }
+  }
   a.o.seed = static_cast<std::uint64_t>(cl.get_int("seed", 1));
   a.out = cl.get("out", a.out);
   a.json = cl.get("json", std::string());
   a.plot = !cl.has("no-plot");
   a.vtk = !cl.has("no-vtk");
   a.to_failure = cl.has("to-failure");
-  a.sprung = cl.has("sprung-platens");
-  if (a.sprung) a.o.platens = bd::diametral_compression_options::platen_kind::sprung;
+  if (cl.has("sprung-platens")) a.o.platens = bd::diametral_compression_options::platen_kind::sprung;
   a.sigma_f = cl.get("sigma-f", a.sigma_f);
   a.weibull_m = cl.get("weibull-m", a.weibull_m);
   a.rate = cl.get("rate", a.rate);
@@ -710,15 +785,19 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (cl.has("fit-outer") && !(a.fit_outer > a.o.lambda && a.fit_outer < 1)) {
-    std::fprintf(stderr, "error: --fit-outer %g: r_out / R must lie in (lambda, 1) = (%g, 1)\n", a.fit_outer, a.o.lambda);
+  if (cl.has("fit-outer") && a.fit_outer != 0 && !(a.fit_outer > a.o.lambda && a.fit_outer < 1)) {
+    std::fprintf(stderr, "error: --fit-outer %g: r_out / R must lie in (lambda, 1) = (%g, 1), or be 0 (the library's region)\n", a.fit_outer, a.o.lambda);
+    return 2;
+  }
+  if (!(a.o.alpha_min > 0 && a.o.alpha_min < 1.5)) {
+    std::fprintf(stderr, "error: --alpha-min %g: the half-angle floor must lie in (0, 1.5) rad\n", a.o.alpha_min);
     return 2;
   }
   if (a.fit_modes < 1 || a.fit_modes > 64) {
     std::fprintf(stderr, "error: --fit-modes %d: must lie in [1, 64]\n", a.fit_modes);
     return 2;
   }
-  if (a.sprung && a.to_failure && !a.contacts) {
+  if (a.o.platens == bd::diametral_compression_options::platen_kind::sprung && a.to_failure && !a.contacts) {
     std::fprintf(stderr, "error: --sprung-platens with --to-failure needs --contacts (a loaded particle that loses its "
                          "beams would otherwise be pushed through the tablet)\n");
     return 2;
@@ -760,8 +839,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: --bond-reach %g: must be > 0 with --min-bonds %d\n", a.o.bond_reach, a.o.min_bonds);
     return 2;
   }
-  if (!explicit_beam && (a.dim == 2 || a.dim == 3)) {
-    const auto& pc = beamdem::calibration::reference_table(a.dim).packing;
+  if (!explicit_beam && fallback) {
+    const auto& pc = fallback->packing;
     if (a.o.Z > 0 && std::abs(a.o.Z - pc.Z) > 1e-9)
       std::fprintf(stderr,
                    "note: --Z %g: the beams keep the calibration made at Z = %g (E_mu, r_mu); the normalised "
@@ -772,7 +851,13 @@ int main(int argc, char** argv) {
                    "note: --min-bonds %d: the beams keep the calibration made with %d (E_mu, r_mu); the "
                    "normalised stresses do not depend on them, F and the tablet's modulus do\n",
                    a.o.min_bonds, pc.min_bonds);
+    if (std::abs(run_packing.compress_phi - pc.compress_phi) > 1e-9 || std::abs(run_packing.phi - pc.phi) > 1e-9)
+      std::fprintf(stderr,
+                   "note: no calibration is shipped for this packing (%s); the beams keep the one of (%s); "
+                   "the normalised stresses do not depend on them, F and the tablet's modulus do\n",
+                   run_packing.str().c_str(), pc.str().c_str());
   }
+  if (!explicit_beam && (cal_table || fallback)) a.calibration_packing = (cal_table ? cal_table : fallback)->packing.str();
   try {
     if (a.dim == 2) return a.single ? run<2, float>(a) : run<2, double>(a);
     if (a.dim == 3) return a.single ? run<3, float>(a) : run<3, double>(a);
