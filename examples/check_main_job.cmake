@@ -263,6 +263,13 @@ if(rc EQUAL 0 OR NOT err MATCHES "--solver cholesky: must be fire or direct")
   message(FATAL_ERROR "--solver cholesky should be refused; got status ${rc}: ${err}")
 endif()
 
+# a dimension other than 2 or 3 is refused before anything else (it used to reach the
+# calibration lookup with no table)
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --dim 4 --out ${OUT}/bad
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--dim 4: must be 2 or 3")
+  message(FATAL_ERROR "--dim 4 should be refused with status 2; got status ${rc}: ${err}")
+endif()
 # a contact half-angle floor outside (0, 1.5) rad is refused before packing
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --alpha-min 0 --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -666,6 +666,17 @@ int run(const args& a) {
   return 0;
 }
 
+/// The shipped table the beams of packing `pd` come from: its own, else that of the same
+/// packing at the default Z and densification, else the dimension's reference table.
+const beamdem::calibration::table& calibration_table(const beamdem::calibration::packing_description& pd) {
+  namespace cal = beamdem::calibration;
+  if (const cal::table* t = cal::shipped_table(pd)) return *t;
+  auto p = cal::packing_description::reference(pd.dim);
+  p.phi = pd.phi, p.compress_phi = pd.compress_phi;
+  if (const cal::table* t = cal::shipped_table(p)) return *t;
+  return cal::reference_table(pd.dim);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -673,6 +684,10 @@ int main(int argc, char** argv) {
   args a;
   a.full = cl.has("full");
   a.dim = static_cast<int>(cl.get_int("dim", a.full ? 3 : 2));
+  if (a.dim != 2 && a.dim != 3) {
+    std::fprintf(stderr, "error: --dim %d: must be 2 or 3\n", a.dim);
+    return 2;
+  }
   a.o.R = cl.get("R", 0.02);
   a.o.h = cl.get("h", 0.016);
   a.o.lambda = cl.get("lambda", 0.0);
@@ -710,55 +725,42 @@ int main(int argc, char** argv) {
     }
   }
   // beam parameters from the shipped calibration of this run's packing, else of the
-  // dimension's reference packing with a note (calibration/reference_table.hpp,
+  // nearest shipped packing with a note (calibration_table; calibration/reference_table.hpp,
   // docs/calibration.md), unless given explicitly
   const double E_M = cl.get("E_M", 5.1e9), nu_M = cl.get("nu_M", 0.24);
   const bool explicit_beam = cl.has("E_mu") || cl.has("r_mu");
-  double E_mu_cal = 0, r_mu_cal = 0;
-  beamdem::calibration::packing_description run_packing;
-  const beamdem::calibration::table* cal_table = nullptr;
-  if (a.dim == 2 || a.dim == 3) {
-    run_packing = beamdem::calibration::packing_description::reference(a.dim);
-    if (a.o.phi > 0) run_packing.phi = a.o.phi;
-    if (a.o.Z > 0) run_packing.Z = a.o.Z;
-    run_packing.min_bonds = a.o.min_bonds;
-    run_packing.compress_phi = a.o.compress_phi;
-    cal_table = beamdem::calibration::shipped_table(run_packing);
-  }
-  // without a table of its own: the shipped table of the same packing at the default Z
-  // and densification, else the dimension's reference table (a note below says which)
-  const beamdem::calibration::table* fallback = nullptr;
-  if (!cal_table && (a.dim == 2 || a.dim == 3)) {
-    auto p = beamdem::calibration::packing_description::reference(a.dim);
-    p.phi = run_packing.phi, p.compress_phi = run_packing.compress_phi;
-    fallback = beamdem::calibration::shipped_table(p);
-    if (!fallback) fallback = &beamdem::calibration::reference_table(a.dim);
-  }
-  try {
-    const auto bp = beamdem::calibration::calibrate(E_M, nu_M, cal_table ? *cal_table : *fallback);
-    E_mu_cal = bp.E_mu;
-    r_mu_cal = bp.r_mu;
-  } catch (const beamdem::error& e) {
-    if (!explicit_beam) {
-      std::fprintf(stderr, "%s\n", e.what());
-      return 2;
+  auto run_packing = beamdem::calibration::packing_description::reference(a.dim);
+  if (a.o.phi > 0) run_packing.phi = a.o.phi;
+  if (a.o.Z > 0) run_packing.Z = a.o.Z;
+  run_packing.min_bonds = a.o.min_bonds;
+  run_packing.compress_phi = a.o.compress_phi;
+  const auto& cal_table = calibration_table(run_packing);
+  // (E_mu, r_mu) from table t, the options overriding; false if t cannot reach nu_M and
+  // the beams are not given (the error is printed unless quiet)
+  auto beams_from = [&](const beamdem::calibration::table& t, double& E_mu, double& r_mu, bool quiet) {
+    double E_cal = 0, r_cal = 0;
+    try {
+      const auto bp = beamdem::calibration::calibrate(E_M, nu_M, t);
+      E_cal = bp.E_mu, r_cal = bp.r_mu;
+    } catch (const beamdem::error& e) {
+      if (!explicit_beam) {
+        if (!quiet) std::fprintf(stderr, "%s\n", e.what());
+        return false;
+      }
     }
-  }
-  a.o.E_mu = cl.get("E_mu", E_mu_cal);
-  a.o.r_mu = cl.get("r_mu", r_mu_cal);
+    E_mu = cl.get("E_mu", E_cal), r_mu = cl.get("r_mu", r_cal);
+    return true;
+  };
+  if (!beams_from(cal_table, a.o.E_mu, a.o.r_mu, false)) return 2;
+  if (!explicit_beam) a.calibration_packing = cal_table.packing.str();
   if (a.dim == 2 && !cl.has("compress-phi") && a.o.compress_phi > 0) {
-    a.plain_fallback.set = true;
-    a.plain_fallback.E_mu = a.o.E_mu, a.plain_fallback.r_mu = a.o.r_mu;
+    // the default deflated packing may jam in a small disc: the beams of the straight one
+    // (none if its table cannot reach nu_M: the jam is then the error)
     auto pp = run_packing;
     pp.compress_phi = 0;
-    const auto* t = beamdem::calibration::shipped_table(pp);
-    if (!t) t = &beamdem::calibration::reference_table(2);
-    try {
-      const auto bp = beamdem::calibration::calibrate(E_M, nu_M, *t);
-      a.plain_fallback.E_mu = cl.get("E_mu", bp.E_mu), a.plain_fallback.r_mu = cl.get("r_mu", bp.r_mu);
-      if (!explicit_beam) a.plain_fallback.calibration = t->packing.str();
-    } catch (const beamdem::error&) {  // explicit beams outside the table's range: kept as given
-    }
+    const auto& t = calibration_table(pp);
+    a.plain_fallback.set = beams_from(t, a.plain_fallback.E_mu, a.plain_fallback.r_mu, true);
+    if (a.plain_fallback.set && !explicit_beam) a.plain_fallback.calibration = t.packing.str();
   }
   a.o.seed = static_cast<std::uint64_t>(cl.get_int("seed", 1));
   a.out = cl.get("out", a.out);
@@ -839,8 +841,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: --bond-reach %g: must be > 0 with --min-bonds %d\n", a.o.bond_reach, a.o.min_bonds);
     return 2;
   }
-  if (!explicit_beam && fallback) {
-    const auto& pc = fallback->packing;
+  if (!explicit_beam && !cal_table.packing.matches(run_packing, 1e-9)) {
+    const auto& pc = cal_table.packing;
     if (a.o.Z > 0 && std::abs(a.o.Z - pc.Z) > 1e-9)
       std::fprintf(stderr,
                    "note: --Z %g: the beams keep the calibration made at Z = %g (E_mu, r_mu); the normalised "
@@ -857,7 +859,6 @@ int main(int argc, char** argv) {
                    "the normalised stresses do not depend on them, F and the tablet's modulus do\n",
                    run_packing.str().c_str(), pc.str().c_str());
   }
-  if (!explicit_beam && (cal_table || fallback)) a.calibration_packing = (cal_table ? cal_table : fallback)->packing.str();
   try {
     if (a.dim == 2) return a.single ? run<2, float>(a) : run<2, double>(a);
     if (a.dim == 3) return a.single ? run<3, float>(a) : run<3, double>(a);

@@ -7,7 +7,8 @@
 //   sample (calibration::make_sample), the bulk of a large tablet.
 //   2D deflated (deflated_table_2d): the same, packed to 0.835 and deflated to 0.82
 //   (pack_options::compress_phi), the main job's 2D packing
-//   (docs/diametral-compression.md, "Packing voids").
+//   (docs/packing.md, "Compress, then deflate"; docs/calibration.md, "The deflated 2D
+//   packing").
 //
 // Each row: r_mu, then mean and standard deviation over the seeds of nu_M and E_M / E_mu,
 // each sample's value being the mean of tension along every axis (3 in 3D, 2 in 2D),
