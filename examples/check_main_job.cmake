@@ -1,7 +1,9 @@
 # ctest example_diametral_compression: runs the main job (EXE) on small tablets in OUT and
-# checks what scripts rely on. The halo sweep must reproduce, at the default halo, exactly
-# the reading the summary reports (same equilibrium, same estimator); the closed form
-# averaged over a larger halo must move away from the point value in the known direction.
+# checks what scripts rely on. The summary's headline keys (sigma_*_center, K0, K1) are
+# the reading --reading names: the Michell fit by default, the halo with --reading halo.
+# The halo sweep must reproduce, at the default halo, exactly the halo reading (*_halo:
+# same equilibrium, same estimator); the closed form averaged over a larger halo must move
+# away from the point value in the known direction.
 cmake_minimum_required(VERSION 3.20)
 
 function(run_job name)
@@ -60,7 +62,7 @@ foreach(key dim particles bonds lambda F sigma_xx_center sigma_yy_center sigma_x
 endforeach()
 index_of(halo_sweep_ratio 0.08 i)
 foreach(k sigma_xx_center sigma_yy_center)
-  string(JSON main GET "${js}" ${k})
+  string(JSON main GET "${js}" ${k}_halo)
   string(JSON swept GET "${js}" halo_sweep_${k} ${i})
   expect_same("disc: halo_sweep_${k} at 0.08" "${swept}" "${main}")
   string(JSON main GET "${js}" ${k}_theory_halo)
@@ -74,6 +76,16 @@ string(JSON fitted GET "${js}" sigma_yy_center_fit_theory)
 string(JSON dem ERROR_VARIABLE e GET "${js}" sigma_xx_center_fit)
 if(e)
   message(FATAL_ERROR "disc: summary.json lacks sigma_xx_center_fit")
+endif()
+# the headline keys are the fit's by default
+string(JSON reading GET "${js}" reading)
+foreach(k sigma_xx_center sigma_yy_center)
+  string(JSON headline GET "${js}" ${k})
+  string(JSON by_fit GET "${js}" ${k}_fit)
+  expect_same("disc: ${k} (reading ${reading}) against ${k}_fit" "${headline}" "${by_fit}")
+endforeach()
+if(NOT reading STREQUAL "fit")
+  message(FATAL_ERROR "disc: reading ${reading} (expected fit, the default)")
 endif()
 to_micro("${arc}" a_u)
 to_micro("${fitted}" f_u)
@@ -111,8 +123,18 @@ if(NOT large GREATER small)
   message(FATAL_ERROR "disc: Hondros averaged over 0.2 R (${large}) should exceed over 0.05 R (${small})")
 endif()
 
-# 3D with a hole, radius and height sweeps containing the defaults (0.1 a, 0.8 h)
-run_job(ring3d --dim 3 --particles 3000 --lambda 0.4 --halo-sweep 0.1,0.3 --halo-height-sweep 0.4,0.8)
+# 3D with a hole, radius and height sweeps containing the defaults (0.1 a, 0.8 h); the
+# headline K0, K1 read through the halo (--reading halo)
+run_job(ring3d --dim 3 --particles 3000 --lambda 0.4 --halo-sweep 0.1,0.3 --halo-height-sweep 0.4,0.8 --reading halo)
+string(JSON reading GET "${js}" reading)
+if(NOT reading STREQUAL "halo")
+  message(FATAL_ERROR "ring3d: reading ${reading} (expected halo, as asked)")
+endif()
+foreach(k K0 K1)
+  string(JSON main GET "${js}" ${k})
+  string(JSON halo GET "${js}" ${k}_halo)
+  expect_same("ring3d: ${k} (--reading halo) against ${k}_halo" "${main}" "${halo}")
+endforeach()
 foreach(list halo_sweep halo_height_sweep)
   if(list STREQUAL halo_sweep)
     index_of(${list}_ratio 0.1 i)
@@ -120,7 +142,7 @@ foreach(list halo_sweep halo_height_sweep)
     index_of(${list}_ratio 0.8 i)
   endif()
   foreach(k K0 K1)
-    string(JSON main GET "${js}" ${k})
+    string(JSON main GET "${js}" ${k}_halo)
     string(JSON swept GET "${js}" ${list}_${k} ${i})
     expect_same("ring3d: ${list}_${k} at the default halo" "${swept}" "${main}")
   endforeach()
@@ -158,10 +180,10 @@ foreach(k K0 K1)
     message(FATAL_ERROR "ring3d: the ring through the hole-edge fit, ${k} = ${fitted}, is not within 1e-3 of its point value ${point}")
   endif()
 endforeach()
-foreach(bad "--fit-outer;0.3" "--fit-modes;0")
+foreach(bad "--fit-outer;0.3" "--fit-modes;0" "--reading;median")
   execute_process(COMMAND ${EXE} --no-plot --no-vtk --lambda 0.4 ${bad} --out ${OUT}/bad
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc EQUAL 0 OR NOT err MATCHES "must lie in")
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "must lie in|must be fit or halo")
     message(FATAL_ERROR "${bad} should be refused with its limit; got status ${rc}: ${err}")
   endif()
 endforeach()

@@ -69,6 +69,9 @@ w("`threads` in each JSON), including packing and relaxation.")
 w("Every 2D run here uses the main job's 2D defaults of before session 21 (FIRE, the")
 w("straight packing, alpha >= 0.05, the centre's fit over 0.6 R), which the script pins;")
 w('the current 2D defaults are measured in the section "The 2D defaults" near the end.')
+w("Every run, 2D and 3D, passes `--reading halo`: its summary's centre values and K0, K1")
+w("are the halo readings. The main job's default reading is the Michell fit")
+w('(docs/diametral-compression.md, "Which reading"), tabulated in "The Michell fit" below.')
 w("")
 
 # ---- particle count, no hole

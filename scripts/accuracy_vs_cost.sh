@@ -30,13 +30,16 @@ mkdir -p "$out"
 # The 2D runs keep the settings their tables were measured with, the 2D defaults before
 # session 21: FIRE, the straight packing, alpha >= 0.05, the centre's fit over 0.6 R. The
 # current 2D defaults are measured in docs/diametral-compression.md, "The 2D defaults".
+# Every run, 2D and 3D, puts the halo readings in the summary's sigma_*_center, K0, K1
+# (--reading halo), as these tables were measured; the main job's default reading is the
+# Michell fit (docs/diametral-compression.md, "Which reading").
 old2d="--solver fire --compress-phi 0 --alpha-min 0.05"
 run() {  # name, options...; a run whose JSON exists is kept (delete OUT_DIR to redo all)
   name=$1; shift
   [ -f "$out/$name.json" ] && return 0
   case " $* " in
-    *" --dim 3 "* | *" --full "*) pre= ;;
-    *) pre="$old2d --fit-outer 0" ;;
+    *" --dim 3 "* | *" --full "*) pre="--reading halo" ;;
+    *) pre="$old2d --fit-outer 0 --reading halo" ;;
   esac
   # shellcheck disable=SC2086
   "$exe" --no-plot --no-vtk --out "$out/$name.d" --json "$out/$name.json" $pre "$@" > "$out/$name.log" 2>&1 ||

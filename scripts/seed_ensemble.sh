@@ -37,8 +37,10 @@ sweep=${HALO_SWEEP:-}
 # The runs keep the settings this script's tables were measured with, the 2D defaults
 # before session 21 (FIRE, the straight packing, alpha >= 0.05, the library's fit region);
 # they are also the 3D defaults. The current 2D defaults: docs/diametral-compression.md,
-# "The 2D defaults".
-pinned="--solver fire --alpha-min 0.05 --fit-outer 0"
+# "The 2D defaults". --reading halo: the summary's sigma_*_center, K0, K1 are the halo
+# readings these tables were made of (the main job's default reading is the Michell fit;
+# docs/diametral-compression.md, "Which reading").
+pinned="--solver fire --alpha-min 0.05 --fit-outer 0 --reading halo"
 exe="$build/examples/diametral_compression"
 [ -x "$exe" ] || { echo "seed_ensemble.sh: $exe not built (tools/test builds it)" >&2; exit 1; }
 mkdir -p "$out"

@@ -69,6 +69,10 @@ const char* usage =
     "                   X = 0.8 in 2D without a hole, else lambda + 0.6 (1 - lambda); 0:\n"
     "                   that second, the library's)\n"
     "  --fit-modes N    Michell modes n = 2, 4, ..., 2N of that fit (default 8)\n"
+    "  --reading R      which estimator the summary's sigma_xx_center, sigma_yy_center,\n"
+    "                   K0 and K1 report: fit (the Michell fit above, the default) or\n"
+    "                   halo (the halo of --halo); both are always written as *_fit and\n"
+    "                   *_halo (docs/diametral-compression.md, \"Which reading\")\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
     "  --compress-phi C pack to fraction C > phi, then shrink the radii to phi: a\n"
@@ -144,6 +148,7 @@ struct args {
   double halo = 0, halo_height = 0.8;
   double fit_outer = 0;  ///< Michell fit: r_out / R (0: the library default)
   int fit_modes = 8;     ///< Michell fit: modes
+  std::string reading = "fit";  ///< the estimator behind the summary's headline keys: fit or halo
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
@@ -452,7 +457,7 @@ int run(const args& a) {
     std::printf("    sigma_yy*  %9.4f   %9.4f       %9.4f      %9.4f      %+6.2f %%\n", s(1, 1), th.yy, thh.yy, 1.0,
                 100 * (s(1, 1) - 1));
     std::printf("    sigma_xy*  %9.4f   %9.4f       %9.4f      %9.4f\n", s(0, 1), th.xy, thh.xy, 0.0);
-    js.set("sigma_xx_center", s(0, 0)).set("sigma_yy_center", s(1, 1)).set("sigma_xy_center", s(0, 1));
+    js.set("sigma_xx_center_halo", s(0, 0)).set("sigma_yy_center_halo", s(1, 1)).set("sigma_xy_center_halo", s(0, 1));
     js.set("sigma_xx_center_theory", -3.0).set("sigma_yy_center_theory", 1.0);
     js.set("sigma_xx_center_theory_arc", th.xx).set("sigma_yy_center_theory_arc", th.yy);
     js.set("sigma_xx_center_theory_halo", thh.xx).set("sigma_yy_center_theory_halo", thh.yy);
@@ -473,7 +478,15 @@ int run(const args& a) {
     if (D == 2)
       std::printf("  (one 2D run scatters by 2 to 7 %% through the 0.08 R halo, by 0.6 to 1.1 %% through the fit:\n"
                   "   docs/diametral-compression.md, \"The 2D defaults\")\n");
-    js.set("sigma_xx_center_fit", sf.xx).set("sigma_yy_center_fit", sf.yy);
+    js.set("sigma_xx_center_fit", sf.xx).set("sigma_yy_center_fit", sf.yy).set("sigma_xy_center_fit", sf.xy);
+    // the headline keys: the reading --reading names (docs/diametral-compression.md, "Which reading")
+    const bool by_fit = a.reading == "fit";
+    const double rxx = by_fit ? sf.xx : s(0, 0), ryy = by_fit ? sf.yy : s(1, 1), rxy = by_fit ? sf.xy : s(0, 1);
+    js.set("reading", a.reading);
+    js.set("sigma_xx_center", rxx).set("sigma_yy_center", ryy).set("sigma_xy_center", rxy);
+    std::printf("  reading      sigma_xx* = %.4f, sigma_yy* = %.4f (%s) against -3, +1: %+.2f %%, %+.2f %%\n", rxx, ryy,
+                by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit",
+                100 * (rxx + 3) / 3, 100 * (ryy - 1));
     js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
     js.set("fit_particles", static_cast<long long>(fit.particles));
@@ -496,7 +509,7 @@ int run(const args& a) {
                 K0 / K0h);
     std::printf("    K1  %8.3f (%7.3f, %7.3f)  %8.3f  %8.3f    %6.3f    %6.3f\n", K1, K1a, K1b, scf.K1, K1h, K1 / scf.K1,
                 K1 / K1h);
-    js.set("K0", K0).set("K1", K1).set("K0_theory", scf.K0).set("K1_theory", scf.K1);
+    js.set("K0_halo", K0).set("K1_halo", K1).set("K0_theory", scf.K0).set("K1_theory", scf.K1);
     js.set("K0_theory_halo", K0h).set("K1_theory_halo", K1h);
     js.set("K0_sides", std::vector<double>{K0a, K0b}).set("K1_sides", std::vector<double>{K1a, K1b});
     js.set("K_halo_particles", std::vector<double>{double(v[0].count), double(v[2].count)});
@@ -521,6 +534,13 @@ int run(const args& a) {
     std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0f, scf.K0, K0ft, K0f / scf.K0, K0f / K0ft);
     std::printf("    K1  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K1f, scf.K1, K1ft, K1f / scf.K1, K1f / K1ft);
     js.set("K0_fit", K0f).set("K1_fit", K1f).set("K0_fit_theory", K0ft).set("K1_fit_theory", K1ft);
+    // the headline keys: the reading --reading names (docs/diametral-compression.md, "Which reading")
+    const bool by_fit = a.reading == "fit";
+    const double rK0 = by_fit ? K0f : K0, rK1 = by_fit ? K1f : K1;
+    js.set("reading", a.reading).set("K0", rK0).set("K1", rK1);
+    std::printf("  reading      K0 = %.3f, K1 = %.3f (%s) against the ring %.3f, %.3f: %+.2f %%, %+.2f %%\n", rK0, rK1,
+                by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit",
+                scf.K0, scf.K1, 100 * (rK0 / scf.K0 - 1), 100 * (rK1 / scf.K1 - 1));
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
     js.set("fit_particles", static_cast<long long>(fit.particles));
     const int fewest = std::min({v[0].count, v[1].count, v[2].count, v[3].count});
@@ -703,6 +723,7 @@ int main(int argc, char** argv) {
   a.fit_outer = cl.get("fit-outer", a.dim == 2 && a.o.lambda == 0 ? 0.8 : 0.0);
   a.o.alpha_min = cl.get("alpha-min", a.dim == 2 ? 0.025 : 0.05);
   a.fit_modes = static_cast<int>(cl.get_int("fit-modes", a.fit_modes));
+  a.reading = cl.get("reading", a.reading);
   a.o.alpha = cl.get("alpha", 0.0);
   a.o.phi = cl.get("phi", 0.0);
   a.o.compress_phi = cl.get("compress-phi", a.dim == 2 && !cl.has("phi") ? 0.835 : 0.0);
@@ -786,6 +807,10 @@ int main(int argc, char** argv) {
                    x * base, a.o.R);
       return 2;
     }
+  }
+  if (a.reading != "fit" && a.reading != "halo") {
+    std::fprintf(stderr, "error: --reading %s: must be fit or halo\n", a.reading.c_str());
+    return 2;
   }
   if (cl.has("fit-outer") && a.fit_outer != 0 && !(a.fit_outer > a.o.lambda && a.fit_outer < 1)) {
     std::fprintf(stderr, "error: --fit-outer %g: r_out / R must lie in (lambda, 1) = (%g, 1), or be 0 (the library's region)\n", a.fit_outer, a.o.lambda);
