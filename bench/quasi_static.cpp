@@ -1,5 +1,7 @@
 // bench/quasi_static.cpp: the two quasi-static paths of the diametral compression scene on
-// the same 2D discs (the main job's default parameters, seed 1):
+// the same 2D discs (seed 1; the straight packing to phi 0.82 with alpha >= 0.05 and its
+// beams, the main job's 2D settings before session 21, which the table in docs/ was
+// measured on; the main job now deflates from 0.835 and takes alpha >= 0.025):
 //
 //   fire_2d_double/<N>         solve() with FIRE (integrate/relax.hpp) to the main job's
 //                              tolerance 1e-4
@@ -31,7 +33,7 @@ diametral_compression<Sp>& test(long n, solver_kind k) {
   if (!t) {
     diametral_compression_options o;
     o.particles = n;
-    const auto bp = calibration::calibrate(5.1e9, 0.24, calibration::reference_table(2));  // as the main job
+    const auto bp = calibration::calibrate(5.1e9, 0.24, calibration::reference_table(2));  // the straight packing's beams
     o.E_mu = bp.E_mu;
     o.r_mu = bp.r_mu;
     o.solver = k;
