@@ -445,6 +445,9 @@ int run(const args& a) {
   js.set("energy_ratio", res.elastic_energy / res.work);
   js.set("precision", std::is_same_v<T, float> ? "float" : "double").set("strain", o.strain).set("tolerance", o.tolerance);
 
+  // the estimator behind the summary's headline keys (docs/diametral-compression.md, "Which reading")
+  const bool by_fit = a.reading == "fit";
+  const char* reading_label = by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit";
   if (!with_hole) {
     const auto c = halo.at(point(0, 0));
     const auto s = star(c);
@@ -479,13 +482,12 @@ int run(const args& a) {
       std::printf("  (one 2D run scatters by 2 to 7 %% through the 0.08 R halo, by 0.6 to 1.1 %% through the fit:\n"
                   "   docs/diametral-compression.md, \"The 2D defaults\")\n");
     js.set("sigma_xx_center_fit", sf.xx).set("sigma_yy_center_fit", sf.yy).set("sigma_xy_center_fit", sf.xy);
-    // the headline keys: the reading --reading names (docs/diametral-compression.md, "Which reading")
-    const bool by_fit = a.reading == "fit";
+    // the headline keys: the reading --reading names
     const double rxx = by_fit ? sf.xx : s(0, 0), ryy = by_fit ? sf.yy : s(1, 1), rxy = by_fit ? sf.xy : s(0, 1);
     js.set("reading", a.reading);
     js.set("sigma_xx_center", rxx).set("sigma_yy_center", ryy).set("sigma_xy_center", rxy);
     std::printf("  reading      sigma_xx* = %.4f, sigma_yy* = %.4f (%s) against -3, +1: %+.2f %%, %+.2f %%\n", rxx, ryy,
-                by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit",
+                reading_label,
                 100 * (rxx + 3) / 3, 100 * (ryy - 1));
     js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
@@ -493,7 +495,7 @@ int run(const args& a) {
     if (c.count < 10)
       std::fprintf(stderr,
                    "warning: the centre halo holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
-                   "the centre stresses measure the particles, not the field; use a larger --halo or more --particles\n",
+                   "its centre stresses (sigma_*_center_halo) measure the particles, not the field; use a larger --halo or more --particles\n",
                    c.count, R_h, test.mean_diameter());
   } else {
     // K0 at (+-a, 0), K1 at (0, +-a): the two symmetric points are averaged.
@@ -534,12 +536,11 @@ int run(const args& a) {
     std::printf("    K0  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K0f, scf.K0, K0ft, K0f / scf.K0, K0f / K0ft);
     std::printf("    K1  %8.3f                      %8.3f  %8.3f    %6.3f    %6.3f\n", K1f, scf.K1, K1ft, K1f / scf.K1, K1f / K1ft);
     js.set("K0_fit", K0f).set("K1_fit", K1f).set("K0_fit_theory", K0ft).set("K1_fit_theory", K1ft);
-    // the headline keys: the reading --reading names (docs/diametral-compression.md, "Which reading")
-    const bool by_fit = a.reading == "fit";
+    // the headline keys: the reading --reading names
     const double rK0 = by_fit ? K0f : K0, rK1 = by_fit ? K1f : K1;
     js.set("reading", a.reading).set("K0", rK0).set("K1", rK1);
     std::printf("  reading      K0 = %.3f, K1 = %.3f (%s) against the ring %.3f, %.3f: %+.2f %%, %+.2f %%\n", rK0, rK1,
-                by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit",
+                reading_label,
                 scf.K0, scf.K1, 100 * (rK0 / scf.K0 - 1), 100 * (rK1 / scf.K1 - 1));
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
     js.set("fit_particles", static_cast<long long>(fit.particles));
@@ -547,7 +548,7 @@ int run(const args& a) {
     if (fewest < 10)
       std::fprintf(stderr,
                    "warning: a halo at the hole edge holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
-                   "K0 and K1 measure the particles, not the field; use a larger --halo or more --particles\n",
+                   "its K0 and K1 (K0_halo, K1_halo) measure the particles, not the field; use a larger --halo or more --particles\n",
                    fewest, R_h, test.mean_diameter());
   }
 
