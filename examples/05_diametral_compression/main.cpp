@@ -448,6 +448,7 @@ int run(const args& a) {
   // the estimator behind the summary's headline keys (docs/diametral-compression.md, "Which reading")
   const bool by_fit = a.reading == "fit";
   const char* reading_label = by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit";
+  js.set("reading", a.reading);
   if (!with_hole) {
     const auto c = halo.at(point(0, 0));
     const auto s = star(c);
@@ -484,11 +485,9 @@ int run(const args& a) {
     js.set("sigma_xx_center_fit", sf.xx).set("sigma_yy_center_fit", sf.yy).set("sigma_xy_center_fit", sf.xy);
     // the headline keys: the reading --reading names
     const double rxx = by_fit ? sf.xx : s(0, 0), ryy = by_fit ? sf.yy : s(1, 1), rxy = by_fit ? sf.xy : s(0, 1);
-    js.set("reading", a.reading);
     js.set("sigma_xx_center", rxx).set("sigma_yy_center", ryy).set("sigma_xy_center", rxy);
     std::printf("  reading      sigma_xx* = %.4f, sigma_yy* = %.4f (%s) against -3, +1: %+.2f %%, %+.2f %%\n", rxx, ryy,
-                reading_label,
-                100 * (rxx + 3) / 3, 100 * (ryy - 1));
+                reading_label, 100 * (rxx + 3) / 3, 100 * (ryy - 1));
     js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
     js.set("fit_particles", static_cast<long long>(fit.particles));
@@ -538,10 +537,9 @@ int run(const args& a) {
     js.set("K0_fit", K0f).set("K1_fit", K1f).set("K0_fit_theory", K0ft).set("K1_fit_theory", K1ft);
     // the headline keys: the reading --reading names
     const double rK0 = by_fit ? K0f : K0, rK1 = by_fit ? K1f : K1;
-    js.set("reading", a.reading).set("K0", rK0).set("K1", rK1);
+    js.set("K0", rK0).set("K1", rK1);
     std::printf("  reading      K0 = %.3f, K1 = %.3f (%s) against the ring %.3f, %.3f: %+.2f %%, %+.2f %%\n", rK0, rK1,
-                reading_label,
-                scf.K0, scf.K1, 100 * (rK0 / scf.K0 - 1), 100 * (rK1 / scf.K1 - 1));
+                reading_label, scf.K0, scf.K1, 100 * (rK0 / scf.K0 - 1), 100 * (rK1 / scf.K1 - 1));
     js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
     js.set("fit_particles", static_cast<long long>(fit.particles));
     const int fewest = std::min({v[0].count, v[1].count, v[2].count, v[3].count});
