@@ -34,6 +34,15 @@ if(BEAMDEM_OPENMP)
   target_link_libraries(beamdem INTERFACE OpenMP::OpenMP_CXX)
 endif()
 
+# Optional solver backends, each an INTERFACE target when its library is on the machine
+# (tools/ensure-deps --solvers installs them); the default build needs none of them.
+include(cmake/beamdemCholmod.cmake)
+if(beamdem_cholmod_FOUND)
+  message(STATUS "beamdem: CHOLMOD found, component cholmod (solvers/cholmod.hpp) on")
+else()
+  message(STATUS "beamdem: CHOLMOD not found (Debian libsuitesparse-dev; tools/ensure-deps --solvers), component cholmod off")
+endif()
+
 install(TARGETS beamdem EXPORT beamdemTargets)
 install(DIRECTORY include/beamdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT beamdemTargets NAMESPACE beamdem::
@@ -44,6 +53,7 @@ configure_package_config_file(cmake/beamdemConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/beamdemConfig.cmake ${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
+              cmake/beamdemCholmod.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/beamdem)
 
 # Warnings and flags for our own targets (not propagated to users).

@@ -12,6 +12,21 @@ foreach(src ${beamdem_examples})
   target_link_libraries(${name} PRIVATE beamdem_dev)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# The main job's --solver cholmod: one unit of its own, on CHOLMOD where the optional
+# component is found (so finding it later rebuilds that unit alone), else a stub that says
+# how to get it.
+set(dc_dir ${CMAKE_CURRENT_SOURCE_DIR}/05_diametral_compression)
+if(TARGET beamdem::cholmod)
+  add_library(diametral_compression_cholmod OBJECT ${dc_dir}/cholmod/on.cpp)
+  target_link_libraries(diametral_compression_cholmod PRIVATE beamdem_dev beamdem::cholmod)
+  # the libraries only: CHOLMOD's include path on the other units would rebuild them all
+  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_CHOLMOD_LIBRARY} ${BEAMDEM_SUITESPARSECONFIG_LIBRARY})
+else()
+  add_library(diametral_compression_cholmod OBJECT ${dc_dir}/cholmod/off.cpp)
+  target_link_libraries(diametral_compression_cholmod PRIVATE beamdem_dev)
+endif()
+target_include_directories(diametral_compression_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_sources(diametral_compression PRIVATE $<TARGET_OBJECTS:diametral_compression_cholmod>)
 
 if(BEAMDEM_BUILD_TESTS)
   # The main job end to end on small tablets: exit status, summary.json keys, the halo

@@ -14,6 +14,9 @@ endif()
 file(GLOB_RECURSE beamdem_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest)/")
 list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# Tests of optional components, built where the component is found, labelled optional
+# (.ci/run runs them after tools/ensure-deps --solvers).
+list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/solvers/cholmod.cpp)
 foreach(src ${beamdem_test_sources})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})
@@ -26,6 +29,14 @@ foreach(src ${beamdem_test_sources})
   endif()
   add_test(NAME ${name} COMMAND test_${name})
 endforeach()
+
+if(TARGET beamdem::cholmod)
+  add_executable(test_solvers_cholmod solvers/cholmod.cpp $<TARGET_OBJECTS:beamdem_catch_main>)
+  target_link_libraries(test_solvers_cholmod PRIVATE beamdem_dev beamdem::cholmod Catch2::Catch2)
+  target_include_directories(test_solvers_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME solvers_cholmod COMMAND test_solvers_cholmod)
+  set_tests_properties(solvers_cholmod PROPERTIES LABELS optional)
+endif()
 
 # io/vtp.hpp compresses with zlib only when built with BEAMDEM_WITH_ZLIB (an optional
 # dependency of the user's choice); test that path when zlib is on the machine.
@@ -61,6 +72,8 @@ endif()
 
 # Every public header compiles on its own: one generated translation unit per header.
 file(GLOB_RECURSE beamdem_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/beamdem/*.hpp)
+# the optional components' headers: checked by their own tests where the component is found
+list(REMOVE_ITEM beamdem_headers ${PROJECT_SOURCE_DIR}/include/beamdem/solvers/cholmod.hpp)
 set(header_tus "")
 foreach(h ${beamdem_headers})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/include ${h})

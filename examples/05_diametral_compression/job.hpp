@@ -11,6 +11,7 @@
 #include <beamdem/scenes/presets.hpp>
 
 #include <algorithm>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -31,6 +32,7 @@ struct args {
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
   std::string criterion = "beam";
+  std::string backend = "eigen";  ///< --solver cholmod: the direct path's linear solver backend
   long stop_after = 0;
   int smoothing = 3;
   std::string out = "out/diametral_compression", json;
@@ -71,9 +73,16 @@ private:
 /// Packs and bonds the test (presets::build) and prints what it built (scene.hpp).
 template <class Sp>
 std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::build_report<typename Sp::scalar>& rep);
-/// Solves the test to equilibrium with a progress bar and prints the balance (scene.hpp).
+/// Solves the test to equilibrium with a progress bar and prints the balance (scene.hpp);
+/// backend "cholmod" runs the direct path on solvers/cholmod.hpp (when built with it).
 template <class Sp>
-bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test);
+bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, const std::string& backend);
+
+/// The direct path on CHOLMOD (cholmod/on.cpp where the component is found, else
+/// cholmod/off.cpp, which says how to get it): the one unit that needs CHOLMOD's headers.
+template <class Sp>
+bd::diametral_compression_result solve_on_cholmod(bd::diametral_compression<Sp>& test,
+                                                  const std::function<void(const bd::relax_progress&)>& progress);
 
 /// The test, packed, solved and read (run.hpp); 0 on success.
 template <int D, class T>

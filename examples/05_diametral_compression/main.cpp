@@ -84,7 +84,9 @@ const char* usage =
     "  --solver S       quasi-static path: direct (Newton on a sparse LDLT factor of the\n"
     "                   bonds' tangent stiffness, integrate/direct_static.hpp: 2D runs in\n"
     "                   seconds, memory grows with the factor; JSON direct_*; the 2D\n"
-    "                   default) or fire (FIRE relaxation, the 3D default)\n"
+    "                   default), cholmod (the same on CHOLMOD's supernodal Cholesky,\n"
+    "                   solvers/cholmod.hpp, when built with it) or fire (FIRE\n"
+    "                   relaxation, the 3D default)\n"
     "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
     "  --nu_M nu        material Poisson ratio (default 0.24)\n"
     "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
@@ -150,11 +152,11 @@ int parse_preset(examples::cli& cl, bd::presets::preset& p, bool full) {
   o.max_steps = cl.get_int("max-steps", o.max_steps, 1, 1000000000000LL);
   using solver = bd::diametral_compression_options::solver_kind;
   const std::string sv = cl.get("solver", std::string(o.solver == solver::direct ? "direct" : "fire"));
-  if (sv != "direct" && sv != "fire") {
-    std::fprintf(stderr, "error: --solver %s: must be fire or direct\n", sv.c_str());
+  if (sv != "direct" && sv != "fire" && sv != "cholmod") {
+    std::fprintf(stderr, "error: --solver %s: must be fire, direct or cholmod\n", sv.c_str());
     return 2;
   }
-  o.solver = sv == "direct" ? solver::direct : solver::fire;
+  o.solver = sv == "fire" ? solver::fire : solver::direct;
   p.beams.E_M = cl.get_positive("E_M", p.beams.E_M), p.beams.nu_M = cl.get("nu_M", p.beams.nu_M, range::open(-1, 0.5));
   if (cl.has("E_mu")) p.beams.E_mu = cl.get_positive("E_mu", 0.0);
   if (cl.has("r_mu")) p.beams.r_mu = cl.get_positive("r_mu", 0.0);
@@ -236,6 +238,7 @@ int main(int argc, char** argv) {
   a.full = cl.has("full");
   bd::presets::preset p;
   if (const int rc = parse_preset(cl, p, a.full)) return rc;
+  a.backend = cl.get("solver", std::string()) == "cholmod" ? "cholmod" : "eigen";
   // beam parameters from the shipped calibration of this run's packing, else of the
   // nearest shipped packing with a note (presets::calibrate; docs/calibration.md), unless given
   try {

@@ -64,11 +64,11 @@ void summary_of_test(bd::io::json_object& js, const bd::diametral_compression<Sp
   js.set("F", res.F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
   js.set("equilibrium_residual", res.residual).set("relax_steps", static_cast<long long>(res.steps));
   const bool direct = o.solver == bd::diametral_compression_options::solver_kind::direct;
-  js.set("solver", std::string(direct ? "direct" : "fire"));
+  js.set("solver", std::string(!direct ? "fire" : test.direct_report().solver == "cholmod_llt" ? "cholmod" : "direct"));
   js.set("platens", test.sprung() ? "sprung" : "rigid");
   if (direct) {
     const auto& dr = test.direct_report();
-    js.set("direct_dofs", static_cast<long long>(dr.dofs))
+    js.set("direct_backend", dr.solver).set("direct_dofs", static_cast<long long>(dr.dofs))
         .set("direct_factor_nonzeros", static_cast<long long>(dr.factor_nonzeros))
         .set("direct_assemble_seconds", dr.assemble_seconds)
         .set("direct_factor_seconds", dr.factor_seconds)
@@ -285,7 +285,7 @@ int run(const args& a) {
   const auto t_start = clock_type::now();
   bd::presets::build_report<T> rep;
   const auto test = pack<Sp>(a, rep);
-  const auto res = solve(*test);
+  const auto res = solve(*test, a.backend);
   const auto t_stress = clock_type::now();
   const bd::diametral_reader<Sp> rd(*test, res.F, a.ro());
   bd::io::json_object js;

@@ -32,24 +32,33 @@ std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::
 }
 
 template <class Sp>
-bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test) {
+bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, const std::string& backend) {
   const auto& o = test.options();
   progress_bar bar("relaxing");
   std::fflush(stdout);
-  const auto res = test.solve([&](const bd::relax_progress& pr) {
+  const auto show = [&](const bd::relax_progress& pr) {
     char extra[96];
     std::snprintf(extra, sizeof extra, "residual %.2e (target %.0e), %ld steps", pr.residual, o.tolerance, pr.steps);
     bar.update(pr.fraction, pr.seconds, extra);
-  });
+  };
+  bd::diametral_compression_result res;
+  if (backend == "cholmod") {
+    if constexpr (std::is_same_v<typename Sp::scalar, float>)
+      bd::detail::fail("--solver cholmod: double precision only (drop --float)");
+    else
+      res = solve_on_cholmod(test, show);
+  } else {
+    res = test.solve(show);
+  }
   bar.done();
   const bool direct = o.solver == bd::diametral_compression_options::solver_kind::direct;
   std::printf("  equilibrium  F = %.6g N, |F_left + F_right| / F = %.2e, residual / F = %.2e, %ld %s, %.1f s\n", res.F,
               res.balance, res.residual, res.steps, direct ? "Newton iterations" : "FIRE steps", res.seconds);
   if (direct) {
     const auto& dr = test.direct_report();
-    std::printf("               direct: %lld dofs, %lld + %lld nonzeros (K, L), assembly %.1f s, factor %.1f s, "
+    std::printf("               direct (%s): %lld dofs, %lld + %lld nonzeros (K, L), assembly %.1f s, factor %.1f s, "
                 "solves %.1f s, %lld floating particles tied\n",
-                static_cast<long long>(dr.dofs), static_cast<long long>(dr.matrix_nonzeros),
+                dr.solver.c_str(), static_cast<long long>(dr.dofs), static_cast<long long>(dr.matrix_nonzeros),
                 static_cast<long long>(dr.factor_nonzeros), dr.assemble_seconds, dr.factor_seconds, dr.solve_seconds,
                 static_cast<long long>(dr.floating));
   }

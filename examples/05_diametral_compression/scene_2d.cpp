@@ -2,4 +2,4 @@
 #include "scene.hpp"
 
 template std::unique_ptr<job::bd::diametral_compression<job::bd::space<2, double>>> job::pack<job::bd::space<2, double>>(const args&, bd::presets::build_report<double>&);
-template job::bd::diametral_compression_result job::solve(bd::diametral_compression<bd::space<2, double>>&);
+template job::bd::diametral_compression_result job::solve(bd::diametral_compression<bd::space<2, double>>&, const std::string&);

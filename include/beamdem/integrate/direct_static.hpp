@@ -9,8 +9,13 @@
 // h_x = cbrt(eps) L (L the bond's current length), a rotation by h_theta = cbrt(eps) rad
 // about a world axis, applied as the integrators turn orientations (q <- exp(h/2) q).
 // K is symmetrised and its lower triangle over the free degrees of freedom (inv_mass != 0
-// for translations, inv_inertia != 0 for rotations) is factorised once, by Eigen's
-// SimplicialLDLT with an AMD ordering. Each iteration then computes the scene's forces,
+// for translations, inv_inertia != 0 for rotations) is factorised once by a linear_solver
+// backend (solvers/linear_solver.hpp: eigen_ldlt by default, Eigen's SimplicialLDLT with an
+// AMD ordering; cholmod_llt, solvers/cholmod.hpp, when that component is used), which is
+// also given the free particles' rigid-body modes as the near-null space an algebraic
+// multigrid backend needs. A backend passed in keeps its factor: with reuse_factor a later
+// call skips the assembly and the factorisation and iterates on the factor it holds. Each
+// iteration then computes the scene's forces,
 // stops when the residual r = sqrt(sum_free |f_i|^2 + |t_i / R_i|^2) (as relax.hpp)
 // is below tolerance * force_scale, and otherwise moves the free particles by
 // du = K^-1 g (modified Newton: the tangent of the start state is reused, which converges
@@ -36,15 +41,16 @@
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
 #include <beamdem/integrate/relax.hpp>
+#include <beamdem/solvers/linear_solver.hpp>
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace beamdem {
@@ -56,6 +62,10 @@ struct direct_static_options {
   int max_iterations = 20; ///< Newton iterations (each one force evaluation and one solve)
   double floating_stiffness = 1e-8;  ///< tie of a floating particle's dofs / mean diagonal of K
   bool throw_if_not_converged = true;
+  /// With a backend that holds a factor (a second call with the same backend object):
+  /// iterate on that factor instead of assembling and factorising the tangent anew (modified
+  /// Newton from a tangent of an earlier, nearby state).
+  bool reuse_factor = false;
 };
 
 struct direct_static_result {
@@ -67,6 +77,8 @@ struct direct_static_result {
   double residual = 0;           ///< final relative residual r / force_scale
   bool converged = false;
   bool stalled = false;          ///< stopped after three iterations without progress
+  bool reused = false;           ///< iterated on the backend's earlier factor (reuse_factor)
+  std::string solver;            ///< the backend's name
   double assemble_seconds = 0, factor_seconds = 0, solve_seconds = 0;
 };
 
@@ -108,7 +120,7 @@ std::vector<std::int64_t> free_dofs(const particles<Sp>& p, std::int64_t& count)
 /// of the particles flagged in `tied` get a diagonal spring of tie times the mean diagonal
 /// (of the translation or rotation dofs).
 template <Space Sp, class Law>
-Eigen::SparseMatrix<double> bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
+sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
                                          const std::vector<std::int64_t>& dof, std::int64_t n_free,
                                          const std::vector<char>& tied = {}, double tie = 0) {
   using S = typename Sp::scalar;
@@ -180,7 +192,7 @@ Eigen::SparseMatrix<double> bond_tangent(const particles<Sp>& p, const bonds<Sp,
           if (d >= 0) trip.emplace_back(d, d, spring[c < D]);
         }
   }
-  Eigen::SparseMatrix<double> M(n_free, n_free);
+  sparse_matrix M(n_free, n_free);
   M.setFromTriplets(trip.begin(), trip.end());
   return M;
 }
@@ -220,39 +232,91 @@ std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law
   return seen;
 }
 
-/// Brings the scene to static equilibrium by modified Newton on the tangent of the bonds
-/// `b` (the scene's bond effect's bonds) at the current configuration, plus the stiffness
-/// of any effect that offers one (add_stiffness(scene, add), e.g. sprung platens); an
-/// effect with mark_held(scene, flags) ties the particles it flags to the ground, so they
-/// hold the body as prescribed particles do. Prescribed particles keep their positions
-/// and orientations.
-template <class Scene, class Law>
-direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
-                                   const direct_static_options<typename Scene::S>& o = {}) {
-  using Sp = typename Scene::space_type;
-  using S = typename Sp::scalar;
+/// Rigid-body modes of the free dofs (the near-null space of a tangent with nothing held):
+/// D translations, then the A rotations about the free particles' centroid, u = w x (x - c)
+/// with theta = w; n_free rows, D + A orthonormalised columns.
+template <Space Sp>
+Eigen::MatrixXd rigid_body_modes(const particles<Sp>& p, const std::vector<std::int64_t>& dof, std::int64_t n_free) {
   constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
-  require_positive("direct_static: force_scale (N)", o.force_scale);
-  require_positive("direct_static: tolerance", o.tolerance);
-  if (!(o.max_iterations >= 1))
-    detail::fail("direct_static: max_iterations = ", o.max_iterations, " must be >= 1");
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(n_free, B);
+  Eigen::Matrix<double, D, 1> c = Eigen::Matrix<double, D, 1>::Zero();
+  double n = 0;
+  for (index i = 0; i < p.size(); ++i)
+    if (p.inv_mass(i) != 0) c += p.x.col(i).template cast<double>(), n += 1;
+  if (n > 0) c /= n;
+  for (index i = 0; i < p.size(); ++i) {
+    const Eigen::Matrix<double, D, 1> r = p.x.col(i).template cast<double>() - c;
+    const auto d = [&](int comp) { return dof[static_cast<std::size_t>(i) * B + comp]; };
+    for (int k = 0; k < D; ++k)
+      if (d(k) >= 0) Z(d(k), k) = 1;
+    if constexpr (D == 2) {  // w = e_z: u = (-r_y, r_x), theta = 1
+      if (d(0) >= 0) Z(d(0), 2) = -r(1);
+      if (d(1) >= 0) Z(d(1), 2) = r(0);
+      if (d(2) >= 0) Z(d(2), 2) = 1;
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        Eigen::Vector3d w = Eigen::Vector3d::Zero();
+        w(k) = 1;
+        const Eigen::Vector3d u = w.cross(r);
+        for (int m = 0; m < 3; ++m)
+          if (d(m) >= 0) Z(d(m), D + k) = u(m);
+        if (d(D + k) >= 0) Z(d(D + k), D + k) = 1;
+      }
+    }
+  }
+  for (int k = 0; k < B; ++k) {  // Gram-Schmidt: AMG's coarse spaces want a well-conditioned basis
+    for (int m = 0; m < k; ++m) Z.col(k) -= Z.col(m).dot(Z.col(k)) * Z.col(m);
+    const double nk = Z.col(k).norm();
+    if (nk > 0) Z.col(k) /= nk;
+  }
+  return Z;
+}
+
+namespace detail {
+/// The free dofs and the floating particles of a scene, as direct_static numbers them.
+struct static_dofs {
+  std::vector<std::int64_t> dof;
+  std::vector<char> floating;
+  std::int64_t count = 0, floating_count = 0;
+};
+template <class Scene, class Law>
+static_dofs number_static_dofs(Scene& s, const bonds<typename Scene::space_type, Law>& b) {
   auto& p = s.p;
   s.prepare();
-  direct_static_result out;
-  const auto now = [] { return std::chrono::steady_clock::now(); };
-  const auto secs = [](auto a, auto z) { return std::chrono::duration<double>(z - a).count(); };
-  if (!(o.floating_stiffness > 0))
-    detail::fail("direct_static: floating_stiffness = ", o.floating_stiffness, " must be > 0");
-  auto t = now();
+  static_dofs d;
   std::vector<char> held(static_cast<std::size_t>(p.size()), 0);
   s.for_each([&](const auto& e) { if constexpr (requires { e.mark_held(s, held); }) e.mark_held(s, held); });
-  const std::vector<char> floating = floating_particles(p, b, held);
-  for (const char f : floating) out.floating += f;
-  if (out.floating == p.size())
-    detail::fail("direct_static: no particle is prescribed or held by an effect: nothing holds the body");
-  const std::vector<std::int64_t> dof = free_dofs(p, out.dofs);
-  if (out.dofs == 0) detail::fail("direct_static: no free degree of freedom");
-  Eigen::SparseMatrix<double> K = bond_tangent(p, b, dof, out.dofs, floating, o.floating_stiffness);
+  d.floating = floating_particles(p, b, held);
+  for (const char f : d.floating) d.floating_count += f;
+  if (d.floating_count == p.size())
+    fail("direct_static: no particle is prescribed or held by an effect: nothing holds the body");
+  d.dof = free_dofs(p, d.count);
+  if (d.count == 0) fail("direct_static: no free degree of freedom");
+  return d;
+}
+}  // namespace detail
+
+/// Assembles the tangent of the bonds `b` (plus the stiffness the effects offer) at the
+/// scene's current configuration and factorises it in `solver`; a later direct_static with
+/// reuse_factor iterates on that factor. Called at the rest state, before the loads, this
+/// is the initial-stiffness method: the tangent of a stress-free lattice is positive
+/// definite once floating clusters are tied (a prestressed one can make the finite-
+/// difference tangent indefinite on its rigid rotation, which an LL^T backend refuses).
+/// Fills dofs, floating, the nonzeros and the assembly and factorisation times.
+template <class Scene, class Law, linear_solver Solver>
+direct_static_result factorize_tangent(Scene& s, const bonds<typename Scene::space_type, Law>& b,
+                                       const direct_static_options<typename Scene::S>& o, Solver& solver) {
+  using Sp = typename Scene::space_type;
+  constexpr int B = Sp::dim + Sp::angular_dim;
+  if (!(o.floating_stiffness > 0))
+    detail::fail("direct_static: floating_stiffness = ", o.floating_stiffness, " must be > 0");
+  auto t = std::chrono::steady_clock::now();
+  const detail::static_dofs d = detail::number_static_dofs(s, b);
+  direct_static_result out;
+  out.dofs = d.count;
+  out.floating = d.floating_count;
+  const auto& dof = d.dof;
+  sparse_matrix K = bond_tangent(s.p, b, dof, d.count, d.floating, o.floating_stiffness);
   {  // the effects' own stiffness (lower triangle over the free dofs)
     std::vector<Eigen::Triplet<double, std::int64_t>> trip;
     const auto add = [&](index i, int ci, index j, int cj, double k) {
@@ -261,21 +325,59 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
     };
     s.for_each([&](const auto& e) { if constexpr (requires { e.add_stiffness(s, add); }) e.add_stiffness(s, add); });
     if (!trip.empty()) {
-      Eigen::SparseMatrix<double> Ke(out.dofs, out.dofs);
+      sparse_matrix Ke(d.count, d.count);
       Ke.setFromTriplets(trip.begin(), trip.end());
       K += Ke;
     }
   }
-  out.matrix_nonzeros = K.nonZeros();
-  out.assemble_seconds = secs(t, now());
-  t = now();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
-  ldlt.compute(K);
-  if (ldlt.info() != Eigen::Success)
-    detail::fail("direct_static: the factorisation of the ", out.dofs, "-dof tangent stiffness failed (info ",
-                 int(ldlt.info()), "): singular or indefinite stiffness");
-  out.factor_seconds = secs(t, now());
-  out.factor_nonzeros = ldlt.matrixL().nestedExpression().nonZeros();
+  out.assemble_seconds = detail::seconds_since(t);
+  t = std::chrono::steady_clock::now();
+  solver.factorize(K, rigid_body_modes(s.p, dof, d.count));
+  out.factor_seconds = detail::seconds_since(t);
+  const solver_report sr = solver.report();
+  out.matrix_nonzeros = sr.matrix_nonzeros;
+  out.factor_nonzeros = sr.factor_nonzeros;
+  out.solver = sr.name;
+  return out;
+}
+
+/// Brings the scene to static equilibrium by modified Newton on the tangent of the bonds
+/// `b` (the scene's bond effect's bonds) at the current configuration, plus the stiffness
+/// of any effect that offers one (add_stiffness(scene, add), e.g. sprung platens); an
+/// effect with mark_held(scene, flags) ties the particles it flags to the ground, so they
+/// hold the body as prescribed particles do. Prescribed particles keep their positions
+/// and orientations.
+template <class Scene, class Law, linear_solver Solver>
+direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
+                                   const direct_static_options<typename Scene::S>& o, Solver& solver) {
+  using Sp = typename Scene::space_type;
+  using S = typename Sp::scalar;
+  constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
+  require_positive("direct_static: force_scale (N)", o.force_scale);
+  require_positive("direct_static: tolerance", o.tolerance);
+  if (!(o.max_iterations >= 1))
+    detail::fail("direct_static: max_iterations = ", o.max_iterations, " must be >= 1");
+  auto& p = s.p;
+  const auto now = [] { return std::chrono::steady_clock::now(); };
+  const auto secs = [](auto a, auto z) { return std::chrono::duration<double>(z - a).count(); };
+  auto t = now();
+  direct_static_result out;
+  const bool reuse = o.reuse_factor && solver.report().refactorizations > 0;
+  if (reuse) {
+    const detail::static_dofs d = detail::number_static_dofs(s, b);
+    if (solver.report().dofs != d.count)
+      detail::fail("direct_static: reuse_factor with a factor of ", solver.report().dofs, " dofs for a scene of ", d.count);
+    out.dofs = d.count;
+    out.floating = d.floating_count;
+    out.reused = true;
+  } else {
+    out = factorize_tangent(s, b, o, solver);
+  }
+  const std::vector<std::int64_t> dof = free_dofs(p, out.dofs);
+  const solver_report sr = solver.report();
+  out.matrix_nonzeros = sr.matrix_nonzeros;
+  out.factor_nonzeros = sr.factor_nonzeros;
+  out.solver = sr.name;
   Eigen::VectorXd g(out.dofs), du;
   double best = std::numeric_limits<double>::infinity();
   int idle = 0;
@@ -305,7 +407,7 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
         const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
         if (d >= 0) g(d) = c < D ? double(p.f(c, i)) : double(p.t(c - D, i));
       }
-    du = ldlt.solve(g);
+    du = solver.solve(g);
     for (index i = 0; i < p.size(); ++i) {
       typename Sp::angular th = Sp::angular::Zero();
       bool turn = false;
@@ -327,6 +429,14 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
                                "loads outside the bonds' tangent, or far from linear)"
                              : " (max_iterations; loads far from linear)");
   return out;
+}
+
+/// direct_static on a backend of its own (eigen_ldlt unless named), factorised once.
+template <linear_solver Solver = eigen_ldlt, class Scene, class Law>
+direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
+                                   const direct_static_options<typename Scene::S>& o = {}) {
+  Solver solver;
+  return direct_static(s, b, o, solver);
 }
 
 }  // namespace beamdem

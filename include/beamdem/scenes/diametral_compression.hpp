@@ -26,9 +26,10 @@
 //      balance within half the allowed imbalance (|F_1 + F_2| <= balance_tolerance F / 2:
 //      the net residual force grows with the particle count at a fixed residual norm, so
 //      the norm alone let 50,000-disc runs stop at a 1.6 % imbalance),
-// (or, with options.solver = direct, replaces 3 by Newton iterations on a sparse LDLT
-// factor of the bonds' tangent, integrate/direct_static.hpp, to tolerance / 100 or the
-// round-off floor of the residual), and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
+// (or, with options.solver = direct, replaces 3 by modified Newton iterations on one sparse
+// factor of the bonds' tangent at the stress-free rest state, integrate/direct_static.hpp,
+// on eigen_ldlt or the linear_solver backend passed to solve(backend), to tolerance / 100
+// or the round-off floor of the residual), and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
 // `balance_tolerance` * F) and the residual be below the tolerance, else beamdem::error
 // (a run never returns an unconverged field silently). Kinetic energy is exactly zero at
 // the end of a FIRE relaxation; the residual is the honest measure of what is left, and
@@ -251,6 +252,18 @@ public:
 
   /// Moves the platens by platen_displacement() each and relaxes to equilibrium; checks it.
   diametral_compression_result solve(const std::function<void(const relax_progress&)>& progress = {}) {
+    return solve_impl<eigen_ldlt>(progress, nullptr);
+  }
+  /// The direct path (Newton on the bonds' tangent) on a linear_solver backend of the
+  /// caller's (solvers/cholmod.hpp, say), whatever options().solver says; the backend keeps
+  /// its factor.
+  template <linear_solver L>
+  diametral_compression_result solve(L& backend, const std::function<void(const relax_progress&)>& progress = {}) {
+    return solve_impl<L>(progress, &backend);
+  }
+private:
+  template <linear_solver L>
+  diametral_compression_result solve_impl(const std::function<void(const relax_progress&)>& progress, L* backend) {
     const auto t0 = std::chrono::steady_clock::now();
     scene_type& s = *s_;
     auto& p = s.p;
@@ -278,7 +291,11 @@ public:
     double F = std::max(std::abs(double(dg[right_group].reaction(0))), std::abs(double(dg[left_group].reaction(0))));
     if (!(F > 0)) detail::fail("diametral_compression: no load on the platens after the displacement");
     const double r0 = double(residual_force(s)) / F;
-    if (o_.solver == diametral_compression_options::solver_kind::direct) return solve_direct(t0, F, r0, progress);
+    if (backend) return solve_direct(t0, F, r0, progress, *backend);
+    if (o_.solver == diametral_compression_options::solver_kind::direct) {
+      eigen_ldlt own;
+      return solve_direct(t0, F, r0, progress, own);
+    }
     relax_options<S> ro;
     ro.throw_if_not_converged = false;
     const long chunk = 2000;
@@ -316,20 +333,37 @@ public:
 private:
   /// The direct path: Newton on the bonds' tangent until the residual and the balance
   /// hold (the force scale, unknown before the solution, refined as F emerges).
+  template <linear_solver L>
   diametral_compression_result solve_direct(std::chrono::steady_clock::time_point t0, double F, double r0,
-                                            const std::function<void(const relax_progress&)>& progress) {
+                                            const std::function<void(const relax_progress&)>& progress, L& backend) {
     scene_type& s = *s_;
     auto& dg = s.template get<driven_groups<Sp>>();
     direct_static_options<S> dso;
     dso.throw_if_not_converged = false;
     double target = o_.tolerance / 100, res = r0;  // Newton is cheap past the factorisation
     long iterations = 0;
+    const auto& bonds = s.template get<bond_forces<law>>().b;
+    {  // the initial-stiffness method: the tangent of the stress-free rest state (positive
+       // definite, as an LL^T backend needs), factorised once for every pass below
+      const auto x = s.p.x;
+      const auto q = s.p.q;
+      s.p.x = x0_;
+      for (index i = 0; i < s.p.size(); ++i) s.p.set_orientation(i, particles<Sp>::identity());
+      direct_ = factorize_tangent(s, bonds, dso, backend);
+      s.p.x = x;
+      s.p.q = q;
+    }
+    dso.reuse_factor = true;
     for (int pass = 0;; ++pass) {
       dso.force_scale = S(F);
       dso.tolerance = S(target);
-      const direct_static_result r = direct_static(s, s.template get<bond_forces<law>>().b, dso);
+      const direct_static_result r = direct_static(s, bonds, dso, backend);
       iterations += r.iterations;
-      direct_ = r;
+      direct_.iterations += r.iterations;
+      direct_.residual = r.residual;
+      direct_.converged = r.converged;
+      direct_.stalled = r.stalled;
+      direct_.solve_seconds += r.solve_seconds;
       dg.measure_all(s);
       const double Fr = double(dg[right_group].reaction(0)), Fl = double(dg[left_group].reaction(0));
       F = std::abs(0.5 * (Fr - Fl));

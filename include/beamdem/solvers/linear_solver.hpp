@@ -1,0 +1,217 @@
+// beamdem/solvers/linear_solver.hpp: the contract of a sparse symmetric positive definite
+// solver behind the quasi-static paths (integrate/direct_static.hpp, the fracture path), the
+// default backend on Eigen alone, and the reuse of a factor after a low-rank change.
+//
+// A backend L models `linear_solver` when, for K the lower triangle (column-major, int
+// indices) of a symmetric positive definite matrix over the free dofs and Z a dense basis
+// of its near-null space (the rigid-body modes of the free particles: D + A columns, which
+// direct factorisations ignore and algebraic multigrid uses to build its coarse spaces):
+//   - `l.factorize(K, Z)` prepares solves with K (a factorisation, or a preconditioner's
+//     set-up); it throws beamdem::error, naming the size and the cause, when K is singular
+//     (or indefinite, for a backend that needs a definite one). A second call with the same
+//     sparsity pattern may reuse the ordering.
+//   - `l.solve(g)` returns x with K x = g, to round-off for a direct backend and to the
+//     backend's own relative tolerance for an iterative one, which throws if it does not
+//     converge (the message gives the iterations, the residual and the tolerance).
+//   - `l.report()` returns a solver_report: the backend's name, the factor's nonzeros (or
+//     the preconditioner's operator complexity for multigrid), iterations of the last solve
+//     and the time of each phase.
+// The backends:
+//   - eigen_ldlt (here): Eigen's SimplicialLDLT with AMD ordering; no dependency beyond
+//     Eigen, the default build's backend. Memory and time grow with the fill of a column-
+//     by-column factorisation. An LDL^T also factorises a symmetric indefinite matrix
+//     (only an exact zero pivot stops it): the finite-difference tangent of a prestressed
+//     floating cluster, tied by a weak spring, is indefinite on the cluster's rigid
+//     rotation, and modified Newton still converges on it.
+//   - cholmod_llt (solvers/cholmod.hpp, the optional component `cholmod`): SuiteSparse's
+//     supernodal Cholesky through Eigen's CholmodSupport, with CHOLMOD's ordering (AMD or
+//     METIS nested dissection, whichever fills less) and dense BLAS-3 kernels.
+#pragma once
+
+#include <beamdem/core/error.hpp>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <chrono>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <string>
+
+namespace beamdem {
+
+/// Figures of a backend's last factorisation and solve.
+struct solver_report {
+  std::string name;                  ///< backend, e.g. "eigen_ldlt"
+  std::int64_t dofs = 0;             ///< order of K
+  std::int64_t matrix_nonzeros = 0;  ///< lower triangle of K
+  std::int64_t factor_nonzeros = 0;  ///< of the factor L (0 for an iterative backend)
+  int iterations = 0;                ///< of the last solve (0 for a direct one)
+  int refactorizations = 0;          ///< reused_factor: factorisations done so far
+  int reused_solves = 0;             ///< reused_factor: solves on a factor of an older K
+  double residual = 0;               ///< ||K x - g|| / ||g|| of the last solve, when computed
+  double analyse_seconds = 0, factor_seconds = 0, solve_seconds = 0;  ///< cumulated
+};
+
+/// Sparse matrix type of the contract: lower triangle, column-major, int indices.
+using sparse_matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+template <class L>
+concept linear_solver = requires(L l, const sparse_matrix& K, const Eigen::MatrixXd& Z, const Eigen::VectorXd& g) {
+  l.factorize(K, Z);                                        // set up solves with K (throws if it cannot)
+  { l.solve(g) } -> std::convertible_to<Eigen::VectorXd>;  // x with K x = g
+  { l.report() } -> std::convertible_to<solver_report>;    // name, fill, iterations, times
+};
+
+namespace detail {
+inline double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+/// True when A and B have the same sparsity pattern (a symbolic analysis is reusable).
+inline bool same_pattern(const sparse_matrix& A, const sparse_matrix& B) {
+  if (A.rows() != B.rows() || A.cols() != B.cols() || A.nonZeros() != B.nonZeros()) return false;
+  for (Eigen::Index c = 0; c <= A.cols(); ++c)
+    if (A.outerIndexPtr()[c] != B.outerIndexPtr()[c]) return false;
+  for (Eigen::Index k = 0; k < A.nonZeros(); ++k)
+    if (A.innerIndexPtr()[k] != B.innerIndexPtr()[k]) return false;
+  return true;
+}
+}  // namespace detail
+
+/// The default backend: Eigen's simplicial LDL^T with an AMD ordering.
+class eigen_ldlt {
+public:
+  void factorize(const sparse_matrix& K, const Eigen::MatrixXd& /*Z, unused by a direct solver*/ = {}) {
+    auto t = std::chrono::steady_clock::now();
+    if (!analysed_ || !detail::same_pattern(K, pattern_)) {
+      ldlt_.analyzePattern(K);
+      pattern_ = K;
+      analysed_ = true;
+      r_.analyse_seconds += detail::seconds_since(t);
+      t = std::chrono::steady_clock::now();
+    }
+    ldlt_.factorize(K);
+    r_.factor_seconds += detail::seconds_since(t);
+    if (ldlt_.info() != Eigen::Success)
+      detail::fail("eigen_ldlt: the factorisation of the ", K.rows(), "-dof matrix failed (info ", int(ldlt_.info()),
+                   "): a zero pivot, singular stiffness (a mechanism, or a floating cluster left untied)");
+    r_.name = "eigen_ldlt";
+    r_.dofs = K.rows();
+    r_.matrix_nonzeros = K.nonZeros();
+    r_.factor_nonzeros = ldlt_.matrixL().nestedExpression().nonZeros();
+    ++r_.refactorizations;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& g) {
+    const auto t = std::chrono::steady_clock::now();
+    Eigen::VectorXd x = ldlt_.solve(g);
+    r_.solve_seconds += detail::seconds_since(t);
+    r_.iterations = 0;
+    return x;
+  }
+  solver_report report() const { return r_; }
+
+private:
+  Eigen::SimplicialLDLT<sparse_matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  sparse_matrix pattern_;
+  bool analysed_ = false;
+  solver_report r_;
+};
+static_assert(linear_solver<eigen_ldlt>);
+
+/// Options of reused_factor.
+struct reuse_options {
+  double tolerance = 1e-10;  ///< relative residual ||K x - g|| / ||g|| of the preconditioned CG
+  int max_iterations = 30;   ///< CG iterations before the factor is renewed and the solve done on it
+};
+
+/// Solves with a matrix that changes by low-rank steps (a bond removed, a few bonds
+/// softened) without a new factorisation at every change: the factor of the last
+/// factorised matrix K0 preconditions conjugate gradients on the current K. For
+/// K = K0 - U U^T of rank r, K0^-1 K has r + 1 distinct eigenvalues at most, so CG
+/// converges in r + 1 iterations in exact arithmetic; when it takes more than
+/// max_iterations (many changes accumulated), the current K is factorised and solved
+/// directly. `update(K)` records the current matrix; `solve(g)` solves with it.
+template <linear_solver Base>
+class reused_factor {
+public:
+  explicit reused_factor(reuse_options o = {}) : o_(o) {
+    require_positive("reused_factor: tolerance", o_.tolerance);
+    if (!(o_.max_iterations >= 1)) detail::fail("reused_factor: max_iterations = ", o_.max_iterations, " must be >= 1");
+  }
+  /// Factorises K (the start, or a forced refresh).
+  void factorize(const sparse_matrix& K, const Eigen::MatrixXd& Z = {}) {
+    K_ = K;
+    Z_ = Z;
+    base_.factorize(K, Z);
+    fresh_ = true;
+  }
+  /// The current matrix; the factor stays that of the last factorised one.
+  void update(const sparse_matrix& K) {
+    if (!factored()) return factorize(K, Z_);
+    if (K.rows() != K_.rows()) detail::fail("reused_factor: update to ", K.rows(), " dofs from ", K_.rows());
+    K_ = K;
+    fresh_ = false;
+  }
+  bool factored() const { return base_.report().refactorizations > 0; }
+  Eigen::VectorXd solve(const Eigen::VectorXd& g) {
+    if (!factored()) detail::fail("reused_factor: solve before factorize");
+    if (fresh_) {
+      last_iterations_ = 0;
+      return base_.solve(g);
+    }
+    const auto t = std::chrono::steady_clock::now();
+    const double gn = g.norm();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size());
+    if (gn == 0) return x;
+    const auto A = K_.selfadjointView<Eigen::Lower>();
+    Eigen::VectorXd r = g, z = base_.solve(r), p = z, Ap(g.size());
+    double rz = r.dot(z);
+    for (int it = 1; it <= o_.max_iterations; ++it) {
+      Ap.noalias() = A * p;
+      const double alpha = rz / p.dot(Ap);
+      x += alpha * p;
+      r -= alpha * Ap;
+      const double rn = r.norm() / gn;
+      if (!std::isfinite(rn)) detail::fail("reused_factor: non-finite residual after ", it, " CG iterations");
+      if (rn <= o_.tolerance) {
+        last_iterations_ = it;
+        last_residual_ = rn;
+        ++reused_;
+        cg_seconds_ += detail::seconds_since(t);
+        return x;
+      }
+      z = base_.solve(r);
+      const double rz_new = r.dot(z);
+      p = z + (rz_new / rz) * p;
+      rz = rz_new;
+    }
+    // too many changes since the factor: renew it on the current K
+    cg_seconds_ += detail::seconds_since(t);
+    last_iterations_ = o_.max_iterations;
+    base_.factorize(K_, Z_);
+    fresh_ = true;
+    return base_.solve(g);
+  }
+  solver_report report() const {
+    solver_report r = base_.report();
+    r.name = "reused_factor<" + r.name + ">";
+    r.iterations = last_iterations_;
+    r.reused_solves = reused_;
+    r.residual = last_residual_;
+    r.solve_seconds += cg_seconds_;
+    return r;
+  }
+  Base& base() { return base_; }  ///< the backend (its own options, say)
+
+private:
+  reuse_options o_;
+  Base base_;
+  sparse_matrix K_;
+  Eigen::MatrixXd Z_;
+  bool fresh_ = false;
+  int last_iterations_ = 0, reused_ = 0;
+  double last_residual_ = 0, cg_seconds_ = 0;
+};
+
+}  // namespace beamdem
