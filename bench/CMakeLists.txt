@@ -7,3 +7,9 @@ foreach(src ${beamdem_benches})
   target_link_libraries(bench_${name} PRIVATE beamdem_dev benchmark::benchmark)
   target_include_directories(bench_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+# bench/solvers.cpp also times the optional CHOLMOD backend where the component is found.
+if(TARGET beamdem::cholmod)
+  target_link_libraries(bench_solvers PRIVATE beamdem::cholmod)
+  target_compile_definitions(bench_solvers PRIVATE BEAMDEM_BENCH_CHOLMOD=1)
+endif()

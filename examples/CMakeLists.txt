@@ -47,6 +47,14 @@ if(BEAMDEM_BUILD_TESTS)
   set_tests_properties(example_tutorial PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
+if(BEAMDEM_BUILD_TESTS AND TARGET beamdem::cholmod)
+  # --solver cholmod against --solver direct on the same disc (check_cholmod.cmake).
+  add_test(NAME example_main_job_cholmod
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_cholmod -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cholmod.cmake)
+  set_tests_properties(example_main_job_cholmod PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS optional)
+endif()
+
 if(BEAMDEM_BUILD_TESTS)
   # The micro strength calibration end to end on one small 2D sample (a few seconds).
   add_test(NAME example_calibration_strength

@@ -4,6 +4,15 @@
 find_package(Catch2 2.13 REQUIRED)
 
 option(BEAMDEM_FPE_TRAPS "Trap floating-point invalid/overflow/divide-by-zero in tests" OFF)
+# The sanitizer preset's economies (docs/performance.md, "What CI spends"): the templated
+# tests over two of the four spaces, and the cases tagged [heavy] (physics at sizes the
+# Release run checks, whose code paths lighter cases run too) left to the Release run.
+option(BEAMDEM_TEST_PAIRWISE_SPACES "Templated tests over (2, float) and (3, double) only" OFF)
+option(BEAMDEM_TEST_SKIP_HEAVY "Leave the test cases tagged [heavy] out of ctest" OFF)
+set(beamdem_test_args "")
+if(BEAMDEM_TEST_SKIP_HEAVY)
+  set(beamdem_test_args "~[heavy]")
+endif()
 
 add_library(beamdem_catch_main OBJECT main.cpp)
 target_link_libraries(beamdem_catch_main PUBLIC beamdem_dev Catch2::Catch2)
@@ -27,7 +36,10 @@ foreach(src ${beamdem_test_sources})
   if(BEAMDEM_FPE_TRAPS)
     target_compile_definitions(test_${name} PRIVATE BEAMDEM_FPE_TRAPS=1)
   endif()
-  add_test(NAME ${name} COMMAND test_${name})
+  if(BEAMDEM_TEST_PAIRWISE_SPACES)
+    target_compile_definitions(test_${name} PRIVATE BEAMDEM_TEST_PAIRWISE_SPACES=1)
+  endif()
+  add_test(NAME ${name} COMMAND test_${name} ${beamdem_test_args})
 endforeach()
 
 if(TARGET beamdem::cholmod)

@@ -21,5 +21,11 @@ constexpr double tight() {
 
 }  // namespace beamdem::test
 
-// (D, S) for Catch2 TEMPLATE_TEST_CASE_SIG
+// (D, S) for Catch2 TEMPLATE_TEST_CASE_SIG: the four spaces; under the sanitizer preset
+// (BEAMDEM_TEST_PAIRWISE_SPACES) two of them, which still run every dimension and every
+// scalar type's code once, (2, float) and (3, double), at half the instrumented compile.
+#if defined(BEAMDEM_TEST_PAIRWISE_SPACES)
+#define BEAMDEM_ALL_SPACES ((int D, typename S), D, S), (2, float), (3, double)
+#else
 #define BEAMDEM_ALL_SPACES ((int D, typename S), D, S), (2, float), (2, double), (3, float), (3, double)
+#endif

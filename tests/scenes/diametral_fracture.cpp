@@ -120,7 +120,7 @@ TEST_CASE("diametral_fracture: sprung platens load the zones as a uniform tracti
   for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
 }
 
-TEST_CASE("diametral_fracture: the first-failure load is proportional to the beam strength", "[scenes][fracture]") {
+TEST_CASE("diametral_fracture: the first-failure load is proportional to the beam strength", "[scenes][fracture][heavy]") {
   // Up to the first failure the response is linear in the platen displacement; with
   // quasi-static loading (rate << 1 per transit) doubling every strength doubles the
   // displacement and the load at which the same beam breaks first. (The peak after it
@@ -146,7 +146,7 @@ TEST_CASE("diametral_fracture: the first-failure load is proportional to the bea
 }
 
 TEST_CASE("diametral_fracture: with the local tensile stress criterion the crack starts in the central tension band",
-          "[scenes][fracture][local]") {
+          "[scenes][fracture][local][heavy]") {
   // Hondros (arc load, the scene's contact half-angle) puts the largest principal tension
   // sigma_1 at the centre and keeps it within 12 % of that along the middle half of the
   // loading diameter; it is compressive near the loads, where the beam criterion
