@@ -1,0 +1,672 @@
+// beamdem/scenes/quasi_static_fracture.hpp: the fracture path of the diametral compression
+// test as a sequence of linear solves, one event per critical bond (sequentially linear
+// analysis, as in the lattice models of Schlangen & van Mier). docs/model.md,
+// "Quasi-static fracture".
+//
+// For the current set of unbroken bonds:
+//   1. solve the linear elastic equilibrium K u = g of the stress-free rest state for a
+//      reference approach delta_ref of the two platen groups (group a moved by +delta_ref / 2
+//      along x, group b by -delta_ref / 2; every other prescribed particle held): K is the
+//      bonds' tangent at rest over the free dofs (free_dofs, integrate/direct_static.hpp),
+//      g the loads the prescribed displacements put on the free dofs;
+//   2. every unbroken bond's criterion ratio, c_k its strength factor (1 without):
+//        max_tensile_stress    r = sigma / (c_k sigma_f), the beam stresses
+//                              sigma = N / S + |M| a / I, tau = |V| / S + |T| a / J of the
+//                              bond's linearised deformation (cohesive_beam::stresses);
+//        tensile_shear         the larger of that and tau / (c_k tau_f) (mode shear);
+//        local_tensile_stress  r = n . sigma_b . n / (c_k sigma_f), sigma_b the mean of its
+//                              ends' halo stresses (Zhou tensors over `smoothing` bond rings,
+//                              as bond_forces::check_local_stress; laws/failure.hpp);
+//        local_tensile_shear   the larger of that and the beam's tau / (c_k tau_f);
+//      every ratio is positively homogeneous of degree 1 in the displacements;
+//   3. the field is proportional to delta, so the bond of the largest ratio r_max is
+//      exactly critical at the load factor 1 / r_max: the event is recorded at
+//      delta = delta_ref / r_max, F = F_ref / r_max; that bond breaks (and with a tolerance
+//      t > 0 every bond with r >= (1 - t) r_max at once);
+//   4. its element stiffness leaves K (a rank-3 change in 2D, rank 6 in 3D); the next
+//      solve runs through reused_factor (CG preconditioned by the last factor,
+//      solvers/linear_solver.hpp) when the backend offers update(), refactorising when
+//      it pays: when the last solve took longer than the mean cost of a solve since the
+//      last factorisation, that factorisation included (the rule that minimises the mean
+//      cost per solve for solve costs that grow with the changes).
+// It stops when the load of a step falls below stop_fraction F_max after bonds broke,
+// when no chain of unbroken bonds links the two groups (the body split), at max_events
+// steps, or when no bond is loaded towards its strength.
+//
+// Linearity. The bonds are linearised about the rest state: for a bond of rest chord
+// L0 n0 and end displacements (u_i, theta_i), (u_j, theta_j),
+//   delta = n0 . (u_j - u_i),   chord rotation c = n0 x (u_j - u_i) / L0,
+//   bending theta_e = theta_e - c (2D), the part of theta_e normal to n0 less c (3D),
+//   twist phi = n0 . (theta_j - theta_i) (3D),
+// and the loads are the law's cohesive_beam::loads of those deformations at the rest chord:
+// the tangent of the law at rest, exactly (bond_tangent's finite differences agree to
+// their truncation, ~1e-11 of |K|; the tests compare them). K is assembled from these elements,
+// so removing a bond removes exactly what it added.
+//
+// Checks at every step (beamdem::error when they fail; a run never returns an unchecked
+// field): the equilibrium residual ||g_free|| / F (torques over the particle radius, as
+// relax.hpp) below residual_limit, and Clapeyron's identity U = F delta / 2 (the stored
+// energy of the linear state and the work of the platens) to energy_limit.
+//
+// Fragments. A cluster that breaks loose (no chain of unbroken bonds to a prescribed
+// particle; floating_particles) is tied to its place by a diagonal spring of
+// floating_stiffness times the mean diagonal of K on each of its dofs, as direct_static
+// ties them: its loads are self-equilibrated, so it stays at rest, unstrained, and K stays
+// positive definite.
+#pragma once
+
+#include <beamdem/core/bonds.hpp>
+#include <beamdem/core/error.hpp>
+#include <beamdem/core/particles.hpp>
+#include <beamdem/core/space.hpp>
+#include <beamdem/effects/bond_forces.hpp>
+#include <beamdem/integrate/direct_static.hpp>
+#include <beamdem/laws/cohesive_beam.hpp>
+#include <beamdem/laws/failure.hpp>
+#include <beamdem/scenes/diametral_compression.hpp>
+#include <beamdem/solvers/linear_solver.hpp>
+#include <beamdem/stress/zhou.hpp>
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace beamdem {
+
+/// When quasi_static_fracture factorises K anew.
+enum class refactor_policy {
+  when_it_pays,  ///< reuse the factor (backend.update) until a solve costs more than the mean since the factorisation
+  every_event    ///< factorise K after every step (the reference the benchmark compares with)
+};
+
+struct quasi_static_fracture_options {
+  /// "max_tensile_stress" (sigma / sigma_f), "tensile_shear" (and tau / tau_f) or
+  /// "local_tensile_stress" (n . sigma_b . n / sigma_f on a halo of bonds), as laws/failure.hpp
+  std::string criterion = "max_tensile_stress";
+  double sigma_f = 0;          ///< beam tensile strength (Pa), > 0 (local: the local stress's)
+  double tau_f = 0;            ///< beam shear strength (Pa), > 0 with tensile_shear
+  double phi = 0;              ///< local: solid fraction of the body, (0, 1]; the disc's own when 0 there
+  double thickness = 1;        ///< local, 2D: depth of the discs' volumes (m); the disc's h there
+  int smoothing = 3;           ///< local: bond rings of the stress halo, [0, 8]
+  std::vector<double> factor;  ///< empty, or one strength factor per bond (weibull_factors)
+  double tolerance = 0;        ///< [0, 1): bonds with r >= (1 - tolerance) r_max break in the same step
+  double stop_fraction = 0.5;  ///< (0, 1): stop once a step's load is below stop_fraction F_max after bonds broke
+  long max_events = 1000000;   ///< steps (linear solves that break bonds)
+  double floating_stiffness = 1e-8;  ///< tie of a loose fragment's dofs / mean diagonal of K
+  refactor_policy refactor = refactor_policy::when_it_pays;
+  double residual_limit = 1e-6;  ///< ||g_free|| / F allowed at every step
+  double energy_limit = 1e-6;    ///< |U - F delta / 2| / U allowed at every step
+};
+
+/// One broken bond.
+struct quasi_static_fracture_event {
+  long step = 0;       ///< the linear solve that found it (several bonds may share one)
+  double delta = 0;    ///< approach of the two platen groups (m) at which it broke
+  double F = 0;        ///< load (N) then: (F_b - F_a) / 2, the mean of the two reactions along x
+  index bond = 0;
+  failure_mode mode = failure_mode::none;
+  double x = 0, y = 0; ///< the bond's midpoint at rest (m)
+};
+
+struct quasi_static_fracture_result {
+  std::vector<quasi_static_fracture_event> events;
+  long steps = 0;            ///< linear solves that broke bonds
+  double F_max = 0;          ///< peak load (N)
+  double delta_at_peak = 0;  ///< approach there (m)
+  double sigma_BTS = 0;      ///< F_max / (pi R h) (Pa; 0 without a disc)
+  bool split = false;        ///< no chain of unbroken bonds links the two groups
+  bool dropped = false;      ///< a step's load fell below stop_fraction F_max
+  bool unloaded = false;     ///< no bond was loaded towards its strength (every ratio <= 0)
+  double crack_length = 0;   ///< fraction of the 0.05 R bins along the loaded diameter with a broken bond within |y| <= 0.1 R
+  double worst_residual = 0; ///< max over the steps of ||g_free|| / F
+  double worst_energy = 0;   ///< max over the steps of |U - F delta / 2| / U
+  double worst_balance = 0;  ///< max over the steps of |F_a + F_b| / F
+  long floating = 0;         ///< free particles tied because they came loose (at the end)
+  int refactorizations = 0;  ///< factorisations of K
+  int reused_solves = 0;     ///< solves by CG on an older factor
+  long cg_iterations = 0;    ///< CG iterations over all reused solves
+  std::string solver;        ///< the backend's name
+  double factor_seconds = 0, solve_seconds = 0, seconds = 0;  ///< backend phases, and the whole run (s)
+};
+
+namespace detail {
+
+/// The linearised cohesive beam of one bond at rest (see the header's comment).
+template <Space Sp, class Law>
+struct linear_beam {
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using angular = typename Sp::angular;
+  static constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A, E = 2 * B;
+  using element = Eigen::Matrix<double, E, 1>;
+
+  /// Deformation of the bond of state st, rest chord L n, under the end displacements ue
+  /// (u_i, theta_i, u_j, theta_j).
+  static typename Law::deformation deform(const vector& n, S L, const element& ue) {
+    typename Law::deformation d;
+    const vector du = (ue.template segment<D>(B) - ue.template segment<D>(0)).template cast<S>();
+    const angular ti = ue.template segment<A>(D).template cast<S>(), tj = ue.template segment<A>(B + D).template cast<S>();
+    const angular c = cross(n, du) / L;
+    d.n = n;
+    d.L = L;
+    d.delta = n.dot(du);
+    if constexpr (D == 2) {
+      d.theta_i = ti - c;
+      d.theta_j = tj - c;
+      d.phi = S(0);
+    } else {
+      d.theta_i = ti - n * n.dot(ti) - c;
+      d.theta_j = tj - n * n.dot(tj) - c;
+      d.phi = n.dot(tj - ti);
+    }
+    return d;
+  }
+  /// Generalised loads (f_i, m_i, f_j, m_j) of a deformation.
+  static element loads(const typename Law::state& st, const typename Law::deformation& d) {
+    const bond_load<Sp> l = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+    element g;
+    g.template segment<D>(0) = (-l.f).template cast<double>();
+    g.template segment<A>(D) = l.mi.template cast<double>();
+    g.template segment<D>(B) = l.f.template cast<double>();
+    g.template segment<A>(B + D) = l.mj.template cast<double>();
+    return g;
+  }
+  /// Strain energy of a deformation (J), the law's energy expression.
+  static double energy(const typename Law::state& st, const typename Law::deformation& d) {
+    double U = 0.5 * double(st.k_n) * double(d.delta) * double(d.delta) +
+               double(st.k_b) * (2 * double(d.theta_i.squaredNorm()) + 2 * double(d.theta_j.squaredNorm()) +
+                                 2 * double(d.theta_i.dot(d.theta_j)));
+    if constexpr (D == 3) U += 0.5 * double(st.k_t) * double(d.phi) * double(d.phi);
+    return U;
+  }
+  /// Element stiffness -d(loads)/d(ue), column by column.
+  static Eigen::Matrix<double, E, E> stiffness(const typename Law::state& st, const vector& n, S L) {
+    Eigen::Matrix<double, E, E> K;
+    for (int c = 0; c < E; ++c) {
+      element e = element::Zero();
+      e(c) = 1;
+      K.col(c) = -loads(st, deform(n, L, e));
+    }
+    return 0.5 * (K + K.transpose());
+  }
+};
+
+
+/// The local tensile stress criterion's ratios n . sigma_b . n / (c_k sigma_f) of the
+/// unbroken bonds under the displacements U, as bond_forces::check_local_stress computes
+/// them from the loads (Zhou tensors summed over `smoothing` rings of unbroken bonds).
+template <Space Sp, class Law>
+void local_tensile_ratios(const particles<Sp>& p, const bonds<Sp, Law>& b, const std::vector<typename Sp::vector>& chord_n,
+                          const std::vector<typename Sp::scalar>& chord_L, const Eigen::VectorXd& U,
+                          const quasi_static_fracture_options& o, std::vector<double>& ratio) {
+  using lb = linear_beam<Sp, Law>;
+  constexpr int D = Sp::dim, B = lb::B;
+  using tensor = stress_tensor<D>;
+  const std::size_t n = static_cast<std::size_t>(p.size()), nb = static_cast<std::size_t>(b.size());
+  std::vector<tensor> half(nb, tensor::Zero()), M(n), Ms(n);
+  std::vector<double> V(n), Vs(n);
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (b.state[k].broken) continue;
+    typename lb::element ue;
+    ue.template segment<B>(0) = U.template segment<B>(b.ends[k][0] * B);
+    ue.template segment<B>(B) = U.template segment<B>(b.ends[k][1] * B);
+    const typename lb::element g = lb::loads(b.state[k], lb::deform(chord_n[k], chord_L[k], ue));
+    const Eigen::Matrix<double, D, 1> f_on_0 = g.template segment<D>(0);
+    half[k] = bond_dipole(f_on_0, Eigen::Matrix<double, D, 1>((chord_L[k] * chord_n[k]).template cast<double>())) / 2;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    tensor m = tensor::Zero();
+    for (index e = b.offset[i]; e < b.offset[i + 1]; ++e) m += half[static_cast<std::size_t>(b.entry[static_cast<std::size_t>(e)] >> 1)];
+    M[i] = m;
+    const double r = double(p.radius(static_cast<index>(i)));
+    V[i] = (D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r * o.thickness) / o.phi;
+  }
+  for (int pass = 0; pass < o.smoothing; ++pass) {
+    for (std::size_t i = 0; i < n; ++i) {
+      tensor m = M[i];
+      double v = V[i];
+      for (index e = b.offset[i]; e < b.offset[i + 1]; ++e) {
+        const index code = b.entry[static_cast<std::size_t>(e)];
+        if (b.state[static_cast<std::size_t>(code >> 1)].broken) continue;
+        const std::size_t other = static_cast<std::size_t>(b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1]);
+        m += M[other];
+        v += V[other];
+      }
+      Ms[i] = m;
+      Vs[i] = v;
+    }
+    std::swap(M, Ms);
+    std::swap(V, Vs);
+  }
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (b.state[k].broken) continue;
+    const std::size_t i = static_cast<std::size_t>(b.ends[k][0]), j = static_cast<std::size_t>(b.ends[k][1]);
+    const tensor sb = (M[i] / V[i] + M[j] / V[j]) / 2;
+    const Eigen::Matrix<double, D, 1> u = chord_n[k].template cast<double>();
+    ratio[k] = u.dot(sb * u) / ((o.factor.empty() ? 1.0 : o.factor[k]) * o.sigma_f);
+  }
+}
+
+}  // namespace detail
+
+/// Lower triangle of the linearised bonds' stiffness at rest over the free dofs numbered
+/// by free_dofs (the tangent bond_tangent approximates by finite differences there).
+template <Space Sp, class Law>
+sparse_matrix linear_bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b, const std::vector<std::int64_t>& dof,
+                                  std::int64_t n_free) {
+  using lb = detail::linear_beam<Sp, Law>;
+  constexpr int B = lb::B, E = lb::E;
+  std::vector<Eigen::Triplet<double, std::int64_t>> trip;
+  trip.reserve(static_cast<std::size_t>(b.size()) * (E * (E + 1) / 2));
+  for (index k = 0; k < b.size(); ++k) {
+    const auto& st = b.state[static_cast<std::size_t>(k)];
+    if (st.broken) continue;
+    const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
+    const typename Sp::vector dx = p.x.col(ends[1]) - p.x.col(ends[0]);
+    const auto L = dx.norm();
+    const auto Ke = lb::stiffness(st, typename Sp::vector(dx / L), L);
+    for (int c = 0; c < E; ++c) {
+      const std::int64_t dc = dof[static_cast<std::size_t>(ends[c / B]) * B + c % B];
+      if (dc < 0) continue;
+      for (int r = 0; r < E; ++r) {
+        const std::int64_t dr = dof[static_cast<std::size_t>(ends[r / B]) * B + r % B];
+        if (dr >= dc) trip.emplace_back(dr, dc, Ke(r, c));
+      }
+    }
+  }
+  sparse_matrix M(n_free, n_free);
+  M.setFromTriplets(trip.begin(), trip.end());
+  return M;
+}
+
+/// The sequentially linear fracture path on particles p at rest (positions as bonded,
+/// orientations identity, prescribed particles flagged, as diametral_compression's
+/// reference_particles() are) and their bonds b (adjacency built). The prescribed
+/// particles of group_a move by +delta_ref / 2 along x and those of group_b by
+/// -delta_ref / 2 (the other prescribed ones stay); delta_ref > 0 only sets the units of
+/// the reference solve (the field is linear in it). The bonds that break are marked broken
+/// in b. The solves run on `solver`: a reused_factor<Base> (or any backend with update(K))
+/// reuses its factor after each step, another backend factorises anew every step.
+template <Space Sp, class Law, linear_solver Solver>
+quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds<Sp, Law>& b, std::int32_t group_a,
+                                                   std::int32_t group_b, double delta_ref,
+                                                   const quasi_static_fracture_options& o, Solver& solver) {
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  using lb = detail::linear_beam<Sp, Law>;
+  static_assert(std::is_same_v<S, double>,
+                "beamdem::quasi_static_fracture: needs S = double (the residual of every step is checked to 1e-6 F)");
+  constexpr int D = Sp::dim, B = lb::B, E = lb::E;
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  // ---- the options
+  const bool shear = o.criterion == "tensile_shear" || o.criterion == "local_tensile_shear";
+  const bool local = o.criterion == "local_tensile_stress" || o.criterion == "local_tensile_shear";
+  if (!shear && !local && o.criterion != "max_tensile_stress")
+    detail::fail("quasi_static_fracture: criterion = \"", o.criterion,
+                 "\" is not known: it must be max_tensile_stress, tensile_shear, local_tensile_stress or "
+                 "local_tensile_shear");
+  if (local) {
+    if (!(o.phi > 0 && o.phi <= 1)) detail::fail("quasi_static_fracture: solid fraction phi = ", o.phi, " must lie in (0, 1]");
+    require_positive("quasi_static_fracture: thickness (m)", o.thickness);
+    if (!(o.smoothing >= 0 && o.smoothing <= 8))
+      detail::fail("quasi_static_fracture: smoothing = ", o.smoothing, " bond rings must lie in [0, 8]");
+  }
+  require_positive("quasi_static_fracture: beam tensile strength sigma_f (Pa)", o.sigma_f);
+  if (shear) require_positive("quasi_static_fracture: beam shear strength tau_f (Pa)", o.tau_f);
+  require_in_half_open("quasi_static_fracture: tolerance", o.tolerance, 0.0, 1.0);
+  if (!(o.stop_fraction > 0 && o.stop_fraction < 1))
+    detail::fail("quasi_static_fracture: stop_fraction = ", o.stop_fraction, " must lie in (0, 1)");
+  if (!(o.max_events >= 1)) detail::fail("quasi_static_fracture: max_events = ", o.max_events, " must be >= 1");
+  require_positive("quasi_static_fracture: floating_stiffness", o.floating_stiffness);
+  require_positive("quasi_static_fracture: residual_limit", o.residual_limit);
+  require_positive("quasi_static_fracture: energy_limit", o.energy_limit);
+  require_positive("quasi_static_fracture: reference approach delta_ref (m)", delta_ref);
+  if (!o.factor.empty() && o.factor.size() != static_cast<std::size_t>(b.size()))
+    detail::fail("quasi_static_fracture: factor has ", o.factor.size(), " strength factors for ", b.size(), " bonds");
+  for (std::size_t k = 0; k < o.factor.size(); ++k)
+    if (!std::isfinite(o.factor[k]) || !(o.factor[k] > 0))
+      detail::fail("quasi_static_fracture: strength factor[", k, "] = ", o.factor[k], " must be finite and > 0");
+  const index n = p.size();
+  if (!b.adjacency_valid(n)) b.build_adjacency(n);
+  index in_a = 0, in_b = 0;
+  for (index i = 0; i < n; ++i) {
+    const auto g = p.group[static_cast<std::size_t>(i)];
+    if (p.inv_mass(i) != 0) continue;
+    in_a += g == group_a, in_b += g == group_b;
+  }
+  if (in_a == 0 || in_b == 0)
+    detail::fail("quasi_static_fracture: the platen groups ", group_a, " and ", group_b, " hold ", in_a, " and ", in_b,
+                 " prescribed particles: each needs at least one");
+
+  // ---- the rest state: chords, dofs, the prescribed displacements of the reference solve
+  const std::size_t nb = static_cast<std::size_t>(b.size());
+  std::vector<vector> chord_n(nb);
+  std::vector<S> chord_L(nb);
+  for (std::size_t k = 0; k < nb; ++k) {
+    const vector dx = p.x.col(b.ends[k][1]) - p.x.col(b.ends[k][0]);
+    chord_L[k] = dx.norm();
+    chord_n[k] = dx / chord_L[k];
+  }
+  std::int64_t n_free = 0;
+  const std::vector<std::int64_t> dof = free_dofs(p, n_free);
+  Eigen::VectorXd U = Eigen::VectorXd::Zero(n * B);  // every particle's (u, theta)
+  Eigen::VectorXd up = Eigen::VectorXd::Zero(n * B);  // the prescribed part
+  for (index i = 0; i < n; ++i) {
+    if (p.inv_mass(i) != 0) continue;
+    const auto g = p.group[static_cast<std::size_t>(i)];
+    if (g == group_a) up(i * B) = 0.5 * delta_ref;
+    else if (g == group_b) up(i * B) = -0.5 * delta_ref;
+  }
+  const auto element_of = [&](std::size_t k, const Eigen::VectorXd& u) {
+    typename lb::element ue;
+    ue.template segment<B>(0) = u.template segment<B>(b.ends[k][0] * B);
+    ue.template segment<B>(B) = u.template segment<B>(b.ends[k][1] * B);
+    return ue;
+  };
+  // generalised loads of every particle from the unbroken bonds under u
+  Eigen::VectorXd G(n * B);
+  const auto gather = [&](const Eigen::VectorXd& u, double* energy) {
+    G.setZero();
+    double Usum = 0;
+    for (std::size_t k = 0; k < nb; ++k) {
+      const auto& st = b.state[k];
+      if (st.broken) continue;
+      const auto d = lb::deform(chord_n[k], chord_L[k], element_of(k, u));
+      const typename lb::element g = lb::loads(st, d);
+      G.template segment<B>(b.ends[k][0] * B) += g.template segment<B>(0);
+      G.template segment<B>(b.ends[k][1] * B) += g.template segment<B>(B);
+      if (energy) Usum += lb::energy(st, d);
+    }
+    if (energy) *energy = Usum;
+  };
+
+  // ---- K at rest, the ties' spring constants
+  sparse_matrix K = linear_bond_tangent(p, b, dof, n_free);
+  double tie[2] = {0, 0};  // rotation, translation
+  {
+    double sum[2] = {0, 0};
+    std::int64_t cnt[2] = {0, 0};
+    for (index i = 0; i < n; ++i)
+      for (int c = 0; c < B; ++c) {
+        const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+        if (d < 0) continue;
+        sum[c < D] += K.coeff(d, d), ++cnt[c < D];
+      }
+    for (int t = 0; t < 2; ++t) tie[t] = o.floating_stiffness * sum[t] / double(std::max<std::int64_t>(cnt[t], 1));
+  }
+  std::vector<char> tied(static_cast<std::size_t>(n), 0);
+  quasi_static_fracture_result r;
+  const auto tie_loose = [&] {  // ties the particles that came loose since the last call
+    const std::vector<char> loose = floating_particles(p, b);
+    long count = 0;
+    for (index i = 0; i < n; ++i) {
+      if (!loose[static_cast<std::size_t>(i)]) continue;
+      ++count;
+      if (tied[static_cast<std::size_t>(i)]) continue;
+      tied[static_cast<std::size_t>(i)] = 1;
+      for (int c = 0; c < B; ++c) {
+        const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+        if (d >= 0) K.coeffRef(d, d) += tie[c < D];
+      }
+    }
+    r.floating = count;
+    K.makeCompressed();  // a lone unbonded particle's diagonal was inserted
+  };
+  tie_loose();
+  const auto linked = [&] {  // a chain of unbroken bonds from group_a to group_b
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    std::vector<index> stack;
+    for (index i = 0; i < n; ++i)
+      if (p.inv_mass(i) == 0 && p.group[static_cast<std::size_t>(i)] == group_a) seen[static_cast<std::size_t>(i)] = 1, stack.push_back(i);
+    while (!stack.empty()) {
+      const index i = stack.back();
+      stack.pop_back();
+      if (p.inv_mass(i) == 0 && p.group[static_cast<std::size_t>(i)] == group_b) return true;
+      for (index e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
+        const index entry = b.entry[static_cast<std::size_t>(e)], k = entry / 2;
+        if (b.state[static_cast<std::size_t>(k)].broken) continue;
+        const index j = b.ends[static_cast<std::size_t>(k)][1 - entry % 2];
+        if (!seen[static_cast<std::size_t>(j)]) seen[static_cast<std::size_t>(j)] = 1, stack.push_back(j);
+      }
+    }
+    return false;
+  };
+  if (!linked()) {
+    r.split = true;
+    r.seconds = detail::seconds_since(t0);
+    return r;
+  }
+
+  // ---- the solver
+  constexpr bool updatable = requires(Solver& s, const sparse_matrix& M) { s.update(M); };
+  const bool reuse = updatable && o.refactor == refactor_policy::when_it_pays;
+  const Eigen::MatrixXd Z = n_free > 0 ? rigid_body_modes(p, dof, n_free) : Eigen::MatrixXd();
+  bool factor_now = true;
+  double since_factor = 0;  // seconds of the last factorisation and the solves since
+  long solves_since = 0;
+  const auto factorize = [&] {
+    const auto t = clock::now();
+    solver.factorize(K, Z);
+    since_factor = detail::seconds_since(t);
+    solves_since = 0;
+    factor_now = false;
+  };
+  Eigen::VectorXd g(n_free), x(n_free);
+  bool broke = false;  // bonds broke in an earlier step
+  for (long step = 0; step < o.max_events; ++step) {
+    // ---- the reference solve
+    if (n_free > 0) {
+      gather(up, nullptr);
+      for (index i = 0; i < n; ++i)
+        for (int c = 0; c < B; ++c) {
+          const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+          if (d >= 0) g(d) = G(i * B + c);
+        }
+      if (factor_now || !reuse) factorize();
+      else if constexpr (updatable) solver.update(K);
+      const int refs = solver.report().refactorizations;
+      const auto t = clock::now();
+      x = solver.solve(g);
+      const double ts = detail::seconds_since(t);
+      const solver_report sr = solver.report();
+      if (reuse) r.cg_iterations += sr.iterations;
+      if (sr.refactorizations > refs) since_factor = 0, solves_since = 0;  // reused_factor renewed its factor itself
+      since_factor += ts;
+      ++solves_since;
+      if (reuse && ts > since_factor / double(solves_since) && solves_since > 1) factor_now = true;
+    }
+    U = up;
+    for (index i = 0; i < n; ++i)
+      for (int c = 0; c < B; ++c) {
+        const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+        if (d >= 0) U(i * B + c) = x(d);
+      }
+    // ---- loads, reactions, checks
+    double energy = 0;
+    gather(U, &energy);
+    double Fa = 0, Fb = 0, res2 = 0;
+    for (index i = 0; i < n; ++i) {
+      const auto grp = p.group[static_cast<std::size_t>(i)];
+      if (p.inv_mass(i) == 0) {
+        if (grp == group_a) Fa += G(i * B);
+        else if (grp == group_b) Fb += G(i * B);
+        continue;
+      }
+      for (int c = 0; c < B; ++c) {
+        const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
+        if (d < 0) continue;
+        double gi = G(i * B + c);
+        if (tied[static_cast<std::size_t>(i)]) gi -= tie[c < D] * U(i * B + c);
+        const double w = c < D ? gi : gi / double(p.radius(i));  // torques over the radius, as relax.hpp
+        res2 += w * w;
+      }
+    }
+    const double F_ref = 0.5 * (Fb - Fa);
+    if (!std::isfinite(F_ref) || !std::isfinite(energy))
+      detail::fail("quasi_static_fracture: non-finite load F = ", F_ref, " N or energy ", energy, " J at step ", step);
+    if (!(F_ref > 0)) {  // nothing carries the load any more
+      r.split = !linked();
+      r.unloaded = !r.split;
+      break;
+    }
+    const double residual = std::sqrt(res2) / F_ref, work = 0.5 * F_ref * delta_ref;
+    const double energy_error = std::abs(energy - work) / std::max(energy, work);
+    r.worst_residual = std::max(r.worst_residual, residual);
+    r.worst_energy = std::max(r.worst_energy, energy_error);
+    r.worst_balance = std::max(r.worst_balance, std::abs(Fa + Fb) / F_ref);
+    if (!(residual <= o.residual_limit))
+      detail::fail("quasi_static_fracture: relative residual ||g_free|| / F = ", residual, " at step ", step,
+                   " must be <= residual_limit = ", o.residual_limit, " (", solver.report().name, ")");
+    if (!(energy_error <= o.energy_limit))
+      detail::fail("quasi_static_fracture: |U - F delta / 2| / U = ", energy_error, " at step ", step,
+                   " must be <= energy_limit = ", o.energy_limit, " (U = ", energy, " J, F delta / 2 = ", work, " J)");
+    // ---- the criterion ratios
+    std::vector<double> ratio(nb, 0.0);
+    std::vector<failure_mode> mode(nb, failure_mode::none);
+    double r_max = 0;
+    if (local) {
+      detail::local_tensile_ratios<Sp, Law>(p, b, chord_n, chord_L, U, o, ratio);
+      for (std::size_t k = 0; k < nb; ++k) {
+        if (b.state[k].broken) continue;
+        mode[k] = failure_mode::tension;
+        if (shear) {  // the beam's own shear stress, tau / (c tau_f)
+          const auto d = lb::deform(chord_n[k], chord_L[k], element_of(k, U));
+          const double rs = double(Law::stresses(b.state[k], d, bond_load<Sp>{}).tau) /
+                            ((o.factor.empty() ? 1.0 : o.factor[k]) * o.tau_f);
+          if (rs > ratio[k]) ratio[k] = rs, mode[k] = failure_mode::shear;
+        }
+        r_max = std::max(r_max, ratio[k]);
+      }
+    } else {
+      for (std::size_t k = 0; k < nb; ++k) {
+        const auto& st = b.state[k];
+        if (st.broken) continue;
+        const auto d = lb::deform(chord_n[k], chord_L[k], element_of(k, U));
+        const beam_stresses<S> s = Law::stresses(st, d, bond_load<Sp>{});
+        const double c = o.factor.empty() ? 1.0 : o.factor[k];
+        double rk = double(s.sigma) / (c * o.sigma_f);
+        failure_mode m = failure_mode::tension;
+        if (shear) {
+          const double rs = double(s.tau) / (c * o.tau_f);
+          if (rs > rk) rk = rs, m = failure_mode::shear;
+        }
+        ratio[k] = rk;
+        mode[k] = m;
+        r_max = std::max(r_max, rk);
+      }
+    }
+    if (!(r_max > 0)) {
+      r.unloaded = true;
+      break;
+    }
+    const double lambda = 1 / r_max, F = lambda * F_ref, delta = lambda * delta_ref;
+    r.steps = step + 1;
+    if (F > r.F_max) r.F_max = F, r.delta_at_peak = delta;
+    const double cut = (1 - o.tolerance) * r_max;
+    for (std::size_t k = 0; k < nb; ++k) {
+      if (b.state[k].broken || !(ratio[k] >= cut)) continue;
+      quasi_static_fracture_event ev;
+      ev.step = step;
+      ev.delta = delta;
+      ev.F = F;
+      ev.bond = static_cast<index>(k);
+      ev.mode = mode[k];
+      const vector mid = 0.5 * (p.x.col(b.ends[k][0]) + p.x.col(b.ends[k][1]));
+      ev.x = double(mid(0));
+      ev.y = double(mid(1));
+      r.events.push_back(ev);
+      b.state[k].broken = 1;
+      // the element leaves K: exactly what linear_bond_tangent added
+      const auto Ke = lb::stiffness(b.state[k], chord_n[k], chord_L[k]);
+      for (int cc = 0; cc < E; ++cc) {
+        const std::int64_t dc = dof[static_cast<std::size_t>(b.ends[k][cc / B]) * B + cc % B];
+        if (dc < 0) continue;
+        for (int rr = 0; rr < E; ++rr) {
+          const std::int64_t dr = dof[static_cast<std::size_t>(b.ends[k][rr / B]) * B + rr % B];
+          if (dr >= dc) K.coeffRef(dr, dc) -= Ke(rr, cc);
+        }
+      }
+    }
+    if (broke && F < o.stop_fraction * r.F_max) {
+      r.dropped = true;
+      break;
+    }
+    broke = true;
+    tie_loose();
+    if (!linked()) {
+      r.split = true;
+      break;
+    }
+  }
+  const solver_report sr = solver.report();
+  r.solver = sr.name;
+  r.refactorizations = sr.refactorizations;
+  r.reused_solves = sr.reused_solves;
+  r.factor_seconds = sr.factor_seconds + sr.analyse_seconds;
+  r.solve_seconds = sr.solve_seconds;
+  r.seconds = detail::seconds_since(t0);
+  return r;
+}
+
+/// The fracture path of a diametral compression test with rigid, stuck platens: its
+/// reference particles and a copy of its bonds (the test's own are untouched); the
+/// reference solve moves each platen by strain * R. Fills sigma_BTS = F_max / (pi R h)
+/// and the crack length along the loaded diameter. broken, if given, receives the bonds'
+/// broken flags at the end (for output).
+template <Space Sp, linear_solver Solver>
+quasi_static_fracture_result quasi_static_fracture(const diametral_compression<Sp>& test,
+                                                   const quasi_static_fracture_options& o, Solver& solver,
+                                                   std::vector<char>* broken = nullptr) {
+  if (test.sprung())
+    detail::fail("quasi_static_fracture: the platens must be rigid (platens = rigid), not sprung: the path moves "
+                 "prescribed particles");
+  using law = typename diametral_compression<Sp>::law;
+  const particles<Sp> p = test.reference_particles();
+  bonds<Sp, law> b = test.get_scene().template get<bond_forces<law>>().b;
+  const double R = test.options().R;
+  quasi_static_fracture_options oo = o;
+  if (o.criterion == "local_tensile_stress" || o.criterion == "local_tensile_shear") {  // the body's solid fraction and the tablet's height
+    const double lambda = test.options().lambda;
+    double v = 0;
+    for (index i = 0; i < p.size(); ++i) {
+      const double ri = double(p.radius(i));
+      v += Sp::dim == 3 ? 4.0 / 3.0 * std::numbers::pi * ri * ri * ri : std::numbers::pi * ri * ri;
+    }
+    const double body = std::numbers::pi * R * R * (1 - lambda * lambda) * (Sp::dim == 3 ? test.options().h : 1.0);
+    if (oo.phi == 0) oo.phi = v / body;
+    if constexpr (Sp::dim == 2) oo.thickness = test.options().h;
+  }
+  quasi_static_fracture_result r = quasi_static_fracture(p, b, diametral_compression<Sp>::left_group,
+                                                         diametral_compression<Sp>::right_group,
+                                                         2 * test.platen_displacement(), oo, solver);
+  r.sigma_BTS = test.stress_unit(r.F_max);
+  constexpr int bins = 40;  // 0.05 R each over [-R, R]
+  std::vector<char> hit(bins, 0);
+  for (const auto& e : r.events)
+    if (std::abs(e.y) <= 0.1 * R) hit[static_cast<std::size_t>(std::clamp(int(std::floor((e.x + R) / (0.05 * R))), 0, bins - 1))] = 1;
+  r.crack_length = double(std::count(hit.begin(), hit.end(), 1)) / bins;
+  if (broken) {
+    broken->resize(static_cast<std::size_t>(b.size()));
+    for (index k = 0; k < b.size(); ++k) (*broken)[static_cast<std::size_t>(k)] = char(b.state[static_cast<std::size_t>(k)].broken);
+  }
+  return r;
+}
+
+/// The same on reused_factor<eigen_ldlt>.
+template <Space Sp>
+quasi_static_fracture_result quasi_static_fracture(const diametral_compression<Sp>& test,
+                                                   const quasi_static_fracture_options& o) {
+  reused_factor<eigen_ldlt> solver;
+  return quasi_static_fracture(test, o, solver);
+}
+
+}  // namespace beamdem
