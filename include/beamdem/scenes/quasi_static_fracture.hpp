@@ -134,7 +134,9 @@ struct quasi_static_fracture_result {
   int reused_solves = 0;     ///< solves by CG on an older factor
   long cg_iterations = 0;    ///< CG iterations over all reused solves
   std::string solver;        ///< the backend's name
-  double factor_seconds = 0, solve_seconds = 0, seconds = 0;  ///< backend phases, and the whole run (s)
+  /// Wall times (s): the factorisations asked for, the solves (CG, and any factorisation
+  /// reused_factor does itself when CG runs too long), and the whole run.
+  double factor_seconds = 0, solve_seconds = 0, seconds = 0;
 };
 
 namespace detail {
@@ -457,6 +459,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
     const auto t = clock::now();
     solver.factorize(K, Z);
     since_factor = detail::seconds_since(t);
+    r.factor_seconds += since_factor;
     solves_since = 0;
     factor_now = false;
   };
@@ -477,6 +480,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
       const auto t = clock::now();
       x = solver.solve(g);
       const double ts = detail::seconds_since(t);
+      r.solve_seconds += ts;
       const solver_report sr = solver.report();
       if (reuse) r.cg_iterations += sr.iterations;
       if (sr.refactorizations > refs) since_factor = 0, solves_since = 0;  // reused_factor renewed its factor itself
@@ -611,8 +615,6 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   r.solver = sr.name;
   r.refactorizations = sr.refactorizations;
   r.reused_solves = sr.reused_solves;
-  r.factor_seconds = sr.factor_seconds + sr.analyse_seconds;
-  r.solve_seconds = sr.solve_seconds;
   r.seconds = detail::seconds_since(t0);
   return r;
 }
