@@ -188,6 +188,78 @@ TEST_CASE("quasi_static_fracture: a fragment that breaks loose is tied, and the 
   CHECK(r.worst_energy <= 1e-9);
 }
 
+TEST_CASE("quasi_static_fracture: 3D, the linearised beams are bond_tangent's at rest and a chain breaks at sigma_f",
+          "[scenes][quasi_static_fracture][3d]") {
+  using Sp3 = space<3, double>;
+  using law3 = cohesive_beam<Sp3>;
+  // a jittered 4 x 3 x 2 lattice (bonds in general directions: bending, twist and the
+  // chord rotation all enter), the x = 0 layer in group b, the last one in group a
+  particles<Sp3> p;
+  const int nx = 4, ny = 3, nz = 2;
+  p.resize(nx * ny * nz);
+  std::uint64_t state = 12345;
+  const auto jitter = [&] {  // a small deterministic offset in [-0.1, 0.1] spacings
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return 0.2 * (double(state >> 11) * 0x1.0p-53 - 0.5);
+  };
+  const auto id = [&](int x, int y, int z) { return beamdem::index((z * ny + y) * nx + x); };
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const Sp3::vector at3(2 * r0 * (x + jitter()), 2 * r0 * (y + jitter()), 2 * r0 * (z + jitter()));
+        p.set(id(x, y, z), at3, r0 * (1 + jitter()), 1000.0);
+        if (x == 0) p.group[static_cast<std::size_t>(id(x, y, z))] = group_b, p.prescribe(id(x, y, z));
+        if (x == nx - 1) p.group[static_cast<std::size_t>(id(x, y, z))] = group_a, p.prescribe(id(x, y, z));
+      }
+  std::vector<bond_pair> pairs;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        if (x + 1 < nx) pairs.push_back({id(x, y, z), id(x + 1, y, z)});
+        if (y + 1 < ny) pairs.push_back({id(x, y, z), id(x, y + 1, z)});
+        if (z + 1 < nz) pairs.push_back({id(x, y, z), id(x, y, z + 1)});
+        if (x + 1 < nx && y + 1 < ny) pairs.push_back({id(x, y, z), id(x + 1, y + 1, z)});
+      }
+  bond_forces<law3> bf{law3(E_mu, r_mu)};
+  bf.connect(p, pairs);
+  bf.b.build_adjacency(p.size());
+  std::int64_t n = 0;
+  const auto dof = free_dofs(p, n);
+  const double diff = (Eigen::MatrixXd(linear_bond_tangent(p, bf.b, dof, n)) - Eigen::MatrixXd(bond_tangent(p, bf.b, dof, n))).norm() /
+                      Eigen::MatrixXd(linear_bond_tangent(p, bf.b, dof, n)).norm();
+  INFO(n << " dofs: ||K - K_fd|| / ||K|| = " << diff);
+  CHECK(diff < 1e-9);
+  quasi_static_fracture_options o;
+  o.sigma_f = sigma_f;
+  o.criterion = "tensile_shear";
+  o.tau_f = sigma_f;
+  o.stop_fraction = 0.01;
+  reused_factor<eigen_ldlt> solver;
+  const auto r = quasi_static_fracture(p, bf.b, group_a, group_b, 1e-6, o, solver);
+  INFO(r.steps << " steps, split " << r.split << ", residual " << r.worst_residual << ", energy " << r.worst_energy);
+  CHECK(r.steps >= 2);
+  CHECK(r.worst_residual <= 1e-9);
+  CHECK(r.worst_energy <= 1e-9);
+
+  // a straight chain of 4 bonds along x: N = sigma_f S at the stretch 4 L0 sigma_f / E_mu
+  particles<Sp3> c;
+  c.resize(5);
+  for (int i = 0; i < 5; ++i) c.set(i, Sp3::vector(2 * r0 * i, 0, 0), r0, 1000.0);
+  c.group[0] = group_b, c.prescribe(0);
+  c.group[4] = group_a, c.prescribe(4);
+  bond_forces<law3> cb{law3(E_mu, r_mu)};
+  cb.connect(c, {{0, 1}, {1, 2}, {2, 3}, {3, 4}});
+  cb.b.build_adjacency(c.size());
+  quasi_static_fracture_options oc;
+  oc.sigma_f = sigma_f;
+  reused_factor<eigen_ldlt> sc;
+  const auto rc = quasi_static_fracture(c, cb.b, group_a, group_b, 1e-6, oc, sc);
+  REQUIRE(!rc.events.empty());
+  CHECK(rc.events[0].F == Approx(sigma_f * S_area).epsilon(1e-9));
+  CHECK(rc.events[0].delta == Approx(4 * 2 * r0 * sigma_f / E_mu).epsilon(1e-9));
+  CHECK(rc.split);
+}
+
 namespace {
 /// The default 2D preset on about n discs.
 std::unique_ptr<diametral_compression<Sp>> preset_disc(long n) {
