@@ -7,6 +7,8 @@
 //   reuse_2d/<N>/<events>    reused_factor<eigen_ldlt>, refactor_policy::when_it_pays: CG on
 //                            the last factor after each removed beam, a new factorisation
 //                            when a solve costs more than the mean since the last one
+//   cg_limit_2d/<N>/<events> reused_factor<eigen_ldlt>, refactor_policy::on_cg_limit: a new
+//                            factorisation only when CG needs more than 30 iterations
 //   refactor_2d/<N>/<events> eigen_ldlt, refactor_policy::every_event: a new numeric
 //                            factorisation of K at every step (the symbolic one is reused:
 //                            removed beams keep their entries in K's pattern)
@@ -63,10 +65,12 @@ void run(benchmark::State& state, refactor_policy policy) {
 }
 
 void reuse_2d(benchmark::State& state) { run<reused_factor<eigen_ldlt>>(state, refactor_policy::when_it_pays); }
+void cg_limit_2d(benchmark::State& state) { run<reused_factor<eigen_ldlt>>(state, refactor_policy::on_cg_limit); }
 void refactor_2d(benchmark::State& state) { run<eigen_ldlt>(state, refactor_policy::every_event); }
 
 }  // namespace
 
 BENCHMARK(reuse_2d)->Args({20000, 200})->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(cg_limit_2d)->Args({20000, 200})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(refactor_2d)->Args({20000, 200})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

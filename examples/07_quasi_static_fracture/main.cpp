@@ -40,7 +40,8 @@ const char* usage =
     "    --tolerance t      beams within (1 - t) of the largest ratio break together, [0, 1) (default 0)\n"
     "    --stop-fraction f  stop when a step's load is below f F_max after beams broke (default 0.5)\n"
     "    --max-events N     steps at most (default 1000000)\n"
-    "    --refactor P       pays (reuse the factor until a solve costs more than the mean) or every (default pays)\n"
+    "    --refactor P       pays (reuse the factor until a solve costs more than the mean since it), cg-limit\n"
+    "                       (until CG needs more than 30 iterations) or every (a factorisation per step; default pays)\n"
     "    --json FILE        the summary as JSON\n"
     "    --csv FILE         one line per broken beam: step, delta (m), F (N), bond, mode, x, y (m)\n";
 
@@ -59,8 +60,10 @@ int run(int argc, char** argv) {
   o.tolerance = c.get("tolerance", 0.0, examples::range::half_open(0, 1));
   o.stop_fraction = c.get("stop-fraction", 0.5, examples::range::open(0, 1));
   o.max_events = static_cast<long>(c.get_int("max-events", 1000000, 1, 1000000000));
-  o.refactor = c.get_choice("refactor", "pays", {"pays", "every"}) == "every" ? refactor_policy::every_event
-                                                                               : refactor_policy::when_it_pays;
+  const std::string policy = c.get_choice("refactor", "pays", {"pays", "cg-limit", "every"});
+  o.refactor = policy == "every"      ? refactor_policy::every_event
+               : policy == "cg-limit" ? refactor_policy::on_cg_limit
+                                      : refactor_policy::when_it_pays;
   const std::string json = c.get_output_file("json", std::string());
   const std::string csv = c.get_output_file("csv", std::string());
   c.check_unknown();

@@ -331,17 +331,26 @@ TEST_CASE("quasi_static_fracture: a 2D disc of the default preset splits along i
   CHECK(r.worst_balance <= 1e-6);
   CHECK(r.sigma_BTS == Approx(r.F_max / (std::numbers::pi * R * t->options().h)));
 
-  // factorising anew at every step gives the same sequence of breaks
-  quasi_static_fracture_options every = o;
-  every.refactor = refactor_policy::every_event;
-  every.max_events = whole ? 40 : 4;
-  eigen_ldlt direct;
-  const auto e = quasi_static_fracture(*t, every, direct);
-  REQUIRE(e.events.size() <= r.events.size());
-  CHECK(e.refactorizations == e.steps);
-  for (std::size_t k = 0; k < e.events.size(); ++k) {
-    CHECK(e.events[k].bond == r.events[k].bond);
-    CHECK(e.events[k].F == Approx(r.events[k].F).epsilon(1e-8));
+  // factorising anew at every step, or only when CG gives up, gives the same sequence of breaks
+  for (const auto policy : {refactor_policy::every_event, refactor_policy::on_cg_limit}) {
+    quasi_static_fracture_options other = o;
+    other.refactor = policy;
+    other.max_events = whole ? 40 : 4;
+    quasi_static_fracture_result e;
+    if (policy == refactor_policy::every_event) {
+      eigen_ldlt direct;
+      e = quasi_static_fracture(*t, other, direct);
+      CHECK(e.refactorizations == e.steps);
+    } else {
+      reused_factor<eigen_ldlt> reused;
+      e = quasi_static_fracture(*t, other, reused);
+      CHECK(e.reused_solves > 0);
+    }
+    REQUIRE(e.events.size() <= r.events.size());
+    for (std::size_t k = 0; k < e.events.size(); ++k) {
+      CHECK(e.events[k].bond == r.events[k].bond);
+      CHECK(e.events[k].F == Approx(r.events[k].F).epsilon(1e-8));
+    }
   }
 }
 

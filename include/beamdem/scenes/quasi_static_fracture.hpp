@@ -84,6 +84,7 @@ namespace beamdem {
 /// When quasi_static_fracture factorises K anew.
 enum class refactor_policy {
   when_it_pays,  ///< reuse the factor (backend.update) until a solve costs more than the mean since the factorisation
+  on_cg_limit,   ///< reuse the factor until the backend gives up on it (reused_factor: CG above max_iterations)
   every_event    ///< factorise K after every step (the reference the benchmark compares with)
 };
 
@@ -450,7 +451,8 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
 
   // ---- the solver
   constexpr bool updatable = requires(Solver& s, const sparse_matrix& M) { s.update(M); };
-  const bool reuse = updatable && o.refactor == refactor_policy::when_it_pays;
+  const bool reuse = updatable && o.refactor != refactor_policy::every_event;
+  const bool pays = o.refactor == refactor_policy::when_it_pays;
   const Eigen::MatrixXd Z = n_free > 0 ? rigid_body_modes(p, dof, n_free) : Eigen::MatrixXd();
   bool factor_now = true;
   double since_factor = 0;  // seconds of the last factorisation and the solves since
@@ -486,7 +488,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
       if (sr.refactorizations > refs) since_factor = 0, solves_since = 0;  // reused_factor renewed its factor itself
       since_factor += ts;
       ++solves_since;
-      if (reuse && ts > since_factor / double(solves_since) && solves_since > 1) factor_now = true;
+      if (reuse && pays && ts > since_factor / double(solves_since) && solves_since > 1) factor_now = true;
     }
     U = up;
     for (index i = 0; i < n; ++i)
