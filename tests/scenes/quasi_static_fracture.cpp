@@ -63,11 +63,11 @@ TEST_CASE("quasi_static_fracture: a chain in tension breaks at exactly sigma_f",
   // group a (x = nb L0) moves +x, b (x = 0) moves -x: the chain stretches by delta, each
   // bond by delta / nb, and carries N = k_n delta / nb = E_mu S delta / (nb L0)
   const double L0 = 2 * r0, F = sigma_f * S_area, delta = nb * L0 * sigma_f / E_mu;
-  INFO(nb << " bonds: " << r.events.size() << " events, F " << r.events.at(0).F << " N (closed form " << F
-          << "), delta " << r.events.at(0).delta << " m (" << delta << ")");
+  REQUIRE(!r.events.empty());
+  INFO(nb << " bonds: " << r.events.size() << " events, F " << r.events[0].F << " N (closed form " << F
+          << "), delta " << r.events[0].delta << " m (" << delta << ")");
   CHECK(r.steps == 1);
   CHECK(r.split);
-  REQUIRE(!r.events.empty());
   CHECK(r.events[0].F == Approx(F).epsilon(1e-9));
   CHECK(r.events[0].delta == Approx(delta).epsilon(1e-9));
   CHECK(r.events[0].mode == failure_mode::tension);
