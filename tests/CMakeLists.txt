@@ -13,6 +13,9 @@ set(beamdem_test_args "")
 if(BEAMDEM_TEST_SKIP_HEAVY)
   set(beamdem_test_args "~[heavy]")
 endif()
+# Whole executables of heavy physics: the calibration's virtual tests on full samples (their
+# code, FIRE on a bonded packing, runs in the lighter tests too); not built when skipping.
+set(beamdem_heavy_tests calibration/isotropy_3d.cpp calibration/verify_2d.cpp calibration/verify_3d.cpp)
 
 add_library(beamdem_catch_main OBJECT main.cpp)
 target_link_libraries(beamdem_catch_main PUBLIC beamdem_dev Catch2::Catch2)
@@ -26,6 +29,11 @@ list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Tests of optional components, built where the component is found, labelled optional
 # (.ci/run runs them after tools/ensure-deps --solvers).
 list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/solvers/cholmod.cpp)
+if(BEAMDEM_TEST_SKIP_HEAVY)
+  foreach(heavy ${beamdem_heavy_tests})
+    list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/${heavy})
+  endforeach()
+endif()
 foreach(src ${beamdem_test_sources})
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   string(REGEX REPLACE "\\.cpp$" "" name ${rel})

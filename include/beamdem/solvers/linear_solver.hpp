@@ -161,6 +161,8 @@ public:
       return base_.solve(g);
     }
     const auto t = std::chrono::steady_clock::now();
+    const double inner0 = base_.report().solve_seconds;  // the base counts its own solves
+    const auto cg_time = [&] { return detail::seconds_since(t) - (base_.report().solve_seconds - inner0); };
     const double gn = g.norm();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size());
     if (gn == 0) return x;
@@ -178,7 +180,7 @@ public:
         last_iterations_ = it;
         last_residual_ = rn;
         ++reused_;
-        cg_seconds_ += detail::seconds_since(t);
+        cg_seconds_ += cg_time();
         return x;
       }
       z = base_.solve(r);
@@ -187,7 +189,7 @@ public:
       rz = rz_new;
     }
     // too many changes since the factor: renew it on the current K
-    cg_seconds_ += detail::seconds_since(t);
+    cg_seconds_ += cg_time();
     last_iterations_ = o_.max_iterations;
     base_.factorize(K_, Z_);
     fresh_ = true;
