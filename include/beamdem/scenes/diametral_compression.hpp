@@ -352,6 +352,16 @@ private:
       direct_ = factorize_tangent(s, bonds, dso, backend);
       s.p.x = x;
       s.p.q = q;
+      // clusters no bond links to the platens carry no load: back to their rest state. The
+      // affine guess would prestress them, and a prestressed cluster's rigid rotation has a
+      // negative stiffness the rest tangent (a weak tie there) does not see, which makes
+      // modified Newton diverge on it (a million discs hold such clusters)
+      const std::vector<char> loose = detail::number_static_dofs(s, bonds).floating;
+      for (index i = 0; i < s.p.size(); ++i)
+        if (loose[static_cast<std::size_t>(i)]) {
+          s.p.x.col(i) = x0_.col(i);
+          s.p.set_orientation(i, particles<Sp>::identity());
+        }
     }
     dso.reuse_factor = true;
     for (int pass = 0;; ++pass) {
