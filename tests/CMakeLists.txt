@@ -4,7 +4,7 @@
 find_package(Catch2 2.13 REQUIRED)
 
 option(BEAMDEM_FPE_TRAPS "Trap floating-point invalid/overflow/divide-by-zero in tests" OFF)
-# The sanitizer preset's economies (docs/performance.md, "What CI spends"): the templated
+# The sanitizer preset's economies (docs/build-cost.md, "What CI spends"): the templated
 # tests over two of the four spaces, and the cases tagged [heavy] (physics at sizes the
 # Release run checks, whose code paths lighter cases run too) left to the Release run.
 option(BEAMDEM_TEST_PAIRWISE_SPACES "Templated tests over (2, float) and (3, double) only" OFF)

@@ -4,7 +4,7 @@
 // run_3f.cpp, run_3d.cpp), which packs and solves in scene_<D><f|d>.cpp (3D: solve in
 // solve_3<f|d>.cpp; scene.hpp); fracture.hpp
 // loads it to failure (fracture_<D>.cpp, with contacts fracture_<D>c.cpp). These splits keep
-// each translation unit's compile under a minute and 1.5 GB (docs/performance.md, "Compile cost").
+// each translation unit's compile under a minute and 1.5 GB (docs/build-cost.md).
 #pragma once
 
 #include <beamdem/io/json.hpp>
