@@ -58,6 +58,19 @@ if(TARGET beamdem::cholmod)
   set_tests_properties(solvers_cholmod PROPERTIES LABELS optional)
 endif()
 
+# ctest -j starts the tests of higher COST first: the longest ones (seconds under the
+# sanitizer preset, 2026-12-22) would otherwise start last and finish alone.
+foreach(t scenes_diametral_fracture:150 packing_pack:63 packing_surface_correction:59
+          scenes_diametral_compression_direct:57 integrate_velocity_verlet:60 scene_determinism:42
+          scenes_diametral_compression:32 calibration_verify_2d:39 stress_halo:23 packing_stats:21)
+  string(REPLACE ":" ";" tc ${t})
+  list(GET tc 0 tname)
+  list(GET tc 1 tcost)
+  if(TEST ${tname})
+    set_tests_properties(${tname} PROPERTIES COST ${tcost})
+  endif()
+endforeach()
+
 # io/vtp.hpp compresses with zlib only when built with BEAMDEM_WITH_ZLIB (an optional
 # dependency of the user's choice); test that path when zlib is on the machine.
 find_package(ZLIB QUIET)

@@ -50,7 +50,7 @@ TEST_CASE("diametral_fracture: energy balance at every output point of a run to 
   CHECK(r.curve.back().W > 0);
 }
 
-TEST_CASE("diametral_fracture: the energy balance closes with post-failure contacts", "[scenes][fracture][contacts]") {
+TEST_CASE("diametral_fracture: the energy balance closes with post-failure contacts", "[scenes][fracture][contacts][heavy]") {
   // contacts take over broken pairs at the beam's rest length; a packing overlap must not
   // inject energy (it did: 7 % at 3,000 discs when the touch distance was R_i + R_j)
   const diametral_compression<Sp> t(tablet_2d(1500));
