@@ -33,15 +33,9 @@
 // when no chain of unbroken bonds links the two groups (the body split), at max_events
 // steps, or when no bond is loaded towards its strength.
 //
-// Linearity. The bonds are linearised about the rest state: for a bond of rest chord
-// L0 n0 and end displacements (u_i, theta_i), (u_j, theta_j),
-//   delta = n0 . (u_j - u_i),   chord rotation c = n0 x (u_j - u_i) / L0,
-//   bending theta_e = theta_e - c (2D), the part of theta_e normal to n0 less c (3D),
-//   twist phi = n0 . (theta_j - theta_i) (3D),
-// and the loads are the law's cohesive_beam::loads of those deformations at the rest chord:
-// the tangent of the law at rest, exactly (bond_tangent's finite differences agree to
-// their truncation, ~1e-11 of |K|; the tests compare them). K is assembled from these elements,
-// so removing a bond removes exactly what it added.
+// Linearity: the bonds are linearised exactly about the rest state
+// (integrate/linear_tangent.hpp, linear_bond_tangent), so removing a bond removes exactly
+// what it added to K.
 //
 // Checks at every step (beamdem::error when they fail; a run never returns an unchecked
 // field): the equilibrium residual ||g_free|| / F (torques over the particle radius, as
@@ -61,6 +55,7 @@
 #include <beamdem/core/space.hpp>
 #include <beamdem/effects/bond_forces.hpp>
 #include <beamdem/integrate/direct_static.hpp>
+#include <beamdem/integrate/linear_tangent.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/laws/failure.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
@@ -142,65 +137,6 @@ struct quasi_static_fracture_result {
 
 namespace detail {
 
-/// The linearised cohesive beam of one bond at rest (see the header's comment).
-template <Space Sp, class Law>
-struct linear_beam {
-  using S = typename Sp::scalar;
-  using vector = typename Sp::vector;
-  using angular = typename Sp::angular;
-  static constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A, E = 2 * B;
-  using element = Eigen::Matrix<double, E, 1>;
-
-  /// Deformation of the bond of state st, rest chord L n, under the end displacements ue
-  /// (u_i, theta_i, u_j, theta_j).
-  static typename Law::deformation deform(const vector& n, S L, const element& ue) {
-    typename Law::deformation d;
-    const vector du = (ue.template segment<D>(B) - ue.template segment<D>(0)).template cast<S>();
-    const angular ti = ue.template segment<A>(D).template cast<S>(), tj = ue.template segment<A>(B + D).template cast<S>();
-    const angular c = cross(n, du) / L;
-    d.n = n;
-    d.L = L;
-    d.delta = n.dot(du);
-    if constexpr (D == 2) {
-      d.theta_i = ti - c;
-      d.theta_j = tj - c;
-      d.phi = S(0);
-    } else {
-      d.theta_i = ti - n * n.dot(ti) - c;
-      d.theta_j = tj - n * n.dot(tj) - c;
-      d.phi = n.dot(tj - ti);
-    }
-    return d;
-  }
-  /// Generalised loads (f_i, m_i, f_j, m_j) of a deformation.
-  static element loads(const typename Law::state& st, const typename Law::deformation& d) {
-    const bond_load<Sp> l = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
-    element g;
-    g.template segment<D>(0) = (-l.f).template cast<double>();
-    g.template segment<A>(D) = l.mi.template cast<double>();
-    g.template segment<D>(B) = l.f.template cast<double>();
-    g.template segment<A>(B + D) = l.mj.template cast<double>();
-    return g;
-  }
-  /// Strain energy of a deformation (J), the law's energy expression.
-  static double energy(const typename Law::state& st, const typename Law::deformation& d) {
-    double U = 0.5 * double(st.k_n) * double(d.delta) * double(d.delta) +
-               double(st.k_b) * (2 * double(d.theta_i.squaredNorm()) + 2 * double(d.theta_j.squaredNorm()) +
-                                 2 * double(d.theta_i.dot(d.theta_j)));
-    if constexpr (D == 3) U += 0.5 * double(st.k_t) * double(d.phi) * double(d.phi);
-    return U;
-  }
-  /// Element stiffness -d(loads)/d(ue), column by column.
-  static Eigen::Matrix<double, E, E> stiffness(const typename Law::state& st, const vector& n, S L) {
-    Eigen::Matrix<double, E, E> K;
-    for (int c = 0; c < E; ++c) {
-      element e = element::Zero();
-      e(c) = 1;
-      K.col(c) = -loads(st, deform(n, L, e));
-    }
-    return 0.5 * (K + K.transpose());
-  }
-};
 
 
 /// The local tensile stress criterion's ratios n . sigma_b . n / (c_k sigma_f) of the
@@ -259,36 +195,6 @@ void local_tensile_ratios(const particles<Sp>& p, const bonds<Sp, Law>& b, const
 }
 
 }  // namespace detail
-
-/// Lower triangle of the linearised bonds' stiffness at rest over the free dofs numbered
-/// by free_dofs (the tangent bond_tangent approximates by finite differences there).
-template <Space Sp, class Law>
-sparse_matrix linear_bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b, const std::vector<std::int64_t>& dof,
-                                  std::int64_t n_free) {
-  using lb = detail::linear_beam<Sp, Law>;
-  constexpr int B = lb::B, E = lb::E;
-  std::vector<Eigen::Triplet<double, std::int64_t>> trip;
-  trip.reserve(static_cast<std::size_t>(b.size()) * (E * (E + 1) / 2));
-  for (index k = 0; k < b.size(); ++k) {
-    const auto& st = b.state[static_cast<std::size_t>(k)];
-    if (st.broken) continue;
-    const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
-    const typename Sp::vector dx = p.x.col(ends[1]) - p.x.col(ends[0]);
-    const auto L = dx.norm();
-    const auto Ke = lb::stiffness(st, typename Sp::vector(dx / L), L);
-    for (int c = 0; c < E; ++c) {
-      const std::int64_t dc = dof[static_cast<std::size_t>(ends[c / B]) * B + c % B];
-      if (dc < 0) continue;
-      for (int r = 0; r < E; ++r) {
-        const std::int64_t dr = dof[static_cast<std::size_t>(ends[r / B]) * B + r % B];
-        if (dr >= dc) trip.emplace_back(dr, dc, Ke(r, c));
-      }
-    }
-  }
-  sparse_matrix M(n_free, n_free);
-  M.setFromTriplets(trip.begin(), trip.end());
-  return M;
-}
 
 /// The sequentially linear fracture path on particles p at rest (positions as bonded,
 /// orientations identity, prescribed particles flagged, as diametral_compression's
