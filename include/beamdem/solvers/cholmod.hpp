@@ -29,16 +29,7 @@ public:
     llt_.cholmod().print = 0;  // no CHOLMOD warnings on stderr: factorize() throws with the status instead
   }
   void factorize(const sparse_matrix& K, const Eigen::MatrixXd& /*Z, unused by a direct solver*/ = {}) {
-    auto t = std::chrono::steady_clock::now();
-    if (!analysed_ || !detail::same_pattern(K, pattern_)) {
-      llt_.analyzePattern(K);
-      pattern_ = K;
-      analysed_ = true;
-      r_.analyse_seconds += detail::seconds_since(t);
-      t = std::chrono::steady_clock::now();
-    }
-    llt_.factorize(K);
-    r_.factor_seconds += detail::seconds_since(t);
+    detail::analyse_and_factorize(llt_, K, pattern_, analysed_, r_);
     if (llt_.info() != Eigen::Success || llt_.cholmod().status != CHOLMOD_OK)
       detail::fail("cholmod_llt: the factorisation of the ", K.rows(), "-dof matrix failed (CHOLMOD status ",
                    llt_.cholmod().status, ", Eigen info ", int(llt_.info()),

@@ -77,22 +77,28 @@ inline bool same_pattern(const sparse_matrix& A, const sparse_matrix& B) {
     if (A.innerIndexPtr()[k] != B.innerIndexPtr()[k]) return false;
   return true;
 }
+/// A direct factorisation F (Eigen's sparse-solver interface) of K: the symbolic analysis
+/// again only when K's pattern differs from the last one's, both phases timed into r.
+template <class F>
+void analyse_and_factorize(F& f, const sparse_matrix& K, sparse_matrix& pattern, bool& analysed, solver_report& r) {
+  auto t = std::chrono::steady_clock::now();
+  if (!analysed || !same_pattern(K, pattern)) {
+    f.analyzePattern(K);
+    pattern = K;
+    analysed = true;
+    r.analyse_seconds += seconds_since(t);
+    t = std::chrono::steady_clock::now();
+  }
+  f.factorize(K);
+  r.factor_seconds += seconds_since(t);
+}
 }  // namespace detail
 
 /// The default backend: Eigen's simplicial LDL^T with an AMD ordering.
 class eigen_ldlt {
 public:
   void factorize(const sparse_matrix& K, const Eigen::MatrixXd& /*Z, unused by a direct solver*/ = {}) {
-    auto t = std::chrono::steady_clock::now();
-    if (!analysed_ || !detail::same_pattern(K, pattern_)) {
-      ldlt_.analyzePattern(K);
-      pattern_ = K;
-      analysed_ = true;
-      r_.analyse_seconds += detail::seconds_since(t);
-      t = std::chrono::steady_clock::now();
-    }
-    ldlt_.factorize(K);
-    r_.factor_seconds += detail::seconds_since(t);
+    detail::analyse_and_factorize(ldlt_, K, pattern_, analysed_, r_);
     if (ldlt_.info() != Eigen::Success)
       detail::fail("eigen_ldlt: the factorisation of the ", K.rows(), "-dof matrix failed (info ", int(ldlt_.info()),
                    "): a zero pivot, singular stiffness (a mechanism, or a floating cluster left untied)");
