@@ -20,6 +20,15 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// The error of a value refused before any work (a precondition: a negative radius, a
+/// hole ratio out of [0, 1), a run larger than the memory), as opposed to a failure met
+/// while working (no equilibrium, a non-finite state). Programs exit 2 on it, as on a bad
+/// command line, and 1 on other errors.
+class invalid_input : public error {
+public:
+  using error::error;
+};
+
 namespace detail {
 
 /// Writes a value; floating-point values in their shortest round-trip form (0.7, not
@@ -49,32 +58,38 @@ template <class... Parts>
   throw error(message(std::forward<Parts>(parts)...));
 }
 
+/// fail for a refused input value (invalid_input).
+template <class... Parts>
+[[noreturn]] void refuse(Parts&&... parts) {
+  throw invalid_input(message(std::forward<Parts>(parts)...));
+}
+
 }  // namespace detail
 
 /// `what` = value must be > 0 (and finite).
 template <class T>
 void require_positive(const char* what, T value) {
   if (!std::isfinite(static_cast<double>(value)) || !(value > T(0)))
-    detail::fail(what, " = ", value, " must be finite and > 0");
+    detail::refuse(what, " = ", value, " must be finite and > 0");
 }
 
 /// `what` = value must be finite.
 template <class T>
 void require_finite(const char* what, T value) {
-  if (!std::isfinite(static_cast<double>(value))) detail::fail(what, " = ", value, " must be finite");
+  if (!std::isfinite(static_cast<double>(value))) detail::refuse(what, " = ", value, " must be finite");
 }
 
 /// `what` = value must lie in [lo, hi) (half-open, as for a hole ratio lambda).
 template <class T>
 void require_in_half_open(const char* what, T value, T lo, T hi) {
-  if (std::isnan(static_cast<double>(value)) || !(value >= lo && value < hi)) detail::fail(what, " = ", value, " must lie in [", lo, ", ", hi, ")");
+  if (std::isnan(static_cast<double>(value)) || !(value >= lo && value < hi)) detail::refuse(what, " = ", value, " must lie in [", lo, ", ", hi, ")");
 }
 
 /// Index in [0, n).
 template <class I, class N>
 void require_index(const char* what, I i, N n) {
   if (i < 0 || static_cast<long long>(i) >= static_cast<long long>(n))
-    detail::fail(what, " = ", i, " is out of range [0, ", n, ")");
+    detail::refuse(what, " = ", i, " is out of range [0, ", n, ")");
 }
 
 }  // namespace beamdem
