@@ -58,3 +58,37 @@ TEST_CASE("relax: a scene that cannot reach equilibrium is an error", "[integrat
   o.max_steps = 2000;
   CHECK_THROWS_WITH(relax(s, o), Catch::Contains("no equilibrium after max_steps = 2000"));
 }
+
+TEST_CASE("relax: below the round-off floor the relaxation stops as stalled, long before max_steps",
+          "[integrate][relax][errors]") {
+  // the chain above: its residual floor is ~4e-7 P; ask for 1e-10 P
+  using Sp = space<2, double>;
+  using law = cohesive_beam<Sp>;
+  scene<Sp, bond_forces<law>, external_loads<Sp>> s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), {}};
+  const int n = 21;
+  std::vector<bond_pair> pairs;
+  for (int k = 0; k < n; ++k) {
+    s.p.add(Sp::vector(2e-3 * k, 0), 1e-3, 1500);
+    if (k > 0) pairs.push_back({k - 1, k});
+  }
+  s.p.prescribe(0);
+  s.get<bond_forces<law>>().connect(s.p, pairs);
+  const double L = 2e-3 * (n - 1), P = 1e-4 * 3 * 2e9 * test::section(0.5e-3).I / (L * L);
+  s.get<external_loads<Sp>>().add(n - 1, Sp::vector(0, P));
+  relax_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-10;
+  o.max_steps = 5000000;
+  o.throw_if_not_converged = false;
+  const auto r = relax(s, o);
+  INFO("steps " << r.steps << ", best residual " << r.best);
+  CHECK(r.stalled);
+  CHECK_FALSE(r.converged);
+  CHECK(r.steps < 500000);          // a tenth of the budget
+  CHECK(r.best > o.tolerance);      // it did stop above the tolerance
+  CHECK(r.best < 1e-5);             // ... after reaching the floor, not before
+  o.throw_if_not_converged = true;
+  CHECK_THROWS_WITH(relax(s, o), Catch::Contains("stalled") && Catch::Contains("stall_steps = 20000"));
+  o.stall_steps = -1;
+  CHECK_THROWS_WITH(relax(s, o), Catch::Contains("stall_steps = -1 must be >= 0"));
+}

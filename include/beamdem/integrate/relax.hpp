@@ -7,6 +7,10 @@
 // mixed separately (their units differ). Converged when the residual
 //   r = sqrt(sum_free |f_i|^2 + |t_i / R_i|^2)
 // drops below tolerance * force_scale (force_scale in N: the applied load, say).
+// Stalled when the best residual has not fallen by stall_progress (1 % by default) in
+// stall_steps steps: the round-off floor of the scalar type (float stalls between 1e-3
+// and 1e-1 on large 3D packings) or a mechanism. A stall ends the run with a message
+// instead of spending the rest of max_steps.
 #pragma once
 
 #include <beamdem/core/error.hpp>
@@ -16,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace beamdem {
 
@@ -26,6 +31,8 @@ struct relax_options {
   std::int64_t max_steps = 1000000;
   S dt_fraction = S(0.5);      ///< initial step as a fraction of the critical step
   S dt_max_fraction = S(0.9);  ///< largest step as a fraction of the critical step
+  std::int64_t stall_steps = 20000;  ///< window of the stall test; 0: no test
+  S stall_progress = S(0.01);         ///< least relative fall of the best residual per window
   bool throw_if_not_converged = true;
 };
 
@@ -35,6 +42,8 @@ struct relax_result {
   S residual = S(0);  ///< final relative residual r / force_scale
   S kinetic = S(0);   ///< kinetic energy (J, relaxation masses) at exit, before velocities are zeroed
   bool converged = false;
+  bool stalled = false;  ///< stopped by the stall test (see the header comment)
+  S best = S(0);         ///< smallest relative residual met
 };
 
 /// Residual force norm of the free particles (N), deterministic.
@@ -53,6 +62,9 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
   using S = typename Scene::S;
   require_positive("relax: force_scale (N)", o.force_scale);
   require_positive("relax: tolerance", o.tolerance);
+  if (o.stall_steps < 0) detail::fail("relax: stall_steps = ", o.stall_steps, " must be >= 0 (0: no stall test)");
+  if (!(o.stall_progress > S(0) && o.stall_progress < S(1)))
+    detail::fail("relax: stall_progress = ", o.stall_progress, " must lie in (0, 1)");
   constexpr S f_inc = S(1.1), f_dec = S(0.5), alpha0 = S(0.1), f_alpha = S(0.99);
   constexpr int n_min = 5;
   auto& p = s.p;
@@ -66,6 +78,9 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
   p.w.setZero();
   s.compute_forces();
   relax_result<S> r;
+  S window_best = std::numeric_limits<S>::infinity();  // best residual when the window opened
+  std::int64_t window_start = 0;
+  r.best = window_best;
   for (; r.steps < o.max_steps; ++r.steps) {
     r.residual = residual_force(s) / o.force_scale;
     if (!std::isfinite(r.residual))
@@ -73,6 +88,15 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
     if (r.residual <= o.tolerance) {
       r.converged = true;
       break;
+    }
+    r.best = std::min(r.best, r.residual);
+    if (o.stall_steps > 0 && r.steps - window_start >= o.stall_steps) {
+      if (!(r.best < (S(1) - o.stall_progress) * window_best)) {
+        r.stalled = true;
+        break;
+      }
+      window_best = r.best;
+      window_start = r.steps;
     }
     // FIRE mixing with the forces at the current state
     const S P = detail::ordered_sum<S>(p.size(), S(0), [&](std::int64_t i) {
@@ -118,6 +142,11 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
   r.kinetic = s.kinetic_energy();
   p.v.setZero();
   p.w.setZero();
+  if (r.stalled && o.throw_if_not_converged)
+    detail::fail("relax: stalled at step ", r.steps, ": the best relative residual ", r.best, " fell by less than ",
+                 o.stall_progress, " of itself in the last stall_steps = ", o.stall_steps,
+                 " steps, above the tolerance ", o.tolerance, " (force_scale ", o.force_scale,
+                 " N): the round-off floor of the scalar type (use double, or a looser tolerance) or a mechanism");
   if (!r.converged && o.throw_if_not_converged)
     detail::fail("relax: no equilibrium after max_steps = ", o.max_steps, " steps: relative residual ", r.residual,
                  " is above the tolerance ", o.tolerance, " (force_scale ", o.force_scale, " N)");
