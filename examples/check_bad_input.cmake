@@ -191,7 +191,7 @@ bad(MAIN_JOB --stop-after --stop-after -1)
 bad(MAIN_JOB --Z --Z -1)
 bad(MAIN_JOB --reading --reading mean)
 bad(MAIN_JOB --solver --solver cg)
-# not refused yet: the main job reads these with the plain getters (no range)
+# ... the ranges of its reads
 bad(MAIN_JOB --fit-modes --fit-modes 4294967297)
 bad(MAIN_JOB --dim --dim 4294967298)
 bad(MAIN_JOB --seed --seed -1)
@@ -209,6 +209,13 @@ bad(MAIN_JOB --strain --strain 0)
 bad(MAIN_JOB --sigma-f --to-failure --sigma-f -1)
 bad(MAIN_JOB --out --out ${not_a_dir})
 bad(MAIN_JOB --json --json ${OUT})
+# ... and what the library refuses before packing (beamdem::invalid_input: status 2 too):
+# a ring narrower than 3 particles, a drilled ring whose whole tablet would not fit in
+# memory, runs larger than the machine (scenes/memory_estimate.hpp)
+bad(MAIN_JOB "lambda = 0.99" --lambda 0.99 --particles 2000)
+bad(MAIN_JOB "lambda = 0.999" --lambda 0.999)
+bad(MAIN_JOB "39000000 particles packed" --dim 3 --particles 39000000)
+bad(MAIN_JOB "the fire solver" --dim 3 --solver direct --particles 300000)
 
 # ---- no shell: an argument with quotes, spaces, ';', $(...) and backquotes reaches the
 # program as it is (touch creates a file of exactly that name) and runs nothing

@@ -305,7 +305,9 @@ int run(const args& a) {
   js.set("seed", static_cast<long long>(a.o().seed)).set("E_M", a.plan.p.beams.E_M).set("nu_M", a.plan.p.beams.nu_M);
   js.set("pack_seconds", double(rep.pack.seconds)).set("relax_seconds", res.seconds).set("stress_seconds", stress_seconds);
   js.set("threads", bd::detail::max_threads());
+  js.set("memory_estimate_bytes", test->memory().total());
   const auto write_summary = [&] {
+    js.set("peak_memory_bytes", bd::peak_memory());
     js.write(a.out + "/summary.json");  // atomically: a killed run keeps the last complete one
     if (!a.json.empty()) {
       const auto folder = std::filesystem::path(a.json).parent_path();

@@ -43,8 +43,11 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
   const auto th = analytic::brazilian_disc<double>(t.options().R, t.options().h, r.F, t.alpha()).halo(0, 0, 0.2 * t.options().R);
   INFO("centre sigma* " << c.stress(0, 0) / p << ", " << c.stress(1, 1) / p << " vs halo theory " << th.stress.xx / p << ", "
                         << th.stress.yy / p << " (" << c.count << " particles)");
+  // the tolerances are the scatter of a 0.2 R halo (about 170 discs) over packings: seeds
+  // 1 to 6 of this disc read sigma_xx* within 9.7 % and sigma_yy* within 12.9 % of the
+  // closed form averaged over the same halo (2026-12-22)
   CHECK(c.stress(0, 0) / p == Approx(th.stress.xx / p).epsilon(0.1));
-  CHECK(c.stress(1, 1) / p == Approx(th.stress.yy / p).epsilon(0.2));
+  CHECK(c.stress(1, 1) / p == Approx(th.stress.yy / p).epsilon(0.15));
   // the whole disc, average-stress theorem: at equilibrium the Zhou tensors sum to the
   // virial of the external forces, sum_i M_i = sum_i x_i (x) f_ext_i, whatever the bond
   // law. The platen forces act on the driven particle centres (f_ext = -f, f the bond
@@ -101,8 +104,10 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   const double K0h = ring.halo(a, 0, Rh, 1e-7).stress.yy / p, K1h = -ring.halo(0, a, Rh, 1e-7).stress.xx / p;
   INFO("K0 " << K0 << " (halo theory " << K0h << "), K1 " << K1 << " (halo theory " << K1h << ")");
   CHECK(r.balance < 0.01);
-  CHECK(K0 == Approx(K0h).epsilon(0.25));
-  CHECK(K1 == Approx(K1h).epsilon(0.25));
+  // seeds 1 to 6 of this disc: K0 within 5.8 %, K1 within 7.4 % of the ring averaged over
+  // the same 0.3 a halo (2026-12-22)
+  CHECK(K0 == Approx(K0h).epsilon(0.1));
+  CHECK(K1 == Approx(K1h).epsilon(0.1));
   // at every particle: the estimator is binned at the reference positions, where the
   // body is defined, so a particle carved at the hole's edge that the load moves into
   // the hole is still a valid probe there
@@ -141,6 +146,34 @@ TEST_CASE("diametral_compression: a drilled hole cuts through particles, a packe
       CHECK(reaching == 0);
     CHECK(std::abs(q.size() - o.particles) < 0.08 * o.particles);  // the count asked is the holed body's
   }
+}
+
+TEST_CASE("diametral_compression: a thin ring and a run larger than the memory are refused before packing",
+          "[scenes][diametral][errors]") {
+  auto o = small(2000, 0.99);  // the ring is 0.01 R wide: under 2 mean diameters
+  CHECK_THROWS_AS(diametral_compression<Sp>(o), invalid_input);
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("lambda = 0.99") && Catch::Contains("mean diameters wide"));
+  // a billion discs, or a drilled hole whose whole tablet holds 50 million: packing them
+  // would take hours, so the refusal must come before any packing
+  o = small(500);
+  o.particles = 1000000000;
+  o.memory_limit = 24e9;
+  CHECK_THROWS_AS(diametral_compression<Sp>(o), invalid_input);
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("1000000000 particles packed") &&
+                                                      Catch::Contains("24 GB are available (memory_limit)"));
+  o = small(100000, 0.999);
+  o.memory_limit = 24e9;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("then drilled to lambda = 0.999"));
+  // the limit is the caller's: 1 MB is less than any packing
+  o = small(500);
+  o.memory_limit = 1e6;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("memory_limit"));
+  o.memory_limit = -1;
+  CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("memory_limit = -1"));
+  // the machine's memory is read, and a small run passes under it
+  CHECK(available_memory() > 1e8);
+  o = small(500);
+  CHECK_NOTHROW(diametral_compression<Sp>(o));
 }
 
 TEST_CASE("diametral_compression: bad input and no equilibrium are errors", "[scenes][diametral][errors]") {

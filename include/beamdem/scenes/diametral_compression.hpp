@@ -50,6 +50,7 @@
 #include <beamdem/packing/pack.hpp>
 #include <beamdem/packing/sizes.hpp>
 #include <beamdem/packing/surface_correction.hpp>
+#include <beamdem/scenes/memory_estimate.hpp>
 #include <beamdem/scene/scene.hpp>
 #include <beamdem/stress/halo.hpp>
 #include <beamdem/stress/zhou.hpp>
@@ -59,8 +60,11 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace beamdem {
@@ -90,6 +94,10 @@ struct diametral_compression_options {
   double tolerance = 1e-6;   ///< relative residual ||f_free|| / F at equilibrium
   double balance_tolerance = 0.01;  ///< |F_1 + F_2| / F allowed
   long max_steps = 2000000;  ///< FIRE step budget
+  long stall_steps = 20000;  ///< FIRE: stop when the best residual falls by < 1 % in this many steps (0: never)
+  /// Bytes the run may use; 0: the machine's physical memory. A run whose estimate
+  /// (memory_estimate) exceeds it is refused before packing.
+  double memory_limit = 0;
   bool affine_guess = true;  ///< start from u_x = -delta x / R
   /// The contact zones: rigid and stuck (prescribed particles, moved by strain * R), or
   /// sprung: free particles pulled by a platen moved by 2 strain * R through a spring of
@@ -170,10 +178,28 @@ public:
     require_positive("diametral_compression: platen_stiffness", o.platen_stiffness);
     if (D == 3 && o.platens == diametral_compression_options::platen_kind::sprung &&
         o.solver == diametral_compression_options::solver_kind::direct)
-      detail::fail("diametral_compression: sprung platens on the direct solver need dimension 2, not ", D,
+      detail::refuse("diametral_compression: sprung platens on the direct solver need dimension 2, not ", D,
                    ": the springs hold the zones' mean positions, which leaves the tablet free to turn about the "
                    "line through them (a singular tangent); use the fire solver");
     const double mean_r = mean_radius(o);
+    // checked before anything is packed: a thin ring, or a run larger than the memory
+    if (o.lambda > 0 && (1 - o.lambda) * o.R < 3 * 2 * mean_r)
+      detail::refuse("diametral_compression: the ring around the hole, (1 - lambda) R = ", (1 - o.lambda) * o.R,
+                   " m (lambda = ", o.lambda, "), is ", (1 - o.lambda) * o.R / (2 * mean_r),
+                   " mean diameters wide; at least 3 are needed for a bonded ring (more particles, or a smaller lambda)");
+    const double solved = particle_count(o, mean_r);
+    const double packed = o.lambda > 0 && o.carve_hole ? solved / (1 - o.lambda * o.lambda) : solved;
+    const bool direct = o.solver == diametral_compression_options::solver_kind::direct;
+    std::ostringstream what;
+    what << "diametral_compression with " << std::llround(packed) << " particles packed";
+    if (packed > solved) {
+      what << " (the whole tablet, then drilled to lambda = ";
+      detail::write_part(what, o.lambda);
+      what << ")";
+    }
+    what << (direct ? ", direct solver" : ", fire solver");
+    mem_ = estimate_memory<D>(packed, solved, direct);
+    require_memory(what.str(), mem_, o.memory_limit);
     const radius_distribution<S> sizes(S(mean_r), S(o.cv));
     pack_options<S> po;
     po.target_phi = S(o.phi);
@@ -181,7 +207,7 @@ public:
     po.seed = o.seed;
     po.density = S(o.density);
     if (o.surface_correction && o.lambda > 0 && !o.carve_hole)
-      detail::fail("diametral_compression: surface_correction needs a drilled hole (carve_hole = true): a hole "
+      detail::refuse("diametral_compression: surface_correction needs a drilled hole (carve_hole = true): a hole "
                    "packed against its wall (lambda = ", o.lambda, ") cut no bonds to restore");
     bond_network_options<S> bo;
     bo.target_Z = S(o.Z);
@@ -302,6 +328,8 @@ private:
     long steps = 0;
     double res = r0;
     double target = o_.tolerance;  // tightened below tolerance while the reactions do not balance
+    double best = r0, window_best = std::numeric_limits<double>::infinity();  // the stall test (relax.hpp)
+    long window_start = 0;
     for (;;) {
       ro.force_scale = S(F);
       ro.tolerance = S(target);
@@ -321,6 +349,17 @@ private:
         progress({steps, res, res <= o_.tolerance ? 1.0 : frac, secs});
       }
       if (res <= o_.tolerance && bal <= o_.balance_tolerance / 2) break;
+      best = std::min(best, res);
+      if (o_.stall_steps > 0 && res > o_.tolerance && steps - window_start >= o_.stall_steps) {
+        if (!(best < 0.99 * window_best))
+          detail::fail("diametral_compression: FIRE stalled after ", steps, " steps: the best relative residual ", best,
+                       " fell by less than 1 % in the last stall_steps = ", o_.stall_steps, " steps, above the tolerance ",
+                       o_.tolerance, sizeof(S) == 4 ? ": the round-off floor of float at this size (use double, or a looser "
+                                                      "tolerance)"
+                                                    : ": a mechanism, or the round-off floor (a looser tolerance)");
+        window_best = best;
+        window_start = steps;
+      }
       // residual met but reactions not yet balanced (or FIRE saw nothing to do): tighten
       if (res <= target || r.steps == 0) target = std::min(target, res) / 4;
       if (steps >= o_.max_steps)
@@ -446,14 +485,17 @@ public:
     return halo_estimator<Sp>(body_, shape, reference_particles(), zhou(), o_.h);
   }
 
+  /// The peak memory estimated before packing (scenes/memory_estimate.hpp).
+  const memory_estimate& memory() const { return mem_; }
+
 private:
   static cylinder<Sp> make_body(const diametral_compression_options& o) {
     require_positive("diametral_compression: tablet radius R (m)", o.R);
     require_positive("diametral_compression: tablet height h (m)", o.h);
     if (!(o.lambda >= 0 && o.lambda < 1))
-      detail::fail("diametral_compression: hole ratio lambda = ", o.lambda, " must lie in [0, 1)");
+      detail::refuse("diametral_compression: hole ratio lambda = ", o.lambda, " must lie in [0, 1)");
     // checked before packing, as lambda is (make_body runs first)
-    if (!(o.alpha_min > 0)) detail::fail("diametral_compression: alpha_min = ", o.alpha_min, " rad must be > 0");
+    if (!(o.alpha_min > 0)) detail::refuse("diametral_compression: alpha_min = ", o.alpha_min, " rad must be > 0");
     if constexpr (D == 3)
       return cylinder<Sp>(S(o.R), S(o.h), S(o.lambda));
     else
@@ -474,6 +516,18 @@ private:
     } else {
       return std::cbrt(phi * area * o.h / (double(o.particles) * 4.0 / 3.0 * std::numbers::pi * unit.moment(3)));
     }
+  }
+
+  /// The particle count of the body at mean radius mean_r (the inverse of mean_radius).
+  static double particle_count(const diametral_compression_options& o, double mean_r) {
+    if (o.particles > 0) return double(o.particles);
+    const radius_distribution<double> unit(1.0, o.cv);
+    const double phi = o.phi > 0 ? o.phi : default_target_phi<D>;
+    const double area = std::numbers::pi * o.R * o.R * (1 - o.lambda * o.lambda);
+    if constexpr (D == 2)
+      return phi * area / (std::numbers::pi * mean_r * mean_r * unit.moment(2));
+    else
+      return phi * area * o.h / (4.0 / 3.0 * std::numbers::pi * std::pow(mean_r, 3) * unit.moment(3));
   }
 
   /// Outer-layer particles (rim clearance below half a mean radius) within alpha of the
@@ -519,6 +573,7 @@ private:
   }
 
   diametral_compression_options o_;
+  memory_estimate mem_;
   cylinder<Sp> body_;
   bond_network_result<S> net_;
   double mean_d_ = 0, alpha_ = 0;
