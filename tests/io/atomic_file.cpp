@@ -7,10 +7,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -59,4 +61,12 @@ TEST_CASE("atomic_file: a failed write names the path and keeps the previous fil
   REQUIRE_THROWS_WITH(second.write(path), Catch::Contains("summary.json"));
   CHECK(read_all(path) == "{\n  \"F\": 1\n}\n");
   std::filesystem::remove_all(d);
+}
+
+TEST_CASE("json: a scalar that is not a number is an error naming its key; an empty bin is null", "[io][json]") {
+  beamdem::io::json_object j;
+  REQUIRE_THROWS_WITH(j.set("sigma_xx_center", std::nan("")), Catch::Contains("sigma_xx_center") && Catch::Contains("not a finite number"));
+  REQUIRE_THROWS_WITH(j.set("F", HUGE_VAL), Catch::Contains("F = inf"));
+  j.set("profile", std::vector<double>{1.0, std::nan(""), -2.0}).set_null("K0");
+  CHECK(j.str() == "{\n  \"profile\": [1, null, -2],\n  \"K0\": null\n}");
 }

@@ -1,6 +1,8 @@
 // beamdem/io/json.hpp: a minimal JSON object writer for result summaries (flat keys,
 // numbers, strings, booleans, arrays of numbers, nested objects). Numbers are written
-// in shortest round-trip form; non-finite numbers become null (JSON has no NaN).
+// in shortest round-trip form. A non-finite scalar is an error naming its key (a result
+// that is not a number must not pass for one); in an array it becomes null, the value of
+// an empty bin (JSON has no NaN), and set_null writes a scalar's "not applicable".
 #pragma once
 
 #include <beamdem/io/atomic_file.hpp>
@@ -20,7 +22,11 @@ namespace beamdem::io {
 
 class json_object {
 public:
-  json_object& set(std::string_view key, double v) { return raw(key, number(v)); }
+  json_object& set(std::string_view key, double v) {
+    if (!std::isfinite(v)) detail::fail("summary: ", key, " = ", v, " is not a finite number");
+    return raw(key, number(v));
+  }
+  json_object& set_null(std::string_view key) { return raw(key, "null"); }
   json_object& set(std::string_view key, long long v) { return raw(key, std::to_string(v)); }
   json_object& set(std::string_view key, int v) { return raw(key, std::to_string(v)); }
   json_object& set(std::string_view key, bool v) { return raw(key, v ? "true" : "false"); }
