@@ -305,6 +305,24 @@ TEST_CASE("velocity_verlet: growth_check::off leaves only the finiteness check",
 #endif
 }
 
+TEST_CASE("velocity_verlet: a NaN set by the caller below the critical step is named as an input, not a step",
+          "[integrate][errors]") {
+  using Sp = space<2, double>;
+#if defined(BEAMDEM_FPE_TRAPS) && defined(__GLIBC__)
+  const int traps = fedisableexcept(FE_ALL_EXCEPT);
+#endif
+  auto s = ringing_cluster<Sp>(6, 3);
+  velocity_verlet vv(s, 0.5 * s.critical_dt());
+  vv.run(10);
+  s.p.v(0, 7) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(vv.run(10), Catch::Contains("particle 7 has a non-finite") && Catch::Contains("non-finite input") &&
+                                    !Catch::Contains("reduce dt"));
+#if defined(BEAMDEM_FPE_TRAPS) && defined(__GLIBC__)
+  feclearexcept(FE_ALL_EXCEPT);
+  feenableexcept(traps);
+#endif
+}
+
 // ---------------------------------------------------------------- float dynamics
 
 TEMPLATE_TEST_CASE_SIG("velocity_verlet: float dynamics at 0.5 dt_crit keep their energy within 5 % over the allowed steps",

@@ -191,15 +191,28 @@ private:
 
   [[noreturn]] void report_instability() const {
     const auto& p = s_.p;
+    // positions first: a non-finite value reaches the neighbours' velocities within the
+    // step, their positions only in the next, so the first bad position names the source
     index first = 0;
-    for (index i = 0; i < p.size(); ++i)
-      if (!std::isfinite(p.v.col(i).squaredNorm() + p.w.col(i).squaredNorm() + p.x.col(i).squaredNorm())) {
-        first = i;
-        break;
+    const char* what = nullptr;
+    const char* kinds[] = {"position", "velocity", "angular velocity"};
+    for (int k = 0; k < 3 && !what; ++k)
+      for (index i = 0; i < p.size() && !what; ++i) {
+        const double n = k == 0 ? double(p.x.col(i).squaredNorm())
+                                : k == 1 ? double(p.v.col(i).squaredNorm()) : double(p.w.col(i).squaredNorm());
+        if (!std::isfinite(n)) what = kinds[k], first = i;
       }
-    detail::fail("velocity_verlet: unstable integration: particle ", first, " has a non-finite state at step ",
-                 s_.steps, " (t = ", s_.time, " s) with dt = ", dt_, " s and critical step estimate dt_crit = ",
-                 dt_crit_, " s (dt / dt_crit = ", dt_ / dt_crit_, "); reduce dt");
+    if (!what) what = "state";
+    // below the critical step a stable run cannot diverge: a non-finite input did it (a
+    // NaN load, mass or position set by the caller), which reaches neighbours in one step
+    const bool below = dt_ <= dt_crit_;
+    detail::fail("velocity_verlet: ", below ? "non-finite state" : "unstable integration: non-finite state",
+                 ": particle ", first, " has a non-finite ", what, " at step ", s_.steps, " (t = ", s_.time,
+                 " s) with dt = ", dt_, " s and critical step estimate dt_crit = ", dt_crit_, " s (dt / dt_crit = ",
+                 dt_ / dt_crit_, "); ",
+                 below ? "the step is below the critical one, so look for a non-finite input (a load, mass, radius or "
+                         "position set to NaN or inf) at that particle or a bonded neighbour"
+                       : "reduce dt");
   }
 
   Scene& s_;
