@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 using namespace beamdem;
 
@@ -21,11 +22,15 @@ TEMPLATE_TEST_CASE_SIG("zhou: a stretched bond is tension along its axis, split 
   p.add(test::vec<Sp>(2e-3, 0, 0), S(1e-3), S(1500));
   bonds<Sp, law> b;
   b.add_all(l, p, {{0, 1}});
-  p.x(0, 1) += S(2e-9);  // stretch by 1e-6 of the length
+  // stretch by 1e-4 of the length (linear: the axial force is k_n times the stretch). The
+  // stretched position is rounded to half an ulp of 2e-3 m, so the stretch, and with it
+  // the force, is known to eps * 2e-3 / 2e-7 (1.2e-3 in float, 2e-12 in double): 4 of these
+  const double stretch = 2e-7, tol = 4 * double(std::numeric_limits<S>::epsilon()) * 2e-3 / stretch;
+  p.x(0, 1) += S(stretch);
   const auto M = zhou_tensors(p, b);
-  const double N = double(b.state[0].k_n) * 2e-9;  // tensile force (N)
+  const double N = double(b.state[0].k_n) * stretch;  // tensile force (N)
   for (int k = 0; k < 2; ++k) {
-    CHECK(M[k](0, 0) == Approx(0.5 * N * 2e-3).epsilon(test::tight<S>() * 1e3));
+    CHECK(M[k](0, 0) == Approx(0.5 * N * (2e-3 + stretch)).epsilon(tol));  // half the current branch
     CHECK(std::abs(M[k](1, 1)) < 1e-6 * std::abs(M[k](0, 0)));
     CHECK((M[k] - M[k].transpose()).norm() == 0.0);
   }
