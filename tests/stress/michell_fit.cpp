@@ -198,6 +198,15 @@ TEST_CASE("michell_fit: particles on a lattice, 2D and a 3D slab", "[stress][mic
     o.height = h;  // the whole height now takes in the poisoned layers
     CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("not finite"));
   }
+  {  // a region holding fewer particles than bins (here none) is refused, not fitted to zero
+    using Sp = space<2, double>;
+    const cylinder<Sp> body(1.0, a);
+    particles<Sp> p;
+    std::vector<stress_tensor<2>> M;
+    lattice<2>(0.55, 0.6, d, 0, field, p, M, t);  // all outside r_out = 0.5
+    CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("0 particles in the fitted annulus") &&
+                                                            Catch::Contains("too few for a fit"));
+  }
 }
 
 TEST_CASE("michell_fit: bad input names the value and the limit", "[stress][michell_fit]") {
@@ -208,7 +217,8 @@ TEST_CASE("michell_fit: bad input names the value and the limit", "[stress][mich
   p.add(Sp2::vector(0.5, 0), 0.01, 1000);
   M.push_back(stress_tensor<2>::Zero());
   michell_fit_options o;
-  CHECK_NOTHROW(fit_michell_field(cylinder<Sp2>(1.0), p, M, o));  // no hole: the solid disc's field
+  // one particle for the 80 bins of the default region: refused (a fit would read its zeros)
+  CHECK_THROWS_WITH(fit_michell_field(cylinder<Sp2>(1.0), p, M, o), Catch::Contains("1 particles in the fitted annulus"));
   const cylinder<Sp2> body(1.0, 0.3);
   o.outer_radius = 0.2;
   CHECK_THROWS_WITH(fit_michell_field(body, p, M, o), Catch::Contains("r_out = 0.2") && Catch::Contains("(0.3, 1)"));

@@ -259,6 +259,11 @@ michell_field fit_michell_field(const cylinder<Sp>& body, const particles<Sp>& p
     if (r >= a && r < r_out && in_slab(i)) ++count;
   }
   const auto g = detail::make_michell_bins(a, r_out, double(count), per_bin);
+  // an empty bin reads as zero stress: fewer particles than bins would fit that zero (a
+  // fit over no particle has misfit 0 and reads 0 at the centre)
+  if (count < index(g.nr * g.nt))
+    detail::fail("fit_michell_field: ", count, " particles in the fitted annulus ", a, " m <= r < ", r_out,
+                 " m are fewer than its ", g.nr * g.nt, " bins: too few for a fit (more particles, or a wider annulus)");
   std::vector<Eigen::Vector3d> S(static_cast<std::size_t>(g.nr * g.nt), Eigen::Vector3d::Zero());
   for (index i = 0; i < p.size(); ++i) {
     if (!in_slab(i)) continue;
