@@ -216,6 +216,9 @@ bad(MAIN_JOB "lambda = 0.99" --lambda 0.99 --particles 2000)
 bad(MAIN_JOB "lambda = 0.999" --lambda 0.999)
 bad(MAIN_JOB "39000000 particles packed" --dim 3 --particles 39000000)
 bad(MAIN_JOB "the fire solver" --dim 3 --solver direct --particles 300000)
+# (found after the solve: a halo smaller than the particle spacing is empty, which the
+# headline reading cannot be; as a secondary reading it is flagged, *_halo_flagged)
+bad(MAIN_JOB "holds no particle" --particles 2000 --halo 0.001 --reading halo)
 
 # ---- no shell: an argument with quotes, spaces, ';', $(...) and backquotes reaches the
 # program as it is (touch creates a file of exactly that name) and runs nothing

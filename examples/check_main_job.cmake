@@ -87,6 +87,14 @@ endforeach()
 if(NOT reading STREQUAL "fit")
   message(FATAL_ERROR "disc: reading ${reading} (expected fit, the default)")
 endif()
+# a guard against null or nonsense (a NaN is refused by the JSON writer, but a wrong sign
+# or a zero would pass the comparisons above): Hondros within the scatter of 2,000 discs;
+# the accuracy itself is tested in tests/scenes/diametral_compression.cpp
+string(JSON sxx GET "${js}" sigma_xx_center)
+string(JSON syy GET "${js}" sigma_yy_center)
+if(sxx GREATER -2.25 OR sxx LESS -3.75 OR syy LESS 0.75 OR syy GREATER 1.25)
+  message(FATAL_ERROR "disc: sigma* ${sxx}, ${syy} (expected -3 +- 25 %, 1 +- 25 %)")
+endif()
 to_micro("${arc}" a_u)
 to_micro("${fitted}" f_u)
 math(EXPR diff "${f_u} - ${a_u}")

@@ -118,6 +118,9 @@ void report_centre(const args& a, const bd::diametral_reader<Sp>& rd, double mea
   js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
   js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
   js.set("fit_particles", static_cast<long long>(fit.particles));
+  if (!by_fit && c.halo.particles == 0)  // an empty halo reads zero: not a headline
+    bd::detail::refuse("the centre halo (R_h = ", rd.shape().radius, " m) holds no particle; use a larger --halo");
+  js.set("center_halo_flagged", c.halo.particles < 10);
   if (c.halo.particles < 10)
     std::fprintf(stderr,
                  "warning: the centre halo holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
@@ -160,6 +163,9 @@ void report_hole(const args& a, const bd::diametral_reader<Sp>& rd, double mean_
   js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
   js.set("fit_particles", static_cast<long long>(fit.particles));
   const int fewest = std::min({h.particles[0], h.particles[1], h.particles[2], h.particles[3]});
+  if (!by_fit && fewest == 0)
+    bd::detail::refuse("a halo at the hole edge (R_h = ", rd.shape().radius, " m) holds no particle; use a larger --halo");
+  js.set("K_halo_flagged", fewest < 10);
   if (fewest < 10)
     std::fprintf(stderr,
                  "warning: a halo at the hole edge holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
