@@ -426,9 +426,16 @@ private:
         detail::fail("diametral_compression: the direct solver reached no equilibrium: relative residual ", res,
                      " (tolerance ", o_.tolerance, "), |F_left + F_right| / F = ", bal, " (limit ",
                      o_.balance_tolerance / 2, ") after ", iterations, " Newton iterations",
-                     r.stalled ? ": stalled at the round-off floor of the residual (it grows with the particle count, "
-                                 "about 2e-8 at 200,000 discs); ask for a looser tolerance"
-                               : "");
+                     !r.stalled ? std::string()
+                     : sizeof(S) == 4
+                         ? detail::message(": stalled at float's round-off floor: positions near R carry a rounding of ",
+                                           std::numeric_limits<float>::epsilon(), " R, ",
+                                           double(std::numeric_limits<float>::epsilon()) / o_.strain,
+                                           " of the platen displacement strain R (strain = ", o_.strain,
+                                           "); use double, or a larger strain with a looser tolerance")
+                               .substr(9)  // without its "beamdem: "
+                         : std::string(": stalled at the round-off floor of the residual (it grows with the particle "
+                                       "count, about 2e-8 at 200,000 discs); ask for a looser tolerance"));
       target = std::min(target, res) / 4;
     }
     return finish(t0, res, iterations);
