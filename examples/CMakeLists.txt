@@ -39,6 +39,28 @@ if(BEAMDEM_BUILD_TESTS)
 endif()
 
 if(BEAMDEM_BUILD_TESTS)
+  # The main job's stress.vtp and fracture.pvd opened by VTK's own reader, always run (it
+  # fails, saying so, where /usr/bin/python3 lacks python3-vtk9: tools/ensure-deps installs
+  # it); the ParaView script too, where pvbatch is found (check_main_job_vtp.cmake).
+  set(vtp_out ${CMAKE_CURRENT_BINARY_DIR}/check_main_job_vtp)
+  add_test(NAME example_main_job_vtp
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression> -DSCRIPTS=${PROJECT_SOURCE_DIR}/scripts
+                   -DOUT=${vtp_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job_vtp.cmake)
+  set_tests_properties(example_main_job_vtp PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 FIXTURES_SETUP main_job_vtp)
+  # ParaView on that series: spheres by radius, coloured by a tensor component, the broken
+  # bonds; the script checks what the pipeline sees and writes a picture
+  find_program(BEAMDEM_PVBATCH pvbatch)
+  if(BEAMDEM_PVBATCH)
+    add_test(NAME example_main_job_paraview
+             COMMAND ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py ${vtp_out}/fracture_2d/fracture.pvd
+                     ${vtp_out}/fracture_2d.png)
+    set_tests_properties(example_main_job_paraview PROPERTIES FIXTURES_REQUIRED main_job_vtp)
+  else()
+    message(STATUS "beamdem: pvbatch not found, the ParaView script test (scripts/paraview_fracture.py) is off")
+  endif()
+endif()
+
+if(BEAMDEM_BUILD_TESTS)
   # The tutorial reads the same centre as the main job on the same small disc (check_tutorial.cmake).
   add_test(NAME example_tutorial
            COMMAND ${CMAKE_COMMAND} -DTUTORIAL=$<TARGET_FILE:tutorial> -DEXE=$<TARGET_FILE:diametral_compression>

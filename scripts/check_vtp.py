@@ -11,9 +11,13 @@ import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkCommand
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+try:
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkCommand
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+except ImportError as e:  # the test is registered always: say what is missing
+    sys.exit(f"check_vtp.py: VTK's Python reader is missing ({e}); install python3-vtk9 (tools/ensure-deps)")
 
 
 def sigma(x, y, z):

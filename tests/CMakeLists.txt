@@ -80,19 +80,21 @@ if(ZLIB_FOUND)
 endif()
 
 # A reader that is not our own: VTK's Python reader (Debian python3-vtk9, installed by
-# tools/ensure-deps) opens the .vtp files and the .pvd series test_io_vtp writes.
+# tools/ensure-deps) opens the .vtp files and the .pvd series test_io_vtp writes. Always
+# registered: without python3-vtk9 it fails and says what to install (a skipped reader
+# test would let a broken file format pass unnoticed).
 execute_process(COMMAND /usr/bin/python3 -c "import vtkmodules.vtkIOXML" RESULT_VARIABLE beamdem_no_pyvtk
                 OUTPUT_QUIET ERROR_QUIET)
-if(beamdem_no_pyvtk EQUAL 0)
-  set(vtp_dir ${CMAKE_CURRENT_BINARY_DIR}/vtp_reader)
-  add_test(NAME io_vtp_reader_files COMMAND test_io_vtp "[reader]")
-  set_tests_properties(io_vtp_reader_files PROPERTIES ENVIRONMENT BEAMDEM_VTP_READER_DIR=${vtp_dir}
-                       FIXTURES_SETUP vtp_reader_files)
-  add_test(NAME io_vtp_reader COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_vtp.py ${vtp_dir})
-  set_tests_properties(io_vtp_reader PROPERTIES FIXTURES_REQUIRED vtp_reader_files)
-else()
-  message(STATUS "beamdem: python3 VTK not found, the .vtp reader test is off (tools/ensure-deps installs python3-vtk9)")
+if(NOT beamdem_no_pyvtk EQUAL 0)
+  message(WARNING "beamdem: /usr/bin/python3 cannot import VTK: io_vtp_reader and example_main_job_vtp will fail "
+                  "until python3-vtk9 is installed (tools/ensure-deps)")
 endif()
+set(vtp_dir ${CMAKE_CURRENT_BINARY_DIR}/vtp_reader)
+add_test(NAME io_vtp_reader_files COMMAND test_io_vtp "[reader]")
+set_tests_properties(io_vtp_reader_files PROPERTIES ENVIRONMENT BEAMDEM_VTP_READER_DIR=${vtp_dir}
+                     FIXTURES_SETUP vtp_reader_files)
+add_test(NAME io_vtp_reader COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_vtp.py ${vtp_dir})
+set_tests_properties(io_vtp_reader PROPERTIES FIXTURES_REQUIRED vtp_reader_files)
 
 # The package checks below (every header alone, misuse that must not compile, the
 # installed package from a consumer) do not depend on the build type: the Release preset

@@ -11,9 +11,12 @@
 #include <beamdem/scenes/presets.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <functional>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -28,6 +31,8 @@ struct args {
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
+  bool vtk_halo = false;  ///< --vtk-halo: the halo arrays in the .vtp files at any size
+  long snapshots = 10;    ///< --snapshots K: a fracture.pvd snapshot every K points of the loading curve (0: none)
   bool to_failure = false, contacts = false;
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
@@ -39,6 +44,35 @@ struct args {
   std::string command_line;  ///< the program and its arguments, as typed (provenance)
   const bd::diametral_compression_options& o() const { return plan.p.options; }
   const bd::reading_options& ro() const { return plan.p.reading; }
+};
+
+using clock_type = std::chrono::steady_clock;
+inline double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
+
+/// What the .vtp files of a state need beside the scene (snapshot.hpp): the halo of the
+/// reading, the measured solid fraction and the thickness (2D volumes).
+struct snapshot_inputs {
+  bd::halo_shape halo;
+  double phi = 1;
+  double thickness = 1;
+};
+
+/// Set by SIGTERM or SIGINT during the run to failure (catch_stop_signals); the loading
+/// loop checks it at every point of the loading curve and stops with `interrupted`.
+inline volatile std::sig_atomic_t stop_signal = 0;
+inline void note_stop_signal(int sig) { stop_signal = sig; }
+/// From here on SIGTERM and SIGINT stop the run between two steps, after its files are
+/// written (before, the default action ends the process: every file is written
+/// atomically, so what is on disk stays complete).
+inline void catch_stop_signals() {
+  std::signal(SIGTERM, note_stop_signal);
+  std::signal(SIGINT, note_stop_signal);
+}
+
+/// The run to failure stopped on a signal, after writing what it had.
+struct interrupted : std::runtime_error {
+  int signal;
+  explicit interrupted(int sig) : std::runtime_error("stopped by signal " + std::to_string(sig)), signal(sig) {}
 };
 
 /// A progress bar with ETA on stderr (redrawn in place on a terminal, a line per 10 %
@@ -88,11 +122,14 @@ bd::diametral_compression_result solve_on_cholmod(bd::diametral_compression<Sp>&
 template <int D, class T>
 int run(const args& a);
 
-/// The run to failure of the solved test (fracture.hpp), its keys added to js.
+/// The run to failure of the solved test (fracture.hpp), its keys added to js; throws
+/// `interrupted` after writing its files when a stop signal arrives.
 template <int D>
-void fracture(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js);
+void fracture(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+              const snapshot_inputs& in);
 /// The same with contacts between broken pairs (its own translation unit, fracture_<D>c.cpp).
 template <int D>
-void fracture_contacts(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js);
+void fracture_contacts(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+                       const snapshot_inputs& in);
 
 }  // namespace job

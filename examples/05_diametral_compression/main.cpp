@@ -10,8 +10,10 @@
 //                                         spheres, about 11 minutes and 2.1 GB
 //
 // Output folder (--out, default out/diametral_compression): summary.json, profile_x.csv
-// (sigma_yy* along x), profile_y.csv (sigma_xx* along y), stress.vtk (particles with
-// per-particle Zhou stress and halo stress, normalised), plots via scripts/plot_diametral.py.
+// (sigma_yy* along x), profile_y.csv (sigma_xx* along y), stress.vtp (particles with their
+// Zhou and halo stress tensors, normalised, and the bonds with their loads: VTK XML for
+// ParaView), plots via scripts/plot_diametral.py; with --to-failure also fracture_curve.csv,
+// broken_bonds.csv and the time series fracture.pvd (docs/outputs.md).
 // docs/diametral-compression.md explains the test, the quasi-static path and the results.
 // This file is the command line over the library's presets and readings
 // (scenes/presets.hpp, scenes/readings.hpp); run.hpp and fracture.hpp do the run.
@@ -98,7 +100,10 @@ const char* usage =
     "  --out DIR        output folder (default out/diametral_compression)\n"
     "  --json FILE      also write the summary to FILE\n"
     "  --no-plot        do not run scripts/plot_diametral.py\n"
-    "  --no-vtk         do not write stress.vtk\n"
+    "  --no-vtk         do not write the VTK XML files (stress.vtp, fracture.pvd)\n"
+    "  --vtk-halo       write the halo stress at every particle into them at any size\n"
+    "                   (by default only up to 500000 particles; above, a note names\n"
+    "                   the arrays left out and summary.json lists them as vtk_omitted)\n"
     "  --to-failure     then load the tablet dynamically until it breaks (docs/strength.md):\n"
     "                   F_max, sigma_t = F_max / (pi R h), the loading curve\n"
     "                   (fracture_curve.csv) and the broken beams (broken_bonds.csv)\n"
@@ -112,6 +117,9 @@ const char* usage =
     "  --smoothing K    bond rings of the local criterion's stress halo (default 3)\n"
     "  --rate X         platen displacement / R per wave transit (default 2e-5)\n"
     "  --stop-after N   with --to-failure: stop once N beams broke (initiation studies)\n"
+    "  --snapshots K    with --to-failure: a fracture.pvd snapshot (fracture_NNNNNN.vtp)\n"
+    "                   every K points of the loading curve (2 points per wave transit;\n"
+    "                   default 10), the first and the last state always; 0: none\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
     "  --sprung-platens push the contact zones through springs as a uniform traction (the\n"
@@ -174,6 +182,8 @@ void parse_run(examples::cli& cl, args& a) {
   a.json = cl.get_output_file("json", std::string(), true);  // its folder is made before writing
   a.plot = !cl.has("no-plot");
   a.vtk = !cl.has("no-vtk");
+  a.vtk_halo = cl.has("vtk-halo");
+  a.snapshots = static_cast<long>(cl.get_int("snapshots", a.snapshots, 0, 1000000000));
   a.to_failure = cl.has("to-failure");
   if (cl.has("sprung-platens")) o.platens = bd::diametral_compression_options::platen_kind::sprung;
   a.sigma_f = cl.get_positive("sigma-f", a.sigma_f);

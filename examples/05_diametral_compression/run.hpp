@@ -1,15 +1,15 @@
 // examples/05_diametral_compression/run.hpp: the main job's run of one test in dimension D
 // and scalar T: pack and bond (presets::build), solve (both in scene.hpp), read the centre or the hole through
 // the halo and the Michell fit (scenes/readings.hpp), then the halo sweeps, the profiles,
-// the VTK file and summary.json. Instantiated once per (D, T) by run_<D><f|d>.cpp.
+// the VTK XML file (stress.vtp, snapshot.hpp) and summary.json. Instantiated once per (D, T) by run_<D><f|d>.cpp.
 #pragma once
 
 #include "job.hpp"
+#include "snapshot.hpp"
 #include "common/spawn.hpp"
 
 #include <beamdem/io/csv.hpp>
 #include <beamdem/version.hpp>
-#include <beamdem/io/vtk.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -20,22 +20,6 @@
 #include <type_traits>
 
 namespace job {
-
-using clock_type = std::chrono::steady_clock;
-
-inline double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
-
-/// Appends normalised per-particle fields to the legacy VTK file written by write_vtk.
-inline void append_vtk_scalars(const std::string& path, const std::vector<std::pair<std::string, std::vector<double>>>& fields) {
-  std::ofstream f(path, std::ios::binary | std::ios::app);
-  if (!f) bd::detail::fail("cannot append to ", path);
-  for (const auto& [name, v] : fields) {
-    f << "SCALARS " << name << " double 1\nLOOKUP_TABLE default\n";
-    for (double x : v) bd::detail::vtk_put<double>(f, x, true);
-    f << '\n';
-  }
-  if (!f) bd::detail::fail("writing ", path, " failed");
-}
 
 /// The summary's keys of the packing and the solve.
 template <class Sp>
@@ -242,28 +226,23 @@ void profile(const args& a, const bd::diametral_reader<Sp>& rd, int axis, const 
   t.write(a.out + "/" + file);
 }
 
-/// stress.vtk: per-particle Zhou stress and, up to 500,000 particles, the halo stress at every particle.
+/// stress.vtp: the solved state (snapshot.hpp), stresses normalised by F / (pi R h) as in
+/// the summary; the halo stress at every particle up to vtk_halo_limit particles (or with
+/// --vtk-halo). Returns the names of the arrays left out.
 template <class Sp>
-void write_stress_vtk(const args& a, const bd::diametral_compression<Sp>& test, const bd::diametral_reader<Sp>& rd, double phi) {
-  const auto& p = test.get_scene().p;
-  const double pu = rd.stress_unit();
-  const auto ps = bd::particle_stress(p, rd.zhou(), phi, a.o().h);
-  std::vector<std::pair<std::string, std::vector<double>>> fields;
-  std::vector<double> zxx, zyy, zxy;
-  for (const auto& m : ps) zxx.push_back(m(0, 0) / pu), zyy.push_back(m(1, 1) / pu), zxy.push_back(m(0, 1) / pu);
-  fields.push_back({"zhou_sigma_xx_star", zxx});
-  fields.push_back({"zhou_sigma_yy_star", zyy});
-  fields.push_back({"zhou_sigma_xy_star", zxy});
-  if (p.size() <= 500000) {
-    const auto hv = rd.halo().at_particles(rd.reference_particles());
-    std::vector<double> hxx, hyy, hxy;
-    for (const auto& v : hv) hxx.push_back(v.stress(0, 0) / pu), hyy.push_back(v.stress(1, 1) / pu), hxy.push_back(v.stress(0, 1) / pu);
-    fields.push_back({"halo_sigma_xx_star", hxx});
-    fields.push_back({"halo_sigma_yy_star", hyy});
-    fields.push_back({"halo_sigma_xy_star", hxy});
-  }
-  bd::write_vtk(a.out + "/stress.vtk", p, test.network().pairs);
-  append_vtk_scalars(a.out + "/stress.vtk", fields);
+std::string write_stress_vtp(const args& a, const bd::diametral_compression<Sp>& test, const bd::diametral_reader<Sp>& rd,
+                             const snapshot_inputs& in, double F) {
+  const auto& s = test.get_scene();
+  const auto& b = s.template get<bd::bond_forces<typename bd::diametral_compression<Sp>::law>>().b;
+  const bool with_halo = vtk_with_halo(a, s.p.size());
+  bd::io::vtp_writer<Sp> w;
+  point_fields(w, s.p, rd.reference_particles(), b, test.body(), in, with_halo, rd.stress_unit(), "_star");
+  w.bonds(b.ends);
+  std::vector<double> sigma;
+  bond_cells(w, s.p, b, sigma);
+  w.field("time", 0.0).field("load", F).field("step", 0LL).field("stress_unit", rd.stress_unit());
+  w.write(a.out + "/stress.vtp");
+  return with_halo ? std::string() : std::string("halo_stress_star, halo_stress_star_principal");
 }
 
 /// scripts/plot_diametral.py on the output folder, if python3 is there.
@@ -298,7 +277,15 @@ int run(const args& a) {
   std::filesystem::create_directories(a.out);
   profile(a, rd, 0, "profile_x.csv");
   profile(a, rd, 1, "profile_y.csv");
-  if (a.vtk) write_stress_vtk(a, *test, rd, double(rep.pack.phi));
+  const snapshot_inputs in{rd.shape(), double(rep.pack.phi), a.o().h};
+  if (a.vtk) {
+    const std::string omitted = write_stress_vtp(a, *test, rd, in, res.F);
+    if (!omitted.empty()) {
+      std::fprintf(stderr, "note: the .vtp files leave out %s (%lld particles > %lld; --vtk-halo writes them)\n",
+                   omitted.c_str(), static_cast<long long>(test->get_scene().p.size()), vtk_halo_limit);
+      js.set("vtk_omitted", omitted);
+    }
+  }
   const double stress_seconds = seconds_since(t_stress);
   // provenance: what reproduces this summary (the seed is among the options)
   js.set("command_line", a.command_line).set("version", BEAMDEM_VERSION_STRING);
@@ -316,12 +303,20 @@ int run(const args& a) {
   if constexpr (std::is_same_v<T, double>)
     if (a.to_failure) {
       write_summary();  // the static part, before the run to failure (which may be killed)
-      fracture<D>(a, *test, js);
+      try {
+        fracture<D>(a, *test, js, in);
+      } catch (const interrupted& e) {
+        js.set("wall_seconds", seconds_since(t_start));
+        write_summary();
+        std::fprintf(stderr, "stopped: %s/summary.json, fracture_curve.csv, broken_bonds.csv%s hold the run so far\n",
+                     a.out.c_str(), a.vtk ? " and fracture.pvd" : "");
+        return 128 + e.signal;
+      }
     }
   const double wall = seconds_since(t_start);
   js.set("wall_seconds", wall);
   write_summary();
-  std::printf("\n  wrote        %s/{summary.json, profile_x.csv, profile_y.csv%s}\n", a.out.c_str(), a.vtk ? ", stress.vtk" : "");
+  std::printf("\n  wrote        %s/{summary.json, profile_x.csv, profile_y.csv%s}\n", a.out.c_str(), a.vtk ? ", stress.vtp" : "");
   std::fflush(stdout);
   if (a.plot) plot(a);
   std::printf("  wall time    %.1f s (packing %.1f s, relaxation %.1f s, stress %.1f s), %d threads\n", wall,

@@ -20,17 +20,17 @@ inline std::string temporary_name(const std::string& path) { return path + ".tmp
 /// Writes `bytes` to `path` atomically. `who` names the caller in error messages; every
 /// error names the path. On failure the temporary file is removed and `path` is untouched.
 inline void write_file_atomically(const std::string& path, std::string_view bytes, const char* who) {
-  if (path.empty()) detail::fail(who, ": the output path is empty");
+  if (path.empty()) beamdem::detail::fail(who, ": the output path is empty");
   const std::string tmp = temporary_name(path);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) detail::fail(who, ": cannot open '", tmp, "' for writing (for '", path, "')");
+    if (!f) beamdem::detail::fail(who, ": cannot open '", tmp, "' for writing (for '", path, "')");
     f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     f.close();
     if (!f) {
       std::error_code ignored;
       std::filesystem::remove(tmp, ignored);
-      detail::fail(who, ": writing '", tmp, "' failed (for '", path, "')");
+      beamdem::detail::fail(who, ": writing '", tmp, "' failed (for '", path, "')");
     }
   }
   std::error_code ec;
@@ -38,7 +38,7 @@ inline void write_file_atomically(const std::string& path, std::string_view byte
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(tmp, ignored);
-    detail::fail(who, ": cannot rename '", tmp, "' to '", path, "': ", ec.message());
+    beamdem::detail::fail(who, ": cannot rename '", tmp, "' to '", path, "': ", ec.message());
   }
 }
 

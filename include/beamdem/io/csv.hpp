@@ -18,16 +18,16 @@ namespace beamdem::io {
 class csv_table {
 public:
   explicit csv_table(std::vector<std::string> columns) : columns_(std::move(columns)) {
-    if (columns_.empty()) detail::fail("csv_table: a table needs at least one column");
+    if (columns_.empty()) beamdem::detail::fail("csv_table: a table needs at least one column");
     for (const auto& c : columns_)
       if (c.find_first_of(",\"\n") != std::string::npos)
-        detail::fail("csv_table: column name '", c, "' must not contain a comma, quote or newline");
+        beamdem::detail::fail("csv_table: column name '", c, "' must not contain a comma, quote or newline");
   }
 
   /// Appends a row; its length must match the number of columns.
   csv_table& add(const std::vector<double>& row) {
     if (row.size() != columns_.size())
-      detail::fail("csv_table: row of ", row.size(), " values for ", columns_.size(), " columns");
+      beamdem::detail::fail("csv_table: row of ", row.size(), " values for ", columns_.size(), " columns");
     rows_.push_back(row);
     return *this;
   }
