@@ -27,6 +27,15 @@ else()
 endif()
 target_include_directories(diametral_compression_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_sources(diametral_compression PRIVATE $<TARGET_OBJECTS:diametral_compression_cholmod>)
+# The commit in summary.json: cmake/git_commit.cmake runs at every build and rewrites the
+# header only when the commit (or its -dirty mark) changes; only provenance.cpp includes it.
+set(beamdem_git_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(beamdem_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${beamdem_git_dir}/beamdem_git_commit.hpp
+                          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+                  BYPRODUCTS ${beamdem_git_dir}/beamdem_git_commit.hpp VERBATIM)
+add_dependencies(diametral_compression beamdem_git_commit)
+set_source_files_properties(${dc_dir}/provenance.cpp PROPERTIES INCLUDE_DIRECTORIES ${beamdem_git_dir})
 
 if(BEAMDEM_BUILD_TESTS)
   # The main job end to end on small tablets: exit status, summary.json keys, the halo
@@ -36,6 +45,11 @@ if(BEAMDEM_BUILD_TESTS)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_main_job
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.cmake)
   set_tests_properties(example_diametral_compression PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+  # cmake/git_commit.cmake: the checkout's commit, "unknown" outside a checkout, and no
+  # rewrite when nothing changed (check_git_commit.cmake)
+  add_test(NAME git_commit_header
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_git_commit -P ${CMAKE_CURRENT_SOURCE_DIR}/check_git_commit.cmake)
 endif()
 
 if(BEAMDEM_BUILD_TESTS)

@@ -60,6 +60,11 @@ foreach(key dim particles bonds lambda F sigma_xx_center sigma_yy_center sigma_x
     message(FATAL_ERROR "disc: summary.json lacks ${key}")
   endif()
 endforeach()
+# provenance: the commit is 40 hex digits (with -dirty) or unknown, never empty
+string(JSON commit GET "${js}" git_commit)
+if(NOT commit MATCHES "^([0-9a-f]{40}(-dirty)?|unknown)$")
+  message(FATAL_ERROR "disc: git_commit '${commit}' is neither a commit nor unknown")
+endif()
 index_of(halo_sweep_ratio 0.08 i)
 foreach(k sigma_xx_center sigma_yy_center)
   string(JSON main GET "${js}" ${k}_halo)

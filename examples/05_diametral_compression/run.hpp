@@ -21,6 +21,10 @@
 
 namespace job {
 
+/// The commit the program was built from (provenance.cpp): 40 hex digits, "-dirty" after
+/// them when tracked files differed from it, or "unknown" outside a git checkout.
+const char* git_commit();
+
 /// The summary's keys of the packing and the solve.
 template <class Sp>
 void summary_of_test(bd::io::json_object& js, const bd::diametral_compression<Sp>& test,
@@ -288,7 +292,7 @@ int run(const args& a) {
   }
   const double stress_seconds = seconds_since(t_stress);
   // provenance: what reproduces this summary (the seed is among the options)
-  js.set("command_line", a.command_line).set("version", BEAMDEM_VERSION_STRING);
+  js.set("command_line", a.command_line).set("version", BEAMDEM_VERSION_STRING).set("git_commit", git_commit());
   js.set("seed", static_cast<long long>(a.o().seed)).set("E_M", a.plan.p.beams.E_M).set("nu_M", a.plan.p.beams.nu_M);
   js.set("pack_seconds", double(rep.pack.seconds)).set("relax_seconds", res.seconds).set("stress_seconds", stress_seconds);
   js.set("threads", bd::detail::max_threads());
