@@ -61,6 +61,13 @@ if(BEAMDEM_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression> -DSCRIPTS=${PROJECT_SOURCE_DIR}/scripts
                    -DOUT=${vtp_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job_vtp.cmake)
   set_tests_properties(example_main_job_vtp PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 FIXTURES_SETUP main_job_vtp)
+  # A 2D run to failure stopped by SIGTERM (and SIGKILL) at random moments: every file in
+  # --out complete and valid or absent, the static summary kept (scripts/check_sigterm.py
+  # prints the seed of its moments; --seed S replays them)
+  add_test(NAME example_main_job_sigterm
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_sigterm.py $<TARGET_FILE:diametral_compression>
+                   ${CMAKE_CURRENT_BINARY_DIR}/check_sigterm)
+  set_tests_properties(example_main_job_sigterm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
   # ParaView on that series: spheres by radius, coloured by a tensor component, the broken
   # bonds; the script checks what the pipeline sees and writes a picture
   find_program(BEAMDEM_PVBATCH pvbatch)
