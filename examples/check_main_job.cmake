@@ -62,7 +62,9 @@ foreach(key dim particles bonds lambda F sigma_xx_center sigma_yy_center sigma_x
 endforeach()
 # provenance: the commit is 40 hex digits (with -dirty) or unknown, never empty
 string(JSON commit GET "${js}" git_commit)
-if(NOT commit MATCHES "^([0-9a-f]{40}(-dirty)?|unknown)$")
+string(REGEX REPLACE "-dirty$" "" hex "${commit}")
+string(LENGTH "${hex}" n_hex)
+if(NOT commit STREQUAL "unknown" AND NOT (hex MATCHES "^[0-9a-f]+$" AND n_hex EQUAL 40))
   message(FATAL_ERROR "disc: git_commit '${commit}' is neither a commit nor unknown")
 endif()
 index_of(halo_sweep_ratio 0.08 i)
