@@ -121,7 +121,15 @@ if(BEAMDEM_BUILD_TESTS)
                    -DPACKING=$<TARGET_FILE:packing> -DCALIBRATION=$<TARGET_FILE:calibration>
                    -DANALYTIC_TABLES=$<TARGET_FILE:analytic_tables>
                    -DMAIN_JOB=$<TARGET_FILE:diametral_compression> -DSPAWN_CHECK=$<TARGET_FILE:spawn_check>
+                   -DQUASI_STATIC_FRACTURE=$<TARGET_FILE:quasi_static_fracture>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_bad_input
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input.cmake)
   set_tests_properties(example_bad_input PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
+  # One spelling per quantity and one --dim default across the examples' --help
+  # (check_cli.cmake). The tutorial is left out: it takes one positional argument and no
+  # options, by design (one screen of the library's public headers).
+  add_test(NAME example_cli_convention
+           COMMAND ${CMAKE_COMMAND} -DCLI_HEADER=${CMAKE_CURRENT_SOURCE_DIR}/common/cli.hpp
+                   "-DEXES=single_beam=$<TARGET_FILE:single_beam>;cantilever=$<TARGET_FILE:cantilever>;packing=$<TARGET_FILE:packing>;calibration=$<TARGET_FILE:calibration>;diametral_compression=$<TARGET_FILE:diametral_compression>;quasi_static_fracture=$<TARGET_FILE:quasi_static_fracture>;analytic_tables=$<TARGET_FILE:analytic_tables>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 endif()

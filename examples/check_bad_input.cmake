@@ -10,7 +10,7 @@
 # spaces, ';', "$(...)" and backquotes: it reaches the program unchanged, nothing runs.
 #
 # Inputs: -DVERSION, -DVERSION_HEADER, -DOUT and the executables SINGLE_BEAM, CANTILEVER,
-# PACKING, CALIBRATION, ANALYTIC_TABLES, MAIN_JOB, SPAWN_CHECK.
+# PACKING, CALIBRATION, ANALYTIC_TABLES, MAIN_JOB, QUASI_STATIC_FRACTURE, SPAWN_CHECK.
 cmake_minimum_required(VERSION 3.20)
 
 file(REMOVE_RECURSE ${OUT})
@@ -44,7 +44,7 @@ endfunction()
 
 
 # --help and --version of every example
-foreach(exe SINGLE_BEAM CANTILEVER PACKING CALIBRATION ANALYTIC_TABLES MAIN_JOB)
+foreach(exe SINGLE_BEAM CANTILEVER PACKING CALIBRATION ANALYTIC_TABLES MAIN_JOB QUASI_STATIC_FRACTURE)
   execute_process(COMMAND ${${exe}} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 30)
   if(NOT rc STREQUAL "0" OR NOT out MATCHES "--json")
     set(failures "${failures}\n  ${exe} --help: status ${rc}, want 0 and the usage")
@@ -154,6 +154,14 @@ bad(CALIBRATION --min-bonds --min-bonds -1)
 bad(CALIBRATION --dim --dim 1)
 bad(CALIBRATION --bogus --bogus)
 
+# ---- quasi_static_fracture
+bad(QUASI_STATIC_FRACTURE --particles --particles 10)
+bad(QUASI_STATIC_FRACTURE --sigma_f --sigma_f 0)
+bad(QUASI_STATIC_FRACTURE --tau_f --tau_f -1)
+bad(QUASI_STATIC_FRACTURE "--sigma-f: the examples spell it --sigma_f" --sigma-f 2e4)
+bad(QUASI_STATIC_FRACTURE "--tau-f: the examples spell it --tau_f" --tau-f 5e6)
+bad(QUASI_STATIC_FRACTURE --json --json ${OUT})
+
 # ---- analytic_tables
 bad(ANALYTIC_TABLES --json --json)
 bad(ANALYTIC_TABLES --json --json= )
@@ -165,14 +173,14 @@ bad(ANALYTIC_TABLES "'stray'" stray)
 # ---- the main job: what the parser itself refuses
 bad(MAIN_JOB --lambda --lambda)
 bad(MAIN_JOB --lambda --lambda --no-plot)
-bad(MAIN_JOB --R --R= )
-bad(MAIN_JOB --R --R 0.02m)
+bad(MAIN_JOB --radius --radius= )
+bad(MAIN_JOB --radius --radius 0.02m)
 bad(MAIN_JOB --particles --particles 100x)
 bad(MAIN_JOB --particles --particles 1e300)
 bad(MAIN_JOB --dim --dim 2.9)
 bad(MAIN_JOB --seed --seed 1e20)
-bad(MAIN_JOB --h --h nan)
-bad(MAIN_JOB --R --R inf)
+bad(MAIN_JOB --height --height nan)
+bad(MAIN_JOB --radius --radius inf)
 bad(MAIN_JOB --phi --phi nan)
 bad(MAIN_JOB --halo --halo nan)
 bad(MAIN_JOB --alpha --alpha nan)
@@ -195,8 +203,8 @@ bad(MAIN_JOB --solver --solver cg)
 bad(MAIN_JOB --fit-modes --fit-modes 4294967297)
 bad(MAIN_JOB --dim --dim 4294967298)
 bad(MAIN_JOB --seed --seed -1)
-bad(MAIN_JOB --R --R -1)
-bad(MAIN_JOB --h --h 0)
+bad(MAIN_JOB --radius --radius -1)
+bad(MAIN_JOB --height --height 0)
 bad(MAIN_JOB --particles --particles 0)
 bad(MAIN_JOB --particles --particles -5)
 bad(MAIN_JOB --phi --phi -0.5)
@@ -204,9 +212,14 @@ bad(MAIN_JOB --halo --halo -1)
 bad(MAIN_JOB --alpha --alpha -1)
 bad(MAIN_JOB --compress-phi --compress-phi -1)
 bad(MAIN_JOB --max-steps --max-steps 0)
-bad(MAIN_JOB --tol --tol 1)
+bad(MAIN_JOB --tolerance --tolerance 1)
 bad(MAIN_JOB --strain --strain 0)
-bad(MAIN_JOB --sigma-f --to-failure --sigma-f -1)
+bad(MAIN_JOB --sigma_f --to-failure --sigma_f -1)
+# the spellings of before the one convention: refused, naming the one spelling
+bad(MAIN_JOB "--R: the examples spell it --radius" --R 0.02)
+bad(MAIN_JOB "--h: the examples spell it --height" --h 0.016)
+bad(MAIN_JOB "--tol: the examples spell it --tolerance" --tol 1e-4)
+bad(MAIN_JOB "--sigma-f: the examples spell it --sigma_f" --to-failure --sigma-f 2e7)
 bad(MAIN_JOB --out --out ${not_a_dir})
 bad(MAIN_JOB --json --json ${OUT})
 

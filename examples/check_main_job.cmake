@@ -205,7 +205,7 @@ endif()
 
 # single precision: the run completes at a strain float can resolve, and the centre is
 # still the Hondros one within the scatter of 1,000 discs
-run_job(disc_float --float --particles 1000 --strain 1e-2 --tol 3e-3)
+run_job(disc_float --float --particles 1000 --strain 1e-2 --tolerance 3e-3)
 # (1,000 discs jam before the deflated packing's 0.835: packed straight, with the straight
 # packing's calibration, and a note says so)
 string(JSON calp GET "${js}" calibration_packing)
@@ -260,10 +260,10 @@ if(rc EQUAL 0 OR NOT err MATCHES "--smoothing 9: the local criterion's bond ring
   message(FATAL_ERROR "--smoothing 9 should be refused; got status ${rc}: ${err}")
 endif()
 # an equilibrium out of reach within the step budget is an error naming both
-execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --solver fire --tol 1e-8 --max-steps 300 --out ${OUT}/bad
+execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --solver fire --tolerance 1e-8 --max-steps 300 --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "no equilibrium after max_steps = 300" OR NOT err MATCHES "tolerance 1e-08")
-  message(FATAL_ERROR "--max-steps 300 --tol 1e-8 should fail naming the budget and the tolerance; got status ${rc}: ${err}")
+  message(FATAL_ERROR "--max-steps 300 --tolerance 1e-8 should fail naming the budget and the tolerance; got status ${rc}: ${err}")
 endif()
 
 # the direct quasi-static path: it reaches a far tighter equilibrium than FIRE's default

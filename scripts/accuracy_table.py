@@ -415,7 +415,7 @@ if loc:
     w("step time. The bond-kernel cost is bench/failure_overhead (docs/performance.md).")
     w("")
     w("Command: `diametral_compression --particles 3000 --to-failure --alpha 0.17 --seed S")
-    w("--stop-after 30 --criterion local --sigma-f 2e4 --smoothing K`. The error is F_first")
+    w("--stop-after 30 --criterion local --sigma_f 2e4 --smoothing K`. The error is F_first")
     w("against the noise-free value; the step time is `fracture_seconds / fracture_steps` in `summary.json`.")
     w("")
 
@@ -447,7 +447,7 @@ w("at R_h = 0.04 to 0.32 R. One run's sd against the closed form over its own ha
 w('from 3 to 6 % at 0.08 R to about 1.1 % at 0.24 R with Z >= 6 (1.7 / 2.5 % at Z = 5), at')
 w('the same wall time (the halo costs nothing next to the relaxation, 15 s at 20,000 discs,')
 w('76 s at 50,000). No radius gives one run within 2 % of -3, +1: where the scatter is')
-w("near 1 % the halo's own smoothing is 2 / 6 %. At 50,000 discs `--tol 1e-6` moves the")
+w("near 1 % the halo's own smoothing is 2 / 6 %. At 50,000 discs `--tolerance 1e-6` moves the")
 w('centre by at most 0.24 / 1.1 % for 2.2 times the FIRE steps. Table and reading:')
 w('docs/studies/2026-12-17-seed-scatter-2d.md, "One run: the halo radius and the coordination number";')
 w('command: `HALO_SWEEP=0.04,0.08,0.12,0.16,0.24,0.32 scripts/seed_ensemble.sh` (MODES with')

@@ -59,7 +59,7 @@ done
 # brings the two reactions within F / 200
 [ "$quick" = "--quick" ] || run "n_200000_s1" --particles 200000 --seed 1
 # (1e-2 is left out: it ends by the balance criterion, |F_1 + F_2| <= F / 200, not by tol)
-for t in 1e-3 1e-4 1e-5 1e-6; do run "tol_${t}" --particles 10000 --tol "$t"; done
+for t in 1e-3 1e-4 1e-5 1e-6; do run "tol_${t}" --particles 10000 --tolerance "$t"; done
 # single against double precision (10,000 discs): float positions at R = 2 cm resolve
 # 1.9e-9 m, about the elongation of a beam at the default strain 1e-5, so float needs
 # larger strains; a run that cannot reach its tolerance stops at --max-steps (its failure
@@ -68,7 +68,7 @@ for c in "double 1e-3 1e-4" "double 1e-2 3e-3" "double 1e-3 5e-2" "float 1e-5 1e
   set -- $c
   flag=
   [ "$1" = float ] && flag=--float
-  run "fp_$1_$2_$3" --particles 10000 --strain "$2" --tol "$3" --max-steps 20000 $flag
+  run "fp_$1_$2_$3" --particles 10000 --strain "$2" --tolerance "$3" --max-steps 20000 $flag
 done
 for x in 0.04 0.06 0.08 0.12 0.16 0.24; do run "halo_${x}" --particles 30000 --halo "$x"; done
 for x in 0.1 0.2 0.3 0.5; do run "hole_halo_${x}" --particles 30000 --lambda 0.4 --halo "$x"; done
@@ -78,7 +78,7 @@ for s in 1 2 3; do run "packed_hole_n_30000_s${s}" --particles 30000 --seed "$s"
 for s in 1 2 3; do
   for k in 0 2 3 4; do
     run "local_k${k}_s${s}" --particles 3000 --to-failure --alpha 0.17 --seed "$s" --stop-after 30 \
-      --criterion local --sigma-f 2e4 --smoothing "$k"
+      --criterion local --sigma_f 2e4 --smoothing "$k"
   done
 done
 # 3D tablets (phi 0.64, or 0.62, 0.60 where a small tablet jams); the halo sweeps read

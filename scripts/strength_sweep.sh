@@ -39,7 +39,7 @@ for s in $seeds; do
 done
 for s in $seeds; do
   for l in 0 0.1 0.2 0.3 0.4 0.5; do
-    run "initiation_n${n}_l${l}_s${s}" --lambda "$l" --seed "$s" --criterion local --sigma-f 2e4 --alpha 0.17 --stop-after 10
+    run "initiation_n${n}_l${l}_s${s}" --lambda "$l" --seed "$s" --criterion local --sigma_f 2e4 --alpha 0.17 --stop-after 10
   done
 done
 for s in 1 2 3 4 5; do

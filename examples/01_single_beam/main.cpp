@@ -126,12 +126,12 @@ int lesson(double E_mu, double r_mu, const std::string& json) {
 int main(int argc, char** argv) {
   examples::cli args(argc, argv,
                      "single_beam: one cohesive beam, each load case beside the Euler-Bernoulli stiffness\n"
-                     "  --dim 2|3       dimension (default 3)\n"
+                     "  --dim 2|3       dimension (default 2)\n"
                      "  --E_mu Pa       beam Young's modulus, > 0 (default 2.469e9)\n"
                      "  --r_mu value    dimensionless beam radius, > 0 (default 0.5)\n"
                      "  --json FILE     write a JSON summary\n"
                      "  --version       print the library version");
-  const int dim = int(args.get_int("dim", 3, 2, 3));
+  const int dim = int(args.get_int("dim", 2, 2, 3));
   const double E_mu = args.get_positive("E_mu", 2.469e9), r_mu = args.get_positive("r_mu", 0.5);
   const std::string json = args.get_output_file("json", std::string());
   args.check_unknown();

@@ -44,7 +44,7 @@ struct args {
 
 const char* usage =
     "usage: packing [options]\n"
-    "  --dim 2|3          2D disc or 3D tablet (default 3)\n"
+    "  --dim 2|3          2D disc or 3D tablet (default 2)\n"
     "  --particles N      about N particles, in [1, 1e8]; sets the body size (default 20000 in 2D, 100000 in 3D)\n"
     "  --radius R         body radius in m, > 0 (overrides --particles)\n"
     "  --height h         3D tablet height in m, > 0 (default 0.8 R)\n"
@@ -66,7 +66,7 @@ const char* usage =
 args parse(int argc, char** argv) {
   const examples::cli c(argc, argv, usage);
   args a;
-  a.dim = int(c.get_int("dim", 3, 2, 3));
+  a.dim = int(c.get_int("dim", 2, 2, 3));
   // the 0 defaults are sentinels ("from the other options"): a typed 0 is refused
   a.particles = long(c.get_int("particles", 0, 1, 100000000));
   a.radius = c.get_positive("radius", 0);

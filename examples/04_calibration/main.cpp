@@ -50,7 +50,7 @@ const char* usage =
     "    --weibull-m M    per-beam strength factors from a unit-mean Weibull law (default 0: equal)\n"
     "    beams: calibrated from --E_M, --nu_M unless --E_mu and --r_mu are given\n"
     "  common:\n"
-    "    --dim 2|3        dimension (default 3; 2D is plane stress, thickness one mean diameter)\n"
+    "    --dim 2|3        dimension (default 2; 2D is plane stress, thickness one mean diameter)\n"
     "    --particles N    particles per sample (default: the shipped table's sample size)\n"
     "    --seed S         seed of the verification sample (default 1001)\n"
     "    --axes K         tension along the first K axes (default 1; D for the isotropy check)\n"
@@ -284,7 +284,7 @@ int main(int argc, char** argv) {
   try {
     // a bad option exits with status 2 (cli::fail) before any work; errors of the run: 1
     const examples::cli c(argc, argv, usage);
-    const int dim = int(c.get_int("dim", 3, 2, 3));
+    const int dim = int(c.get_int("dim", 2, 2, 3));
     return dim == 2 ? run<2>(c, t0) : run<3>(c, t0);
   } catch (const std::exception& e) {
     std::cerr << e.what() << '\n';

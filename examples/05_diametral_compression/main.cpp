@@ -33,8 +33,8 @@ using job::args;
 const char* usage =
     "usage: diametral_compression [options]\n"
     "  --dim 2|3        2D disc of discs or 3D tablet (default 2)\n"
-    "  --R R            tablet radius in m (default 0.02)\n"
-    "  --h h            tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
+    "  --radius R       tablet radius in m (default 0.02)\n"
+    "  --height h       tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
     "  --lambda L       hole radius / tablet radius in [0, 1) (default 0)\n"
     "  --particles N    about N particles (default 100000 in 2D, 20000 in 3D); sets the\n"
     "                   mean diameter\n"
@@ -81,7 +81,7 @@ const char* usage =
     "                   A0 = 0.025 in 2D, 0.05 in 3D)\n"
     "  --alpha-min A0   that floor A0 in rad\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
-    "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
+    "  --tolerance T    equilibrium: residual force / F (default 1e-4)\n"
     "  --max-steps N    FIRE step budget; beyond it the run fails (default 2000000)\n"
     "  --solver S       quasi-static path: direct (Newton on a sparse LDLT factor of the\n"
     "                   bonds' tangent stiffness, integrate/direct_static.hpp: 2D runs in\n"
@@ -107,7 +107,7 @@ const char* usage =
     "  --to-failure     then load the tablet dynamically until it breaks (docs/strength.md):\n"
     "                   F_max, sigma_t = F_max / (pi R h), the loading curve\n"
     "                   (fracture_curve.csv) and the broken beams (broken_bonds.csv)\n"
-    "  --sigma-f S      beam tensile strength in Pa for --to-failure (default 2e7;\n"
+    "  --sigma_f S      beam tensile strength in Pa for --to-failure (default 2e7;\n"
     "                   illustrative, not calibrated)\n"
     "  --weibull-m M    per-beam strengths from a unit-mean Weibull law of modulus M\n"
     "                   (default 0: all beams equal)\n"
@@ -134,7 +134,7 @@ const char* usage =
 int parse_preset(examples::cli& cl, bd::presets::preset& p, bool full) {
   const int dim = static_cast<int>(cl.get_int("dim", full ? 3 : 2, 2, 3));
   using examples::range;
-  const double R = cl.get_positive("R", 0.02), h = cl.get_positive("h", 0.016);
+  const double R = cl.get_positive("radius", 0.02), h = cl.get_positive("height", 0.016);
   const double lambda = cl.get("lambda", 0.0, range::half_open(0, 1));
   p = dim == 2 ? bd::presets::plane_disc(lambda) : bd::presets::tablet_3d(lambda);
   if (full) p = bd::presets::reference_tablet(p);
@@ -156,7 +156,7 @@ int parse_preset(examples::cli& cl, bd::presets::preset& p, bool full) {
   o.carve_hole = !cl.has("packed-hole");
   o.surface_correction = cl.has("surface-correction");
   o.strain = cl.get("strain", o.strain, range::open(0, 0.1));
-  o.tolerance = cl.get("tol", o.tolerance, range::open(0, 0.1));
+  o.tolerance = cl.get("tolerance", o.tolerance, range::open(0, 0.1));
   o.max_steps = cl.get_int("max-steps", o.max_steps, 1, 1000000000000LL);
   using solver = bd::diametral_compression_options::solver_kind;
   const std::string sv = cl.get("solver", std::string(o.solver == solver::direct ? "direct" : "fire"));
@@ -186,7 +186,7 @@ void parse_run(examples::cli& cl, args& a) {
   a.snapshots = static_cast<long>(cl.get_int("snapshots", a.snapshots, 0, 1000000000));
   a.to_failure = cl.has("to-failure");
   if (cl.has("sprung-platens")) o.platens = bd::diametral_compression_options::platen_kind::sprung;
-  a.sigma_f = cl.get_positive("sigma-f", a.sigma_f);
+  a.sigma_f = cl.get_positive("sigma_f", a.sigma_f);
   a.weibull_m = cl.get_nonnegative("weibull-m", a.weibull_m);
   a.rate = cl.get_positive("rate", a.rate);
   a.criterion = cl.get("criterion", a.criterion);

@@ -4,7 +4,7 @@
 // load that makes it critical, the factor reused across the steps.
 //
 //   quasi_static_fracture --particles 20000 --max-events 200
-//   quasi_static_fracture --particles 2000 --criterion local_tensile_shear --tau-f 5e6 --stop-fraction 0.05
+//   quasi_static_fracture --particles 2000 --criterion local_tensile_shear --tau_f 5e6 --stop-fraction 0.05
 //   quasi_static_fracture --particles 20000 --max-events 200 --refactor every --json every.json
 //
 // The disc is the default 2D preset (presets::plane_disc: deflated packing, calibrated
@@ -33,8 +33,8 @@ const char* usage =
     "    --particles N      discs (default 20000)\n"
     "    --seed S           packing seed (default 1)\n"
     "    --criterion C      max_tensile_stress, tensile_shear, local_tensile_stress (default) or local_tensile_shear\n"
-    "    --sigma-f S        tensile strength in Pa (default 2e4; the halo stress's for the local criteria)\n"
-    "    --tau-f T          beam shear strength in Pa (the *_shear criteria; no default)\n"
+    "    --sigma_f S        tensile strength in Pa (default 2e4; the halo stress's for the local criteria)\n"
+    "    --tau_f T          beam shear strength in Pa (the *_shear criteria; no default)\n"
     "    --smoothing K      bond rings of the local stress halo (default 3)\n"
     "    --weibull-m M      per-beam strength factors from a unit-mean Weibull law (default 0: equal)\n"
     "    --tolerance t      beams within (1 - t) of the largest ratio break together, [0, 1) (default 0)\n"
@@ -53,8 +53,8 @@ int run(int argc, char** argv) {
   quasi_static_fracture_options o;
   o.criterion = c.get_choice("criterion", "local_tensile_stress",
                              {"max_tensile_stress", "tensile_shear", "local_tensile_stress", "local_tensile_shear"});
-  o.sigma_f = c.get_positive("sigma-f", 2e4);
-  o.tau_f = c.get("tau-f", 0.0, examples::range::above(0));
+  o.sigma_f = c.get_positive("sigma_f", 2e4);
+  o.tau_f = c.get("tau_f", 0.0, examples::range::above(0));
   o.smoothing = static_cast<int>(c.get_int("smoothing", 3, 0, 8));
   const double m = c.get("weibull-m", 0.0, examples::range::at_least(0));
   o.tolerance = c.get("tolerance", 0.0, examples::range::half_open(0, 1));
@@ -68,7 +68,7 @@ int run(int argc, char** argv) {
   const std::string csv = c.get_output_file("csv", std::string());
   c.check_unknown();
   if (o.criterion.ends_with("_shear") && !(o.tau_f > 0)) {
-    std::fprintf(stderr, "error: --criterion %s needs --tau-f (the beams' shear strength, Pa)\n\n%s\n", o.criterion.c_str(), usage);
+    std::fprintf(stderr, "error: --criterion %s needs --tau_f (the beams' shear strength, Pa)\n\n%s\n", o.criterion.c_str(), usage);
     return 2;
   }
 

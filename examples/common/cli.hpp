@@ -46,6 +46,7 @@
 #include <optional>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include <fcntl.h>
@@ -87,6 +88,13 @@ struct range {
     return b;
   }
 };
+
+/// Spellings the examples used before they took one convention (one name per quantity:
+/// words as --radius, --height, --tolerance; symbols of the model as --E_M, --sigma_f),
+/// each with its one spelling now: check_unknown() names it. check_cli.cmake (ctest
+/// example_cli_convention) keeps every example's --help to the convention.
+inline constexpr std::pair<const char*, const char*> renamed[] = {
+    {"R", "radius"}, {"h", "height"}, {"tol", "tolerance"}, {"sigma-f", "sigma_f"}, {"tau-f", "tau_f"}};
 
 class cli {
 public:
@@ -275,7 +283,11 @@ public:
   void check_unknown() const {
     for (const auto& [k, v] : values_) {
       const auto it = known_.find(k);
-      if (it == known_.end()) fail("unknown option --" + k + " (see --help)");
+      if (it == known_.end()) {
+        for (const auto& [old_name, name] : renamed)
+          if (k == old_name) fail("unknown option --" + k + ": the examples spell it --" + name + " (docs/howto.md, \"Options\")");
+        fail("unknown option --" + k + " (see --help)");
+      }
       if (it->second == query::has && v)
         fail("option --" + k + " is a flag and takes no value, got '" + *v + "'");
     }
