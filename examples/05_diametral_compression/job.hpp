@@ -12,12 +12,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <functional>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -75,12 +78,22 @@ struct interrupted : std::runtime_error {
   explicit interrupted(int sig) : std::runtime_error("stopped by signal " + std::to_string(sig)), signal(sig) {}
 };
 
-/// A progress bar with ETA on stderr (redrawn in place on a terminal, a line per 10 %
-/// otherwise).
+/// --progress: progress on stderr even when it is not a terminal (a line per 10 %, or
+/// per 10 s of a stage without a fraction); without it progress is drawn only on a
+/// terminal, so logs and pipes get the results alone.
+inline bool progress_forced = false;
+inline bool progress_shown() {
+  static const bool tty = isatty(2);
+  return tty || progress_forced;
+}
+
+/// A progress bar with elapsed time and ETA on stderr (redrawn in place on a terminal, a
+/// line per 10 % otherwise, with --progress).
 class progress_bar {
 public:
   explicit progress_bar(std::string label) : label_(std::move(label)), tty_(isatty(2)) {}
   void update(double frac, double seconds, const std::string& extra) {
+    if (!progress_shown()) return;
     frac = std::clamp(frac, 0.0, 1.0);
     const int width = 30, fill = static_cast<int>(frac * width + 0.5);
     const double eta = frac > 0.02 ? seconds * (1 - frac) / frac : -1;
@@ -93,15 +106,56 @@ public:
                  std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), 100 * frac, seconds, eta_s,
                  extra.c_str(), tty_ ? "   " : "\n");
     std::fflush(stderr);
+    drawn_ = true;
   }
   void done() {
-    if (tty_) std::fprintf(stderr, "\n");
+    if (tty_ && drawn_) std::fprintf(stderr, "\n");
   }
 
 private:
   std::string label_;
   bool tty_;
+  bool drawn_ = false;
   int last_decile_ = -1;
+};
+
+/// The elapsed time of a stage that reports no fraction of its own (packing and bonding,
+/// the stress reading): redrawn every second on a terminal, a line every 10 s otherwise
+/// (with --progress), and the stage's total when it ends (scope exit).
+class stage_ticker {
+public:
+  explicit stage_ticker(std::string label) : label_(std::move(label)), t0_(clock_type::now()) {
+    if (!progress_shown()) return;
+    worker_ = std::thread([this] {
+      const bool tty = isatty(2);
+      std::unique_lock<std::mutex> lk(m_);
+      for (long k = 1; !cv_.wait_for(lk, std::chrono::seconds(1), [this] { return stop_; }); ++k)
+        if (tty || k % 10 == 0) {
+          std::fprintf(stderr, "%s%s ... %.0f s%s", tty ? "\r" : "", label_.c_str(), seconds_since(t0_), tty ? "   " : "\n");
+          std::fflush(stderr);
+        }
+    });
+  }
+  stage_ticker(const stage_ticker&) = delete;
+  stage_ticker& operator=(const stage_ticker&) = delete;
+  ~stage_ticker() {
+    if (!worker_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      stop_ = true;
+    }
+    cv_.notify_one();
+    worker_.join();
+    std::fprintf(stderr, "%s%s: %.1f s\n", isatty(2) ? "\r" : "", label_.c_str(), seconds_since(t0_));
+  }
+
+private:
+  std::string label_;
+  clock_type::time_point t0_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread worker_;
 };
 
 /// Packs and bonds the test (presets::build) and prints what it built (scene.hpp).

@@ -127,6 +127,8 @@ const char* usage =
     "                   the centre low by about 1 % at alpha 0.05 (docs/diametral-\n"
     "                   compression.md, \"Sprung platens\"); with --to-failure it needs\n"
     "                   --contacts\n"
+    "  --progress       progress on stderr also when it is not a terminal (a line per\n"
+    "                   10 %, or per 10 s of packing); on a terminal it is always drawn\n"
     "  --help";
 
 /// The preset of --dim, --lambda and --full with the options that shape the packing, the
@@ -259,6 +261,7 @@ int main(int argc, char** argv) {
   }
   parse_run(cl, a);
   for (int k = 0; k < argc; ++k) a.command_line += (k ? " " : "") + std::string(argv[k]);
+  job::progress_forced = cl.has("progress");
   cl.check_unknown();
   if (!valid(cl, a)) return 2;
   for (const auto& n : a.plan.notes) std::fprintf(stderr, "%s\n", n.c_str());

@@ -283,7 +283,12 @@ int run(const args& a) {
   profile(a, rd, 1, "profile_y.csv");
   const snapshot_inputs in{rd.shape(), double(rep.pack.phi), a.o().h};
   if (a.vtk) {
-    const std::string omitted = write_stress_vtp(a, *test, rd, in, res.F);
+    std::fflush(stdout);
+    std::string omitted;
+    {
+      stage_ticker tick("writing stress.vtp");  // the halo at every particle: O(particles x halo particles)
+      omitted = write_stress_vtp(a, *test, rd, in, res.F);
+    }
     if (!omitted.empty()) {
       std::fprintf(stderr, "note: the .vtp files leave out %s (%lld particles > %lld; --vtk-halo writes them)\n",
                    omitted.c_str(), static_cast<long long>(test->get_scene().p.size()), vtk_halo_limit);

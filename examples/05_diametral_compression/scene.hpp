@@ -13,8 +13,11 @@ std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::
   const auto& o = a.o();
   std::printf("diametral compression %dD: R = %g m, h = %g m, lambda = %g, E_mu = %g Pa, r_mu = %g\n", Sp::dim, o.R, o.h,
               o.lambda, o.E_mu, o.r_mu);
-  std::fprintf(stderr, "packing and bonding ...\n");
-  auto test = bd::presets::build<Sp>(a.plan, &rep, [](const std::string& n) { std::fprintf(stderr, "%s\n", n.c_str()); });
+  std::unique_ptr<bd::diametral_compression<Sp>> test;
+  {
+    stage_ticker tick("packing and bonding");
+    test = bd::presets::build<Sp>(a.plan, &rep, [](const std::string& n) { std::fprintf(stderr, "%s\n", n.c_str()); });
+  }
   const auto& p = test->get_scene().p;
   std::printf("  packing      %d particles (mean diameter %.4g m), %d bonds, Z = %.3f, phi = %.4f, %.1f s\n", p.size(),
               test->mean_diameter(), test->bond_count(), double(test->network().Z), double(rep.pack.phi),
