@@ -27,6 +27,15 @@ else()
 endif()
 target_include_directories(diametral_compression_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_sources(diametral_compression PRIVATE $<TARGET_OBJECTS:diametral_compression_cholmod>)
+# The commit in summary.json: cmake/git_commit.cmake runs at every build and rewrites the
+# header only when the commit (or its -dirty mark) changes; only provenance.cpp includes it.
+set(beamdem_git_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(beamdem_git_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${beamdem_git_dir}/beamdem_git_commit.hpp
+                          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+                  BYPRODUCTS ${beamdem_git_dir}/beamdem_git_commit.hpp VERBATIM)
+add_dependencies(diametral_compression beamdem_git_commit)
+set_source_files_properties(${dc_dir}/provenance.cpp PROPERTIES INCLUDE_DIRECTORIES ${beamdem_git_dir})
 
 if(BEAMDEM_BUILD_TESTS)
   # The main job end to end on small tablets: exit status, summary.json keys, the halo
@@ -36,6 +45,40 @@ if(BEAMDEM_BUILD_TESTS)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_main_job
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job.cmake)
   set_tests_properties(example_diametral_compression PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+  # cmake/git_commit.cmake: the checkout's commit, "unknown" outside a checkout, and no
+  # rewrite when nothing changed (check_git_commit.cmake)
+  add_test(NAME git_commit_header
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_git_commit -P ${CMAKE_CURRENT_SOURCE_DIR}/check_git_commit.cmake)
+endif()
+
+if(BEAMDEM_BUILD_TESTS)
+  # The main job's stress.vtp and fracture.pvd opened by VTK's own reader, always run (it
+  # fails, saying so, where /usr/bin/python3 lacks python3-vtk9: tools/ensure-deps installs
+  # it); the ParaView script too, where pvbatch is found (check_main_job_vtp.cmake).
+  set(vtp_out ${CMAKE_CURRENT_BINARY_DIR}/check_main_job_vtp)
+  add_test(NAME example_main_job_vtp
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression> -DSCRIPTS=${PROJECT_SOURCE_DIR}/scripts
+                   -DOUT=${vtp_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_main_job_vtp.cmake)
+  set_tests_properties(example_main_job_vtp PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 FIXTURES_SETUP main_job_vtp)
+  # A 2D run to failure stopped by SIGTERM (and SIGKILL) at random moments: every file in
+  # --out complete and valid or absent, the static summary kept (scripts/check_sigterm.py
+  # prints the seed of its moments; --seed S replays them)
+  add_test(NAME example_main_job_sigterm
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_sigterm.py $<TARGET_FILE:diametral_compression>
+                   ${CMAKE_CURRENT_BINARY_DIR}/check_sigterm)
+  set_tests_properties(example_main_job_sigterm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+  # ParaView on that series: spheres by radius, coloured by a tensor component, the broken
+  # bonds; the script checks what the pipeline sees and writes a picture
+  find_program(BEAMDEM_PVBATCH pvbatch)
+  if(BEAMDEM_PVBATCH)
+    add_test(NAME example_main_job_paraview
+             COMMAND ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py ${vtp_out}/fracture_2d/fracture.pvd
+                     ${vtp_out}/fracture_2d.png)
+    set_tests_properties(example_main_job_paraview PROPERTIES FIXTURES_REQUIRED main_job_vtp)
+  else()
+    message(STATUS "beamdem: pvbatch not found, the ParaView script test (scripts/paraview_fracture.py) is off")
+  endif()
 endif()
 
 if(BEAMDEM_BUILD_TESTS)
@@ -78,7 +121,15 @@ if(BEAMDEM_BUILD_TESTS)
                    -DPACKING=$<TARGET_FILE:packing> -DCALIBRATION=$<TARGET_FILE:calibration>
                    -DANALYTIC_TABLES=$<TARGET_FILE:analytic_tables>
                    -DMAIN_JOB=$<TARGET_FILE:diametral_compression> -DSPAWN_CHECK=$<TARGET_FILE:spawn_check>
+                   -DQUASI_STATIC_FRACTURE=$<TARGET_FILE:quasi_static_fracture>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_bad_input
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_input.cmake)
   set_tests_properties(example_bad_input PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120)
+  # One spelling per quantity and one --dim default across the examples' --help
+  # (check_cli.cmake). The tutorial is left out: it takes one positional argument and no
+  # options, by design (one screen of the library's public headers).
+  add_test(NAME example_cli_convention
+           COMMAND ${CMAKE_COMMAND} -DCLI_HEADER=${CMAKE_CURRENT_SOURCE_DIR}/common/cli.hpp
+                   "-DEXES=single_beam=$<TARGET_FILE:single_beam>;cantilever=$<TARGET_FILE:cantilever>;packing=$<TARGET_FILE:packing>;calibration=$<TARGET_FILE:calibration>;diametral_compression=$<TARGET_FILE:diametral_compression>;quasi_static_fracture=$<TARGET_FILE:quasi_static_fracture>;analytic_tables=$<TARGET_FILE:analytic_tables>"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 endif()

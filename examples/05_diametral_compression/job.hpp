@@ -11,10 +11,16 @@
 #include <beamdem/scenes/presets.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
 #include <functional>
 #include <cstdio>
 #include <memory>
+#include <mutex>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -28,6 +34,8 @@ struct args {
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
   bool full = false, plot = true, vtk = true;
+  bool vtk_halo = false;  ///< --vtk-halo: the halo arrays in the .vtp files at any size
+  long snapshots = 10;    ///< --snapshots K: a fracture.pvd snapshot every K points of the loading curve (0: none)
   bool to_failure = false, contacts = false;
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
@@ -41,12 +49,51 @@ struct args {
   const bd::reading_options& ro() const { return plan.p.reading; }
 };
 
-/// A progress bar with ETA on stderr (redrawn in place on a terminal, a line per 10 %
-/// otherwise).
+using clock_type = std::chrono::steady_clock;
+inline double seconds_since(clock_type::time_point t) { return std::chrono::duration<double>(clock_type::now() - t).count(); }
+
+/// What the .vtp files of a state need beside the scene (snapshot.hpp): the halo of the
+/// reading, the measured solid fraction and the thickness (2D volumes).
+struct snapshot_inputs {
+  bd::halo_shape halo;
+  double phi = 1;
+  double thickness = 1;
+};
+
+/// Set by SIGTERM or SIGINT during the run to failure (catch_stop_signals); the loading
+/// loop checks it at every point of the loading curve and stops with `interrupted`.
+inline volatile std::sig_atomic_t stop_signal = 0;
+inline void note_stop_signal(int sig) { stop_signal = sig; }
+/// From here on SIGTERM and SIGINT stop the run between two steps, after its files are
+/// written (before, the default action ends the process: every file is written
+/// atomically, so what is on disk stays complete).
+inline void catch_stop_signals() {
+  std::signal(SIGTERM, note_stop_signal);
+  std::signal(SIGINT, note_stop_signal);
+}
+
+/// The run to failure stopped on a signal, after writing what it had.
+struct interrupted : std::runtime_error {
+  int signal;
+  explicit interrupted(int sig) : std::runtime_error("stopped by signal " + std::to_string(sig)), signal(sig) {}
+};
+
+/// --progress: progress on stderr even when it is not a terminal (a line per 10 %, or
+/// per 10 s of a stage without a fraction); without it progress is drawn only on a
+/// terminal, so logs and pipes get the results alone.
+inline bool progress_forced = false;
+inline bool progress_shown() {
+  static const bool tty = isatty(2);
+  return tty || progress_forced;
+}
+
+/// A progress bar with elapsed time and ETA on stderr (redrawn in place on a terminal, a
+/// line per 10 % otherwise, with --progress).
 class progress_bar {
 public:
   explicit progress_bar(std::string label) : label_(std::move(label)), tty_(isatty(2)) {}
   void update(double frac, double seconds, const std::string& extra) {
+    if (!progress_shown()) return;
     frac = std::clamp(frac, 0.0, 1.0);
     const int width = 30, fill = static_cast<int>(frac * width + 0.5);
     const double eta = frac > 0.02 ? seconds * (1 - frac) / frac : -1;
@@ -59,15 +106,56 @@ public:
                  std::string(fill, '#').c_str(), std::string(width - fill, '.').c_str(), 100 * frac, seconds, eta_s,
                  extra.c_str(), tty_ ? "   " : "\n");
     std::fflush(stderr);
+    drawn_ = true;
   }
   void done() {
-    if (tty_) std::fprintf(stderr, "\n");
+    if (tty_ && drawn_) std::fprintf(stderr, "\n");
   }
 
 private:
   std::string label_;
   bool tty_;
+  bool drawn_ = false;
   int last_decile_ = -1;
+};
+
+/// The elapsed time of a stage that reports no fraction of its own (packing and bonding,
+/// the stress reading): redrawn every second on a terminal, a line every 10 s otherwise
+/// (with --progress), and the stage's total when it ends (scope exit).
+class stage_ticker {
+public:
+  explicit stage_ticker(std::string label) : label_(std::move(label)), t0_(clock_type::now()) {
+    if (!progress_shown()) return;
+    worker_ = std::thread([this] {
+      const bool tty = isatty(2);
+      std::unique_lock<std::mutex> lk(m_);
+      for (long k = 1; !cv_.wait_for(lk, std::chrono::seconds(1), [this] { return stop_; }); ++k)
+        if (tty || k % 10 == 0) {
+          std::fprintf(stderr, "%s%s ... %.0f s%s", tty ? "\r" : "", label_.c_str(), seconds_since(t0_), tty ? "   " : "\n");
+          std::fflush(stderr);
+        }
+    });
+  }
+  stage_ticker(const stage_ticker&) = delete;
+  stage_ticker& operator=(const stage_ticker&) = delete;
+  ~stage_ticker() {
+    if (!worker_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      stop_ = true;
+    }
+    cv_.notify_one();
+    worker_.join();
+    std::fprintf(stderr, "%s%s: %.1f s\n", isatty(2) ? "\r" : "", label_.c_str(), seconds_since(t0_));
+  }
+
+private:
+  std::string label_;
+  clock_type::time_point t0_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread worker_;
 };
 
 /// Packs and bonds the test (presets::build) and prints what it built (scene.hpp).
@@ -88,11 +176,14 @@ bd::diametral_compression_result solve_on_cholmod(bd::diametral_compression<Sp>&
 template <int D, class T>
 int run(const args& a);
 
-/// The run to failure of the solved test (fracture.hpp), its keys added to js.
+/// The run to failure of the solved test (fracture.hpp), its keys added to js; throws
+/// `interrupted` after writing its files when a stop signal arrives.
 template <int D>
-void fracture(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js);
+void fracture(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+              const snapshot_inputs& in);
 /// The same with contacts between broken pairs (its own translation unit, fracture_<D>c.cpp).
 template <int D>
-void fracture_contacts(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js);
+void fracture_contacts(const args& a, const bd::diametral_compression<bd::space<D, double>>& test, bd::io::json_object& js,
+                       const snapshot_inputs& in);
 
 }  // namespace job

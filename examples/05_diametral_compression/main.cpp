@@ -10,8 +10,10 @@
 //                                         spheres, about 11 minutes and 2.1 GB
 //
 // Output folder (--out, default out/diametral_compression): summary.json, profile_x.csv
-// (sigma_yy* along x), profile_y.csv (sigma_xx* along y), stress.vtk (particles with
-// per-particle Zhou stress and halo stress, normalised), plots via scripts/plot_diametral.py.
+// (sigma_yy* along x), profile_y.csv (sigma_xx* along y), stress.vtp (particles with their
+// Zhou and halo stress tensors, normalised, and the bonds with their loads: VTK XML for
+// ParaView), plots via scripts/plot_diametral.py; with --to-failure also fracture_curve.csv,
+// broken_bonds.csv and the time series fracture.pvd (docs/outputs.md).
 // docs/diametral-compression.md explains the test, the quasi-static path and the results.
 // This file is the command line over the library's presets and readings
 // (scenes/presets.hpp, scenes/readings.hpp); run.hpp and fracture.hpp do the run.
@@ -31,8 +33,8 @@ using job::args;
 const char* usage =
     "usage: diametral_compression [options]\n"
     "  --dim 2|3        2D disc of discs or 3D tablet (default 2)\n"
-    "  --R R            tablet radius in m (default 0.02)\n"
-    "  --h h            tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
+    "  --radius R       tablet radius in m (default 0.02)\n"
+    "  --height h       tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
     "  --lambda L       hole radius / tablet radius in [0, 1) (default 0)\n"
     "  --particles N    about N particles (default 100000 in 2D, 20000 in 3D); sets the\n"
     "                   mean diameter\n"
@@ -79,7 +81,7 @@ const char* usage =
     "                   A0 = 0.025 in 2D, 0.05 in 3D)\n"
     "  --alpha-min A0   that floor A0 in rad\n"
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
-    "  --tol T          equilibrium: residual force / F (default 1e-4)\n"
+    "  --tolerance T    equilibrium: residual force / F (default 1e-4)\n"
     "  --max-steps N    FIRE step budget; beyond it the run fails (default 2000000)\n"
     "  --solver S       quasi-static path: direct (Newton on a sparse LDLT factor of the\n"
     "                   bonds' tangent stiffness, integrate/direct_static.hpp: 2D runs in\n"
@@ -98,11 +100,14 @@ const char* usage =
     "  --out DIR        output folder (default out/diametral_compression)\n"
     "  --json FILE      also write the summary to FILE\n"
     "  --no-plot        do not run scripts/plot_diametral.py\n"
-    "  --no-vtk         do not write stress.vtk\n"
+    "  --no-vtk         do not write the VTK XML files (stress.vtp, fracture.pvd)\n"
+    "  --vtk-halo       write the halo stress at every particle into them at any size\n"
+    "                   (by default only up to 500000 particles; above, a note names\n"
+    "                   the arrays left out and summary.json lists them as vtk_omitted)\n"
     "  --to-failure     then load the tablet dynamically until it breaks (docs/strength.md):\n"
     "                   F_max, sigma_t = F_max / (pi R h), the loading curve\n"
     "                   (fracture_curve.csv) and the broken beams (broken_bonds.csv)\n"
-    "  --sigma-f S      beam tensile strength in Pa for --to-failure (default 2e7;\n"
+    "  --sigma_f S      beam tensile strength in Pa for --to-failure (default 2e7;\n"
     "                   illustrative, not calibrated)\n"
     "  --weibull-m M    per-beam strengths from a unit-mean Weibull law of modulus M\n"
     "                   (default 0: all beams equal)\n"
@@ -112,6 +117,9 @@ const char* usage =
     "  --smoothing K    bond rings of the local criterion's stress halo (default 3)\n"
     "  --rate X         platen displacement / R per wave transit (default 2e-5)\n"
     "  --stop-after N   with --to-failure: stop once N beams broke (initiation studies)\n"
+    "  --snapshots K    with --to-failure: a fracture.pvd snapshot (fracture_NNNNNN.vtp)\n"
+    "                   every K points of the loading curve (2 points per wave transit;\n"
+    "                   default 10), the first and the last state always; 0: none\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
     "  --sprung-platens push the contact zones through springs as a uniform traction (the\n"
@@ -119,6 +127,8 @@ const char* usage =
     "                   the centre low by about 1 % at alpha 0.05 (docs/diametral-\n"
     "                   compression.md, \"Sprung platens\"); with --to-failure it needs\n"
     "                   --contacts\n"
+    "  --progress       progress on stderr also when it is not a terminal (a line per\n"
+    "                   10 %, or per 10 s of packing); on a terminal it is always drawn\n"
     "  --help";
 
 /// The preset of --dim, --lambda and --full with the options that shape the packing, the
@@ -126,7 +136,7 @@ const char* usage =
 int parse_preset(examples::cli& cl, bd::presets::preset& p, bool full) {
   const int dim = static_cast<int>(cl.get_int("dim", full ? 3 : 2, 2, 3));
   using examples::range;
-  const double R = cl.get_positive("R", 0.02), h = cl.get_positive("h", 0.016);
+  const double R = cl.get_positive("radius", 0.02), h = cl.get_positive("height", 0.016);
   const double lambda = cl.get("lambda", 0.0, range::half_open(0, 1));
   p = dim == 2 ? bd::presets::plane_disc(lambda) : bd::presets::tablet_3d(lambda);
   if (full) p = bd::presets::reference_tablet(p);
@@ -148,7 +158,7 @@ int parse_preset(examples::cli& cl, bd::presets::preset& p, bool full) {
   o.carve_hole = !cl.has("packed-hole");
   o.surface_correction = cl.has("surface-correction");
   o.strain = cl.get("strain", o.strain, range::open(0, 0.1));
-  o.tolerance = cl.get("tol", o.tolerance, range::open(0, 0.1));
+  o.tolerance = cl.get("tolerance", o.tolerance, range::open(0, 0.1));
   o.max_steps = cl.get_int("max-steps", o.max_steps, 1, 1000000000000LL);
   using solver = bd::diametral_compression_options::solver_kind;
   const std::string sv = cl.get("solver", std::string(o.solver == solver::direct ? "direct" : "fire"));
@@ -174,9 +184,11 @@ void parse_run(examples::cli& cl, args& a) {
   a.json = cl.get_output_file("json", std::string(), true);  // its folder is made before writing
   a.plot = !cl.has("no-plot");
   a.vtk = !cl.has("no-vtk");
+  a.vtk_halo = cl.has("vtk-halo");
+  a.snapshots = static_cast<long>(cl.get_int("snapshots", a.snapshots, 0, 1000000000));
   a.to_failure = cl.has("to-failure");
   if (cl.has("sprung-platens")) o.platens = bd::diametral_compression_options::platen_kind::sprung;
-  a.sigma_f = cl.get_positive("sigma-f", a.sigma_f);
+  a.sigma_f = cl.get_positive("sigma_f", a.sigma_f);
   a.weibull_m = cl.get_nonnegative("weibull-m", a.weibull_m);
   a.rate = cl.get_positive("rate", a.rate);
   a.criterion = cl.get("criterion", a.criterion);
@@ -249,6 +261,7 @@ int main(int argc, char** argv) {
   }
   parse_run(cl, a);
   for (int k = 0; k < argc; ++k) a.command_line += (k ? " " : "") + std::string(argv[k]);
+  job::progress_forced = cl.has("progress");
   cl.check_unknown();
   if (!valid(cl, a)) return 2;
   for (const auto& n : a.plan.notes) std::fprintf(stderr, "%s\n", n.c_str());
