@@ -27,23 +27,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-try:
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkCommand
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-except ImportError as e:  # the test is registered always: say what is missing
-    sys.exit(f"check_main_job_vtp: VTK's Python reader is missing ({e}); install python3-vtk9 (tools/ensure-deps)")
+from vtp_reader import read, vtk_to_numpy  # noqa: E402 (VTK, or the package to install)
 
-
-def read(path):
-    messages = []
-    r = vtkXMLPolyDataReader()
-    for ev in (vtkCommand.ErrorEvent, vtkCommand.WarningEvent):
-        r.AddObserver(ev, lambda obj, e: messages.append(e))
-    r.SetFileName(path)
-    r.Update()
-    assert not messages and not r.GetErrorCode(), f"{path}: VTK reported {messages or r.GetErrorCode()}"
-    return r.GetOutput()
 
 
 def array(data, name, components, path):

@@ -31,22 +31,12 @@ import sys
 import time
 import xml.etree.ElementTree as ET
 
-try:
-    from vtkmodules.vtkCommonCore import vtkCommand
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-except ImportError as e:
-    sys.exit(f"check_sigterm.py: VTK's Python reader is missing ({e}); install python3-vtk9 (tools/ensure-deps)")
+from vtp_reader import read  # noqa: E402 (VTK, or the package to install)
 
 
 def read_vtp(path):
-    messages = []
-    r = vtkXMLPolyDataReader()
-    for ev in (vtkCommand.ErrorEvent, vtkCommand.WarningEvent):
-        r.AddObserver(ev, lambda obj, e: messages.append(e))
-    r.SetFileName(path)
-    r.Update()
-    assert not messages and not r.GetErrorCode(), f"{path}: VTK reported {messages or r.GetErrorCode()}"
-    assert r.GetOutput().GetNumberOfPoints() > 0, f"{path}: no points"
+    out = read(path)
+    assert out.GetNumberOfPoints() > 0, f"{path}: no points"
 
 
 def check_folder(out, fracture_started, handled):

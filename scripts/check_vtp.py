@@ -12,12 +12,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-try:
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkCommand
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-except ImportError as e:  # the test is registered always: say what is missing
-    sys.exit(f"check_vtp.py: VTK's Python reader is missing ({e}); install python3-vtk9 (tools/ensure-deps)")
+from vtp_reader import read, vtk_to_numpy  # noqa: E402 (VTK, or the package to install)
 
 
 def sigma(x, y, z):
@@ -33,16 +28,6 @@ def lattice(dim):
     pairs = [(i, j) for i in range(n) for j in range(i + 1, n) if np.linalg.norm(ref[i] - ref[j]) < 1.01]
     return ref, pairs
 
-
-def read(path):
-    messages = []
-    r = vtkXMLPolyDataReader()
-    for ev in (vtkCommand.ErrorEvent, vtkCommand.WarningEvent):
-        r.AddObserver(ev, lambda obj, e: messages.append(e))
-    r.SetFileName(path)
-    r.Update()
-    assert not messages and not r.GetErrorCode(), f"{path}: VTK reported {messages or r.GetErrorCode()}"
-    return r.GetOutput()
 
 
 def arr(data, name):
