@@ -137,11 +137,7 @@ int main(int argc, char** argv) {
   args.check_unknown();
   try {
     return dim == 2 ? lesson<2>(E_mu, r_mu, json) : lesson<3>(E_mu, r_mu, json);
-  } catch (const beamdem::invalid_input& e) {  // a value refused before the run: exit 2, as a bad option
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const beamdem::error& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
+  } catch (const std::exception& e) {
+    return examples::exit_status(e);
   }
 }

@@ -109,11 +109,7 @@ int main(int argc, char** argv) {
     if (dim == "3" || dim == "both") rc |= lesson<3>(beams, tol, out);
     if (!json.empty()) out.write(json);
     return rc;
-  } catch (const beamdem::invalid_input& e) {  // a value refused before the run: exit 2, as a bad option
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const beamdem::error& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
+  } catch (const std::exception& e) {
+    return examples::exit_status(e);
   }
 }

@@ -195,11 +195,7 @@ int main(int argc, char** argv) {
     }
     if (h <= 0) h = 0.8 * R;
     return run<3>(a, beamdem::cylinder<beamdem::space<3, double>>(R, h, a.lambda), t0);
-  } catch (const beamdem::invalid_input& e) {  // a value refused before the run: exit 2, as a bad option
-    std::cerr << e.what() << '\n';
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << e.what() << '\n';
-    return 1;
+    return examples::exit_status(e);
   }
 }

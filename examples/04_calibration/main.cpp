@@ -286,11 +286,7 @@ int main(int argc, char** argv) {
     const examples::cli c(argc, argv, usage);
     const int dim = int(c.get_int("dim", 2, 2, 3));
     return dim == 2 ? run<2>(c, t0) : run<3>(c, t0);
-  } catch (const beamdem::invalid_input& e) {  // a value refused before the run: exit 2, as a bad option
-    std::cerr << e.what() << '\n';
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << e.what() << '\n';
-    return 1;
+    return examples::exit_status(e);
   }
 }

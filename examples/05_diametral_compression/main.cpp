@@ -268,11 +268,7 @@ int main(int argc, char** argv) {
   try {
     if (p.dim == 2) return a.single ? job::run<2, float>(a) : job::run<2, double>(a);
     return a.single ? job::run<3, float>(a) : job::run<3, double>(a);
-  } catch (const bd::invalid_input& e) {  // a value the library refused before the run: as a bad option
-    std::fprintf(stderr, "\nerror: %s\n", e.what());
-    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "\nerror: %s\n", e.what());
-    return 1;
+    return examples::exit_status(e);
   }
 }

@@ -143,11 +143,7 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     return run(argc, argv);
-  } catch (const beamdem::invalid_input& e) {  // a value refused before the run: exit 2, as a bad option
-    std::cerr << e.what() << '\n';
-    return 2;
   } catch (const std::exception& e) {
-    std::cerr << e.what() << '\n';
-    return 1;
+    return examples::exit_status(e);
   }
 }

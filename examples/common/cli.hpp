@@ -29,6 +29,7 @@
 // honest test).
 #pragma once
 
+#include <beamdem/core/error.hpp>
 #include <beamdem/version.hpp>
 
 #include <algorithm>
@@ -39,6 +40,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
@@ -53,6 +55,14 @@
 #include <unistd.h>
 
 namespace examples {
+
+/// Prints the error that ended a program and returns its exit status: 2 for a value the
+/// library refused before any work (beamdem::invalid_input), as for a bad option; 1 for a
+/// failure met while running.
+inline int exit_status(const std::exception& e) {
+  std::fprintf(stderr, "\nerror: %s\n", e.what());
+  return dynamic_cast<const beamdem::invalid_input*>(&e) ? 2 : 1;
+}
 
 /// An interval of allowed values for a number option, with open or closed ends.
 struct range {
