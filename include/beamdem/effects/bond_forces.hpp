@@ -11,6 +11,7 @@
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/detail/parallel.hpp>
+#include <beamdem/laws/bond_law.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/laws/failure.hpp>
 #include <beamdem/stress/zhou.hpp>
@@ -27,7 +28,8 @@ namespace beamdem {
 template <Space Sp>
 struct rayleigh_damping;
 
-template <class Law>
+/// The bonds of one law (a bond_law, laws/bond_law.hpp) as a scene effect.
+template <bond_law Law>
 struct bond_forces {
   using space_type = typename Law::space_type;
   using Sp = space_type;
@@ -101,7 +103,7 @@ struct bond_forces {
       }
       const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       const auto d = Law::deform_chord(st, p.chord(i, j), q.col(i), q.col(j));
-      out = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+      out = Law::loads(st, d);
       if constexpr (Law::can_break && !local_criterion) {
         const failure_mode m = law.failure.check(k, Law::stresses(st, d, out));
         if (m != failure_mode::none) {
@@ -294,7 +296,7 @@ struct bond_forces {
         const auto& ends = b.ends[static_cast<std::size_t>(code >> 1)];
         const index o = ends[(code & 1) ? 0 : 1];
         const S mo = p.mass(o), Io = p.inertia(o);
-        const beam_stiffness<S> k = Law::stiffness(st);
+        const bond_stiffness<S> k = Law::stiffness(st);
         vector n = p.x.col(ends[1]) - p.x.col(ends[0]);
         n /= n.norm();
         const block nn = n * n.transpose(), P = block::Identity() - nn;

@@ -1,13 +1,14 @@
-// beamdem/integrate/linear_tangent.hpp: the exact tangent of the cohesive beams at the
-// stress-free rest state, the stiffness of the linear elastic lattice (the quasi-static
-// fracture path's K, scenes/quasi_static_fracture.hpp).
+// beamdem/integrate/linear_tangent.hpp: the exact tangent of the bonds at the stress-free
+// rest state, the stiffness of the linear elastic lattice (the quasi-static fracture path's
+// K, scenes/quasi_static_fracture.hpp), for any bond_law (laws/bond_law.hpp).
 //
 // Linearity. The bonds are linearised about the rest state: for a bond of rest chord
-// L0 n0 and end displacements (u_i, theta_i), (u_j, theta_j),
+// L0 n0 and end displacements (u_i, theta_i), (u_j, theta_j), the law's
+// linear_deformation gives its deformation to first order (both laws shipped:
 //   delta = n0 . (u_j - u_i),   chord rotation c = n0 x (u_j - u_i) / L0,
 //   bending theta_e = theta_e - c (2D), the part of theta_e normal to n0 less c (3D),
-//   twist phi = n0 . (theta_j - theta_i) (3D),
-// and the loads are the law's cohesive_beam::loads of those deformations at the rest chord:
+//   twist phi = n0 . (theta_j - theta_i) (3D)),
+// and the loads are the law's loads() of those deformations at the rest chord:
 // the tangent of the law at rest, exactly (bond_tangent's finite differences agree to
 // their truncation, ~1e-11 of |K|; the tests compare them). K is assembled from these elements,
 // so removing a bond removes exactly what it added.
@@ -16,6 +17,7 @@
 #include <beamdem/core/bonds.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
+#include <beamdem/laws/bond_law.hpp>
 #include <beamdem/solvers/linear_solver.hpp>
 
 #include <Eigen/Core>
@@ -28,8 +30,8 @@ namespace beamdem {
 
 namespace detail {
 
-/// The linearised cohesive beam of one bond at rest (see the header's comment).
-template <Space Sp, class Law>
+/// The linearised bond of one law at rest (see the header's comment).
+template <Space Sp, bond_law Law>
 struct linear_beam {
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
@@ -37,30 +39,16 @@ struct linear_beam {
   static constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A, E = 2 * B;
   using element = Eigen::Matrix<double, E, 1>;
 
-  /// Deformation of the bond of state st, rest chord L n, under the end displacements ue
-  /// (u_i, theta_i, u_j, theta_j).
-  static typename Law::deformation deform(const vector& n, S L, const element& ue) {
-    typename Law::deformation d;
+  /// Deformation, to first order, of the bond of state st, rest chord L n, under the end
+  /// displacements ue (u_i, theta_i, u_j, theta_j): the law's linear_deformation.
+  static typename Law::deformation deform(const typename Law::state& st, const vector& n, S L, const element& ue) {
     const vector du = (ue.template segment<D>(B) - ue.template segment<D>(0)).template cast<S>();
     const angular ti = ue.template segment<A>(D).template cast<S>(), tj = ue.template segment<A>(B + D).template cast<S>();
-    const angular c = cross(n, du) / L;
-    d.n = n;
-    d.L = L;
-    d.delta = n.dot(du);
-    if constexpr (D == 2) {
-      d.theta_i = ti - c;
-      d.theta_j = tj - c;
-      d.phi = S(0);
-    } else {
-      d.theta_i = ti - n * n.dot(ti) - c;
-      d.theta_j = tj - n * n.dot(tj) - c;
-      d.phi = n.dot(tj - ti);
-    }
-    return d;
+    return Law::linear_deformation(st, n, L, du, ti, tj);
   }
   /// Generalised loads (f_i, m_i, f_j, m_j) of a deformation.
   static element loads(const typename Law::state& st, const typename Law::deformation& d) {
-    const bond_load<Sp> l = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
+    const bond_load<Sp> l = Law::loads(st, d);
     element g;
     g.template segment<D>(0) = (-l.f).template cast<double>();
     g.template segment<A>(D) = l.mi.template cast<double>();
@@ -68,13 +56,12 @@ struct linear_beam {
     g.template segment<A>(B + D) = l.mj.template cast<double>();
     return g;
   }
-  /// Strain energy of a deformation (J), the law's energy expression.
+  /// Strain energy of a deformation (J), the law's, in double where the law offers it.
   static double energy(const typename Law::state& st, const typename Law::deformation& d) {
-    double U = 0.5 * double(st.k_n) * double(d.delta) * double(d.delta) +
-               double(st.k_b) * (2 * double(d.theta_i.squaredNorm()) + 2 * double(d.theta_j.squaredNorm()) +
-                                 2 * double(d.theta_i.dot(d.theta_j)));
-    if constexpr (D == 3) U += 0.5 * double(st.k_t) * double(d.phi) * double(d.phi);
-    return U;
+    if constexpr (requires { Law::template strain_energy<double>(st, d); })
+      return Law::template strain_energy<double>(st, d);
+    else
+      return double(Law::strain_energy(st, d));
   }
   /// Element stiffness -d(loads)/d(ue), column by column.
   static Eigen::Matrix<double, E, E> stiffness(const typename Law::state& st, const vector& n, S L) {
@@ -82,7 +69,7 @@ struct linear_beam {
     for (int c = 0; c < E; ++c) {
       element e = element::Zero();
       e(c) = 1;
-      K.col(c) = -loads(st, deform(n, L, e));
+      K.col(c) = -loads(st, deform(st, n, L, e));
     }
     return 0.5 * (K + K.transpose());
   }
@@ -92,7 +79,7 @@ struct linear_beam {
 
 /// Lower triangle of the linearised bonds' stiffness at rest over the free dofs numbered
 /// by free_dofs (the tangent bond_tangent approximates by finite differences there).
-template <Space Sp, class Law>
+template <Space Sp, bond_law Law>
 sparse_matrix linear_bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b, const std::vector<std::int64_t>& dof,
                                   std::int64_t n_free) {
   using lb = detail::linear_beam<Sp, Law>;

@@ -33,7 +33,10 @@
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
+#include <beamdem/laws/bond_frames.hpp>
+#include <beamdem/laws/bond_law.hpp>
 #include <beamdem/laws/failure.hpp>
+#include <beamdem/laws/failure_criterion.hpp>
 
 #include <array>
 #include <cmath>
@@ -44,39 +47,6 @@
 namespace beamdem {
 
 namespace detail {
-
-/// atan2(s, c) / s for the sine s (given as s^2) and cosine c of an angle in (-pi, pi):
-/// the factor that turns a sine-weighted axis into a rotation vector. A short series of
-/// asin(s)/s for the common small angles (accurate to 1e-16 for s^2 < 2.5e-3, c > 0)
-/// needs neither atan2 nor a square root in the hot loop; the general branch handles any
-/// angle up to (not including) pi.
-template <class S>
-inline S angle_over_sine_sq(S s2, S c) {
-  if (c > S(0) && s2 < S(2.5e-3))
-    return S(1) + s2 * (S(1) / S(6) + s2 * (S(3) / S(40) + s2 * (S(5) / S(112) + s2 * (S(35) / S(1152)))));
-  const S s = std::sqrt(s2);
-  return s > S(0) ? std::atan2(s, c) / s : S(1);
-}
-
-/// x wrapped into (-pi, pi] for |x| < 3 pi (sums of wrapped angles), without remainder().
-template <class S>
-inline S fold_angle(S x) {
-  constexpr S pi = std::numbers::pi_v<S>;
-  if (x > pi) x -= S(2) * pi;
-  if (x > pi) x -= S(2) * pi;
-  if (x <= -pi) x += S(2) * pi;
-  if (x <= -pi) x += S(2) * pi;
-  return x;
-}
-
-/// First two axes (images of e_x, e_y) of a unit quaternion's rotation.
-template <class S>
-inline void frame_axes(const Eigen::Quaternion<S>& q, Eigen::Matrix<S, 3, 1>& ex, Eigen::Matrix<S, 3, 1>& ey) {
-  const S x = q.x(), y = q.y(), z = q.z(), w = q.w();
-  const S tx = S(2) * x, ty = S(2) * y, tz = S(2) * z;
-  ex = Eigen::Matrix<S, 3, 1>(S(1) - ty * y - tz * z, tx * y + tz * w, tx * z - ty * w);
-  ey = Eigen::Matrix<S, 3, 1>(tx * y - tz * w, S(1) - tx * x - tz * z, ty * z + tx * w);
-}
 
 /// W lanes of S in one SIMD register (GCC/Clang vector extension): arithmetic,
 /// comparisons and ?: act lane by lane.
@@ -123,25 +93,9 @@ struct cohesive_beam_state<space<3, S>> {
   std::uint8_t broken = 0;
 };
 
-/// Velocities of the two ends, for stiffness-proportional (Rayleigh) damping.
-template <Space Sp>
-struct end_rates {
-  typename Sp::vector vi, vj;
-  typename Sp::angular wi, wj;
-};
-
-/// Linearised stiffness coefficients of one bond (for the critical time step).
-template <class S>
-struct beam_stiffness {
-  S axial;      ///< E S / L
-  S shear;      ///< 12 E I / L^3
-  S coupling;   ///< 6 E I / L^2
-  S rot_self;   ///< 4 E I / L
-  S rot_other;  ///< 2 E I / L
-  S twist;      ///< G J / L (0 in 2D)
-};
-
+/// The Euler-Bernoulli cohesive beam, a bond_law (laws/bond_law.hpp).
 template <Space Sp, class Failure = no_failure>
+  requires failure_criterion<Failure, typename Sp::scalar>
 class cohesive_beam {
 public:
   using space_type = Sp;
@@ -184,23 +138,15 @@ public:
     s.k_n = E_mu_ * area / L0;
     s.k_b = E_mu_ * I / L0;
     s.a = a;
-    if constexpr (D == 2) {
-      const S beta0 = std::atan2(dx.y(), dx.x());
-      s.alpha_i = wrap_angle(beta0 - p.q(0, i));
-      s.alpha_j = wrap_angle(beta0 - p.q(0, j));
-    } else {
-      s.k_t = G_mu() * S(2) * I / L0;
-      // Q0 maps e_x onto the bond direction; its other axes are any orthonormal pair.
-      const Eigen::Quaternion<S> Q0 = Eigen::Quaternion<S>::FromTwoVectors(vector::UnitX(), dx / L0);
-      s.r_i = p.orientation_of(i).conjugate() * Q0;
-      s.r_j = p.orientation_of(j).conjugate() * Q0;
-    }
+    if constexpr (D == 3) s.k_t = G_mu() * S(2) * I / L0;
+    detail::make_end_frames(s, p, i, j, dx);
     return s;
   }
 
-  static beam_stiffness<S> stiffness(const state& s) {
+  /// E S / L, 12 E I / L^3, 6 E I / L^2, 4 E I / L, 2 E I / L, G J / L (0 in 2D).
+  static bond_stiffness<S> stiffness(const state& s) {
     const S L = s.L0;
-    beam_stiffness<S> k{s.k_n, S(12) * s.k_b / (L * L), S(6) * s.k_b / L, S(4) * s.k_b, S(2) * s.k_b, S(0)};
+    bond_stiffness<S> k{s.k_n, S(12) * s.k_b / (L * L), S(6) * s.k_b / L, S(4) * s.k_b, S(2) * s.k_b, S(0)};
     if constexpr (D == 3) k.twist = s.k_t;
     return k;
   }
@@ -241,35 +187,17 @@ public:
   /// float positions).
   [[gnu::always_inline]] static deformation deform_chord(const state& s, const vector& dx, const auto& qi, const auto& qj) {
     deformation d;
-    d.L = dx.norm();
-    const S inv_L = S(1) / d.L;
-    d.n = dx * inv_L;
+    detail::end_frame_angles<Sp>(s, dx, qi, qj, d);
     d.delta = d.L - s.L0;
-    if constexpr (D == 2) {
-      const S beta = std::atan2(dx.y(), dx.x());
-      d.theta_i(0) = detail::fold_angle(detail::fold_angle(qi(0) + s.alpha_i) - beta);
-      d.theta_j(0) = detail::fold_angle(detail::fold_angle(qj(0) + s.alpha_j) - beta);
-      d.phi = S(0);
-    } else {
-      // end frames F = q r: only their first two axes are needed
-      const Eigen::Quaternion<S> Fi = Eigen::Quaternion<S>(qi(3), qi(0), qi(1), qi(2)) * s.r_i;
-      const Eigen::Quaternion<S> Fj = Eigen::Quaternion<S>(qj(3), qj(0), qj(1), qj(2)) * s.r_j;
-      vector di, ei, dj, ej;
-      detail::frame_axes(Fi, di, ei);
-      detail::frame_axes(Fj, dj, ej);
-      const vector n = d.n;
-      // bending: rotation vector carrying n onto d
-      const vector ki = n.cross(di), kj = n.cross(dj);
-      const S ci = n.dot(di), cj = n.dot(dj);
-      d.theta_i = detail::angle_over_sine_sq(ki.squaredNorm(), ci) * ki;
-      d.theta_j = detail::angle_over_sine_sq(kj.squaredNorm(), cj) * kj;
-      // twist: transport e_i, e_j onto the plane normal to n by the minimal rotation d -> n,
-      // R w = c w + k' x w + k' (k' . w) / (1 + c) with k' = d x n = -k
-      const vector ti = ci * ei - ki.cross(ei) + ki * (ki.dot(ei) / (S(1) + ci));
-      const vector tj = cj * ej - kj.cross(ej) + kj * (kj.dot(ej) / (S(1) + cj));
-      const S sphi = n.dot(ti.cross(tj)), cphi = ti.dot(tj);
-      d.phi = detail::angle_over_sine_sq(sphi * sphi, cphi) * sphi;
-    }
+    return d;
+  }
+
+  /// The deformation, to first order, of small end displacements du = u_j - u_i and end
+  /// rotations ti, tj of a bond at chord n, length L (linear_bond_tangent).
+  static deformation linear_deformation(const state&, const vector& n, S L, const vector& du, const angular& ti,
+                                        const angular& tj) {
+    deformation d;
+    d.delta = detail::linear_end_frame_angles<Sp>(n, L, du, ti, tj, d);
     return d;
   }
 
@@ -291,6 +219,11 @@ public:
     else
       out.f = -s.k_n * delta * n + n.cross(msum) * inv_L;
     return out;
+  }
+
+  /// loads() of a deformation.
+  [[gnu::always_inline]] static bond_load<Sp> loads(const state& s, const deformation& d) {
+    return loads(s, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
   }
 
   /// Elastic loads of one bond at the current configuration.
@@ -422,10 +355,16 @@ public:
   }
   /// energy() from the chord dx = x_j - x_i.
   static S energy_chord(const state& s, const vector& dx, const auto& qi, const auto& qj) {
-    const deformation d = deform_chord(s, dx, qi, qj);
-    S U = s.k_n * d.delta * d.delta / S(2) +
-          s.k_b * (S(2) * d.theta_i.squaredNorm() + S(2) * d.theta_j.squaredNorm() + S(2) * d.theta_i.dot(d.theta_j));
-    if constexpr (D == 3) U += torsion_stiffness(s) * d.phi * d.phi / S(2);
+    return strain_energy(s, deform_chord(s, dx, qi, qj));
+  }
+  /// Strain energy of a deformation (J), computed in R (double for float states where a
+  /// caller sums many).
+  template <class R = S>
+  static R strain_energy(const state& s, const deformation& d) {
+    R U = R(0.5) * R(s.k_n) * R(d.delta) * R(d.delta) +
+          R(s.k_b) * (R(2) * R(d.theta_i.squaredNorm()) + R(2) * R(d.theta_j.squaredNorm()) +
+                      R(2) * R(d.theta_i.dot(d.theta_j)));
+    if constexpr (D == 3) U += R(0.5) * R(s.k_t) * R(d.phi) * R(d.phi);
     return U;
   }
 

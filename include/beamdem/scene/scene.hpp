@@ -5,10 +5,13 @@
 //   void accumulate(Scene&)               add forces and torques into s.p.f, s.p.t
 //   void before_step(Scene&, S dt)        before the first half kick of a step
 //   void after_step(Scene&, S dt)         after the step (forces and velocities at t + dt)
-//   S stable_dt(const Scene&)             an upper bound on the stable step (undamped)
-//   S limit_dt(const Scene&, S dt)        tightens another effect's bound (damping)
-//   S energy(const Scene&)                stored energy (J), for balances
+//   S stable_dt(const Scene&) const       an upper bound on the stable step (undamped)
+//   S limit_dt(const Scene&, S dt) const  tightens another effect's bound (damping)
+//   S energy(const Scene&) const          stored energy (J), for balances
 //
+// The constructors check every effect against the concept effect<E, Scene>
+// (effects/effect.hpp): an effect without any hook (a misspelt name) or with a member
+// named like a hook in another form (a const Scene& accumulate) does not compile.
 // A hook an effect does not define costs nothing: no storage, loop, branch or virtual
 // call is generated for it (bench/scene_overhead.cpp measures this).
 #pragma once
@@ -17,6 +20,7 @@
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
 #include <beamdem/detail/parallel.hpp>
+#include <beamdem/effects/effect.hpp>
 
 #include <limits>
 #include <tuple>
@@ -37,12 +41,13 @@ public:
   S time = S(0);                  ///< simulated time (s)
   std::int64_t steps = 0;         ///< steps taken
 
-  static_assert(((!requires { typename Effects::space_type; } ||
-                  std::is_same_v<typename Effects::space_type, Sp>) && ...),
+  static_assert((detail::effect_on_space<Effects, Sp> && ...),
                 "beamdem::scene<Space, Effects...>: every effect must be built on the scene's Space");
 
-  scene() = default;
-  explicit scene(particles<Sp> parts, Effects... e) : p(std::move(parts)), effects(std::move(e)...) {}
+  scene() { static_assert((detail::check_effect<Effects, scene>() && ...)); }
+  explicit scene(particles<Sp> parts, Effects... e) : p(std::move(parts)), effects(std::move(e)...) {
+    static_assert((detail::check_effect<Effects, scene>() && ...));
+  }
 
   /// True if the scene names effect E.
   template <class E>

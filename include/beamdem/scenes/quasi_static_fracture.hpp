@@ -157,7 +157,7 @@ void local_tensile_ratios(const particles<Sp>& p, const bonds<Sp, Law>& b, const
     typename lb::element ue;
     ue.template segment<B>(0) = U.template segment<B>(b.ends[k][0] * B);
     ue.template segment<B>(B) = U.template segment<B>(b.ends[k][1] * B);
-    const typename lb::element g = lb::loads(b.state[k], lb::deform(chord_n[k], chord_L[k], ue));
+    const typename lb::element g = lb::loads(b.state[k], lb::deform(b.state[k], chord_n[k], chord_L[k], ue));
     const Eigen::Matrix<double, D, 1> f_on_0 = g.template segment<D>(0);
     half[k] = bond_dipole(f_on_0, Eigen::Matrix<double, D, 1>((chord_L[k] * chord_n[k]).template cast<double>())) / 2;
   }
@@ -289,7 +289,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
     for (std::size_t k = 0; k < nb; ++k) {
       const auto& st = b.state[k];
       if (st.broken) continue;
-      const auto d = lb::deform(chord_n[k], chord_L[k], element_of(k, u));
+      const auto d = lb::deform(b.state[k], chord_n[k], chord_L[k], element_of(k, u));
       const typename lb::element g = lb::loads(st, d);
       G.template segment<B>(b.ends[k][0] * B) += g.template segment<B>(0);
       G.template segment<B>(b.ends[k][1] * B) += g.template segment<B>(B);
@@ -451,7 +451,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
         if (b.state[k].broken) continue;
         mode[k] = failure_mode::tension;
         if (shear) {  // the beam's own shear stress, tau / (c tau_f)
-          const auto d = lb::deform(chord_n[k], chord_L[k], element_of(k, U));
+          const auto d = lb::deform(b.state[k], chord_n[k], chord_L[k], element_of(k, U));
           const double rs = double(Law::stresses(b.state[k], d, bond_load<Sp>{}).tau) /
                             ((o.factor.empty() ? 1.0 : o.factor[k]) * o.tau_f);
           if (rs > ratio[k]) ratio[k] = rs, mode[k] = failure_mode::shear;
@@ -462,7 +462,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
       for (std::size_t k = 0; k < nb; ++k) {
         const auto& st = b.state[k];
         if (st.broken) continue;
-        const auto d = lb::deform(chord_n[k], chord_L[k], element_of(k, U));
+        const auto d = lb::deform(b.state[k], chord_n[k], chord_L[k], element_of(k, U));
         const beam_stresses<S> s = Law::stresses(st, d, bond_load<Sp>{});
         const double c = o.factor.empty() ? 1.0 : o.factor[k];
         double rk = double(s.sigma) / (c * o.sigma_f);
