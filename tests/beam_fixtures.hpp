@@ -16,6 +16,25 @@ struct section {
   explicit section(double a_) : a(a_), S(std::numbers::pi * a_ * a_), I(std::numbers::pi * std::pow(a_, 4) / 4), J(2 * I) {}
 };
 
+/// The two bond laws as tags for tests templated over them: law<Sp>, and make<Sp>() with
+/// the parameters of millimetre bonds of a stiff polymer (E_mu = E_c = 2 GPa).
+struct beam_law {
+  template <class Sp>
+  using law = cohesive_beam<Sp>;
+  template <class Sp>
+  static law<Sp> make() {
+    return law<Sp>(typename Sp::scalar(2e9), typename Sp::scalar(0.5));
+  }
+};
+struct bpm_law {
+  template <class Sp>
+  using law = parallel_bond<Sp>;
+  template <class Sp>
+  static law<Sp> make() {
+    return law<Sp>(typename Sp::scalar(2e9), typename Sp::scalar(0.5), typename Sp::scalar(2.5));
+  }
+};
+
 template <class Sp>
 typename Sp::vector vec(double x, double y, double z = 0) {
   typename Sp::vector v;

@@ -29,3 +29,19 @@ constexpr double tight() {
 #else
 #define BEAMDEM_ALL_SPACES ((int D, typename S), D, S), (2, float), (2, double), (3, float), (3, double)
 #endif
+
+// (D, S, law tag) for the tests run over both bond laws (beam_fixtures.hpp: test::beam_law,
+// test::bpm_law); pairwise under the sanitizer preset as above.
+#if defined(BEAMDEM_TEST_PAIRWISE_SPACES)
+#define BEAMDEM_ALL_SPACES_AND_LAWS \
+  ((int D, typename S, typename Lw), D, S, Lw), (2, float, test::beam_law), (3, double, test::beam_law), \
+      (2, float, test::bpm_law), (3, double, test::bpm_law)
+#else
+#define BEAMDEM_ALL_SPACES_AND_LAWS                                                                            \
+  ((int D, typename S, typename Lw), D, S, Lw), (2, float, test::beam_law), (2, double, test::beam_law),      \
+      (3, float, test::beam_law), (3, double, test::beam_law), (2, float, test::bpm_law),                     \
+      (2, double, test::bpm_law), (3, float, test::bpm_law), (3, double, test::bpm_law)
+#endif
+// (D, law tag): double only, for the frame tests
+#define BEAMDEM_DIMS_AND_LAWS \
+  ((int D, typename Lw), D, Lw), (2, test::beam_law), (3, test::beam_law), (2, test::bpm_law), (3, test::bpm_law)

@@ -11,11 +11,14 @@
 #include <beamdem/effects/damping.hpp>
 #include <beamdem/effects/contacts.hpp>
 #include <beamdem/effects/driven_groups.hpp>
+#include <beamdem/effects/effect.hpp>
 #include <beamdem/effects/external_loads.hpp>
 #include <beamdem/effects/gravity.hpp>
 #include <beamdem/integrate/direct_static.hpp>
 #include <beamdem/integrate/relax.hpp>
 #include <beamdem/integrate/velocity_verlet.hpp>
+#include <beamdem/laws/bond_law.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/laws/contact.hpp>
+#include <beamdem/laws/parallel_bond.hpp>
 #include <beamdem/scene/scene.hpp>
