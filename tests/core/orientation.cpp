@@ -1,5 +1,5 @@
 // Orientations that cannot lie: a rigid motion of a bonded pair and of a small bonded
-// cluster loads no bond, however many whole turns the 2D angle holds and whatever non-zero
+// cluster loads no bond of either law (cohesive beam, parallel bond), however many whole turns the 2D angle holds and whatever non-zero
 // multiple of the unit quaternion a 3D caller passes; a zero or non-finite orientation is
 // refused with the particle and the value (core/particles.hpp set_orientation).
 #include "beam_fixtures.hpp"
@@ -14,13 +14,10 @@ using namespace beamdem;
 
 namespace {
 
-template <class Sp>
-using beam_bonds = bond_forces<cohesive_beam<Sp>>;
-
 /// Largest force and torque on any particle (N, N m).
-template <class Sp>
-std::pair<double, double> largest_loads(particles<Sp>& p, beam_bonds<Sp>& bf) {
-  scene<Sp, beam_bonds<Sp>> s{p, bf};
+template <class Sp, class BF>
+std::pair<double, double> largest_loads(particles<Sp>& p, BF& bf) {
+  scene<Sp, BF> s{p, bf};
   s.compute_forces();
   double f = 0, t = 0;
   for (beamdem::index i = 0; i < p.size(); ++i) {
@@ -78,9 +75,8 @@ std::vector<bonded_set<Sp>> bonded_sets() {
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("orientation: a rigid motion of many whole turns, or a scaled quaternion, loads no bond",
-                       "[core][orientation]", BEAMDEM_ALL_SPACES) {
+                       "[core][orientation]", BEAMDEM_ALL_SPACES_AND_LAWS) {
   using Sp = space<D, S>;
-  using law = cohesive_beam<Sp>;
   const double eps = std::numeric_limits<S>::epsilon();
   for (auto& set : bonded_sets<Sp>()) {
     if constexpr (D == 3) {
@@ -88,7 +84,7 @@ TEMPLATE_TEST_CASE_SIG("orientation: a rigid motion of many whole turns, or a sc
       for (beamdem::index i = 0; i < set.p.size(); ++i)
         set.p.set_orientation(i, test::turned<Sp>(0.3 + 0.7 * i, Eigen::Vector3d(1, 2 - i, 0.5)));
     }
-    beam_bonds<Sp> bf(law(S(2e9), S(0.5)));
+    bond_forces<typename Lw::template law<Sp>> bf(Lw::template make<Sp>());
     bf.connect(set.p, set.pairs);
     // scale of the loads: a real bending deformation, particle 0 turned by 1e-3 rad
     const double theta = 1e-3;

@@ -65,6 +65,52 @@ TEMPLATE_TEST_CASE_SIG("velocity_verlet: undamped cluster at half the critical s
   CHECK(second_half < 2 * first_half + 1e-6);
 }
 
+TEMPLATE_TEST_CASE_SIG("velocity_verlet: an undamped bonded pair and a small cluster keep their energy, either law",
+                       "[integrate]", BEAMDEM_DIMS_AND_LAWS) {
+  using Sp = space<D, double>;
+  using law = typename Lw::template law<Sp>;
+  using vector = typename Sp::vector;
+  // the pair: released stretched, sheared and spinning, so that every spring works
+  scene<Sp, bond_forces<law>> pair{particles<Sp>{}, bond_forces<law>(Lw::template make<Sp>())};
+  pair.p.add(test::vec<Sp>(0, 0, 0), 1e-3, 1500);
+  pair.p.add(test::vec<Sp>(2e-3, 0, 0), 0.8e-3, 1500);
+  pair.template get<bond_forces<law>>().connect(pair.p, {{0, 1}});
+  pair.p.x(0, 1) += 2e-6;
+  pair.p.v.col(1) = vector(test::vec<Sp>(0.01, 0.02, -0.015));
+  pair.p.w(0, 0) = 5;
+  if constexpr (D == 3) pair.p.w.col(1) = Eigen::Vector3d(8, -3, 2);
+  // the cluster: a jittered lattice ringing in its low modes
+  test::lattice_cluster<Sp> c(D == 2 ? 12 : 6, D == 2 ? 12 : 6, 6, 2e-3, 1500, 5, 0.1);
+  scene<Sp, bond_forces<law>> cluster{c.p, bond_forces<law>(Lw::template make<Sp>())};
+  cluster.template get<bond_forces<law>>().connect(cluster.p, c.pairs);
+  for (beamdem::index i = 0; i < cluster.p.size(); ++i) {
+    cluster.p.v(1, i) = 0.05 * std::sin(std::numbers::pi * cluster.p.x(0, i) / 0.024);
+    cluster.p.w(0, i) = 10 * std::cos(std::numbers::pi * cluster.p.x(1, i) / 0.024);
+  }
+  // The pair's energy sits in its stiffest modes, where Verlet's energy error is of order
+  // (omega dt)^2 / 8: at 0.02 of the critical step, ~2e-4. The cluster's sits in its low
+  // modes, so half the critical step keeps it within 1e-3.
+  for (auto* s : {&pair, &cluster}) {
+    s->prepare();
+    velocity_verlet vv(*s, (s == &pair ? 0.02 : 0.5) * s->critical_dt());
+    const double E0 = s->total_energy();
+    REQUIRE(E0 > 0);
+    double worst = 0, first_half = 0, second_half = 0;
+    const int blocks = 50;
+    const std::int64_t steps = std::max<std::int64_t>(1000, std::int64_t(20000 * test::scale()));
+    for (int b = 0; b < blocks; ++b) {
+      vv.run(steps / blocks);
+      const double err = std::abs(s->total_energy() - E0) / E0;
+      worst = std::max(worst, err);
+      (b < blocks / 2 ? first_half : second_half) = std::max(b < blocks / 2 ? first_half : second_half, err);
+    }
+    INFO("particles " << s->p.size() << ", worst relative energy error " << worst << ", halves " << first_half << ", "
+                      << second_half);
+    CHECK(worst < 1e-3);
+    CHECK(second_half < 2 * first_half + 1e-6);
+  }
+}
+
 TEMPLATE_TEST_CASE_SIG("velocity_verlet: 1.5x the critical step is detected as unstable", "[integrate][errors]",
                        BEAMDEM_ALL_SPACES) {
   using Sp = space<D, S>;

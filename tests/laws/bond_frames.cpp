@@ -1,25 +1,30 @@
-// Frame properties of the cohesive beam: objectivity under large rigid motions, load
+// Frame properties of both bond laws (the cohesive beam and the parallel bond, whose
+// measures share laws/bond_frames.hpp): objectivity under large rigid motions, load
 // balance of every bond, and the 3D law confined to a plane equals the 2D law.
 #include "beam_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <utility>
+
 using namespace beamdem;
 
 namespace {
 
-template <class Sp>
-using beam_scene = scene<Sp, bond_forces<cohesive_beam<Sp>>>;
+template <class Sp, class Lw>
+using law_of = typename Lw::template law<Sp>;
+template <class Sp, class Lw>
+using law_scene = scene<Sp, bond_forces<law_of<Sp, Lw>>>;
 
 /// A bonded random cluster, then pre-loaded by random displacements and rotations of
 /// the order of 1e-3 (strains) and 1e-2 rad.
-template <class Sp>
-beam_scene<Sp> loaded_cluster(unsigned seed, bool preload = true) {
+template <class Sp, class Lw>
+law_scene<Sp, Lw> loaded_cluster(unsigned seed, bool preload = true) {
   using S = typename Sp::scalar;
   test::lattice_cluster<Sp> c(5, 4, 3, 2e-3, 1500, seed, 0.15);
-  beam_scene<Sp> s{c.p, bond_forces<cohesive_beam<Sp>>(cohesive_beam<Sp>(S(2e9), S(0.5)))};
-  s.template get<bond_forces<cohesive_beam<Sp>>>().connect(s.p, c.pairs);
+  law_scene<Sp, Lw> s{c.p, bond_forces<law_of<Sp, Lw>>(Lw::template make<Sp>())};
+  s.template get<bond_forces<law_of<Sp, Lw>>>().connect(s.p, c.pairs);
   std::mt19937_64 gen(seed + 1);
   std::normal_distribution<double> g(0.0, 1.0);
   if (preload)
@@ -39,22 +44,22 @@ typename Sp::orientation random_rotation(std::mt19937_64& gen, double angle) {
   return test::turned<Sp>(angle, Eigen::Vector3d(g(gen), g(gen), g(gen)));
 }
 
-template <class Sp>
-double max_load(const beam_scene<Sp>& s) {
+template <class Scene>
+double max_load(const Scene& s) {
   double m = 0;
-  for (const auto& l : s.template get<bond_forces<cohesive_beam<Sp>>>().b.load)
+  for (const auto& l : std::get<0>(s.effects).b.load)
     m = std::max({m, double(l.f.norm()), double(l.mi.norm()) / 1e-3, double(l.mj.norm()) / 1e-3});
   return m;
 }
 
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("cohesive_beam: objectivity under large rigid rotations and translations", "[laws]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("bond laws: objectivity under large rigid rotations and translations", "[laws]",
+                       BEAMDEM_DIMS_AND_LAWS) {
   using Sp = space<D, double>;
   std::mt19937_64 gen(42);
   for (double angle : {0.3, 1.0, 2.0, 3.0, std::numbers::pi}) {
-    auto s = loaded_cluster<Sp>(7);
+    auto s = loaded_cluster<Sp, Lw>(7);
     const auto Q = random_rotation<Sp>(gen, angle);
     const typename Sp::vector T = test::vec<Sp>(0.37, -1.2, 0.8);
     auto r = s;
@@ -63,8 +68,8 @@ TEMPLATE_TEST_CASE_SIG("cohesive_beam: objectivity under large rigid rotations a
       r.p.set_orientation(i, Q * s.p.orientation_of(i));
     }
     r.compute_forces();
-    const auto& L0 = s.template get<bond_forces<cohesive_beam<Sp>>>().b.load;
-    const auto& L1 = r.template get<bond_forces<cohesive_beam<Sp>>>().b.load;
+    const auto& L0 = s.template get<bond_forces<law_of<Sp, Lw>>>().b.load;
+    const auto& L1 = r.template get<bond_forces<law_of<Sp, Lw>>>().b.load;
     const double scale = max_load(s);
     REQUIRE(scale > 0);
     double worst = 0;
@@ -84,14 +89,14 @@ TEMPLATE_TEST_CASE_SIG("cohesive_beam: objectivity under large rigid rotations a
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("cohesive_beam: an unloaded cluster rotated rigidly carries no load", "[laws]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("bond laws: an unloaded cluster rotated rigidly carries no load", "[laws]",
+                       BEAMDEM_DIMS_AND_LAWS) {
   using Sp = space<D, double>;
   std::mt19937_64 gen(3);
-  auto s = loaded_cluster<Sp>(11, false);
+  auto s = loaded_cluster<Sp, Lw>(11, false);
   // the load of a unit strain sets the scale of "zero"
-  const auto& bf = s.template get<bond_forces<cohesive_beam<Sp>>>();
-  const double unit = bf.b.state[0].k_n * bf.b.state[0].L0;
+  const auto& bf = s.template get<bond_forces<law_of<Sp, Lw>>>();
+  const double unit = law_of<Sp, Lw>::stiffness(bf.b.state[0]).axial * bf.b.state[0].L0;
   REQUIRE(s.p.f.norm() < 1e-12 * unit);
   for (double angle : {0.5, 2.5, std::numbers::pi}) {
     const auto Q = random_rotation<Sp>(gen, angle);
@@ -106,11 +111,11 @@ TEMPLATE_TEST_CASE_SIG("cohesive_beam: an unloaded cluster rotated rigidly carri
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("cohesive_beam: every bond has zero net force and zero net moment", "[laws]",
-                       BEAMDEM_ALL_SPACES) {
+TEMPLATE_TEST_CASE_SIG("bond laws: every bond has zero net force and zero net moment", "[laws]",
+                       BEAMDEM_ALL_SPACES_AND_LAWS) {
   using Sp = space<D, S>;
-  auto s = loaded_cluster<Sp>(5);
-  const auto& bf = s.template get<bond_forces<cohesive_beam<Sp>>>();
+  auto s = loaded_cluster<Sp, Lw>(5);
+  const auto& bf = s.template get<bond_forces<law_of<Sp, Lw>>>();
   const double scale = max_load(s);
   const auto P = test::vec<Sp>(0.3, -0.7, 0.2);  // any point
   double worst = 0;
@@ -135,19 +140,22 @@ TEMPLATE_TEST_CASE_SIG("cohesive_beam: every bond has zero net force and zero ne
   CHECK(double(M.norm()) < test::tight<S>() * 1e-2 * scale * 1e-3);
 }
 
-TEMPLATE_TEST_CASE("cohesive_beam: the 3D law confined to the xy plane is the 2D law", "[laws]", float, double) {
-  using S = TestType;
+TEMPLATE_TEST_CASE("bond laws: the 3D law confined to the xy plane is the 2D law", "[laws]",
+                   (std::pair<float, test::beam_law>), (std::pair<double, test::beam_law>),
+                   (std::pair<float, test::bpm_law>), (std::pair<double, test::bpm_law>)) {
+  using S = typename TestType::first_type;
+  using Lw = typename TestType::second_type;
   using S2 = space<2, S>;
   using S3 = space<3, S>;
   test::lattice_cluster<S2> c(6, 5, 1, 2e-3, 1500, 9, 0.2);
-  beam_scene<S2> a{c.p, bond_forces<cohesive_beam<S2>>(cohesive_beam<S2>(S(2e9), S(0.5)))};
+  law_scene<S2, Lw> a{c.p, bond_forces<law_of<S2, Lw>>(Lw::template make<S2>())};
   particles<S3> p3;
   p3.resize(c.p.size());
   for (beamdem::index i = 0; i < c.p.size(); ++i)
     p3.set(i, typename S3::vector(c.p.x(0, i), c.p.x(1, i), S(0)), c.p.radius(i), S(1500));
-  beam_scene<S3> b{p3, bond_forces<cohesive_beam<S3>>(cohesive_beam<S3>(S(2e9), S(0.5)))};
-  a.template get<bond_forces<cohesive_beam<S2>>>().connect(a.p, c.pairs);
-  b.template get<bond_forces<cohesive_beam<S3>>>().connect(b.p, c.pairs);
+  law_scene<S3, Lw> b{p3, bond_forces<law_of<S3, Lw>>(Lw::template make<S3>())};
+  a.template get<bond_forces<law_of<S2, Lw>>>().connect(a.p, c.pairs);
+  b.template get<bond_forces<law_of<S3, Lw>>>().connect(b.p, c.pairs);
   std::mt19937_64 gen(1);
   std::normal_distribution<double> g(0.0, 1.0);
   for (beamdem::index i = 0; i < a.p.size(); ++i) {
