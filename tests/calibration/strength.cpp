@@ -5,9 +5,10 @@
 // s_(1) <= ... <= s_(k) (in units of sigma_f S) the i-th event carries (k - i + 1) s_(i)
 // S / A and the peak is the largest of these. On a packed sample: sigma_f and E_mu cancel
 // out, the peak is not below the first failure, the curve ends by the stop rule, and bad
-// input is an error.
+// input is an error. Then the elastic virtual test over both bond laws.
 #include "test_support.hpp"
 
+#include <beamdem/calibration/elastic.hpp>
 #include <beamdem/calibration/strength.hpp>
 #include <beamdem/laws/failure.hpp>
 
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 using namespace beamdem;
 namespace cal = beamdem::calibration;
@@ -101,6 +103,56 @@ TEST_CASE("tension_strength: a packed 2D sample, sigma_f and E_mu cancel out", "
     REQUIRE(std::isfinite(e.stress_ratio));
     REQUIRE(e.stress_ratio > 0);
   }
+}
+
+// The elastic virtual test (calibration/elastic.hpp) templated on the law and the scalar.
+// On the fibre bundle the chains are springs in series: each bond stretches by eps L0, the
+// platen force is k K_n eps L0 over the section A = (4 R k) (2 R), so the reaction modulus
+// is K_n / (4 R), K_n = k_n A_b the law's normal spring: E_mu pi (r_mu R)^2 / L0 (beam),
+// E_c pi (lambda R)^2 / L0 (parallel bond).
+TEMPLATE_TEST_CASE("elastic_test_with: the fibre bundle's modulus is K_n / (4 R), either law, float or double",
+                   "[calibration]", float, double) {
+  using S = TestType;
+  const auto smp = bundle(4, 6);
+  cal::elastic_options o;
+  o.interior_margin = 0.5;  // every chain in the strain fit
+  o.stress_from_reaction = true;
+  o.tolerance = sizeof(S) == 4 ? 1e-4 : 1e-7;
+  o.max_steps = 50000;
+  const double L0 = 2 * R, lambda = 0.7;
+  const double Kn_beam = E_mu * std::numbers::pi * (r_mu * R) * (r_mu * R) / L0;
+  const double Kn_bpm = E_mu * std::numbers::pi * (lambda * R) * (lambda * R) / L0;
+  const double tol = sizeof(S) == 4 ? 1e-3 : 1e-6;
+  const auto rb = cal::elastic_test<2, S>(smp, E_mu, r_mu, o);
+  const auto rp = cal::elastic_test_bpm<2, S>(smp, E_mu, lambda, 2.5, o);
+  for (const auto& [r, Kn] : {std::pair{rb, Kn_beam}, std::pair{rp, Kn_bpm}}) {
+    INFO("E_M " << r.E_M << " (closed form " << Kn / (4 * R) << "), axial strain " << r.strain_axial << ", residual "
+                << r.residual);
+    CHECK(r.strain_axial == Approx(o.strain).epsilon(tol));
+    CHECK(r.E_M == Approx(Kn / (4 * R)).epsilon(tol));
+    CHECK(std::abs(r.energy_balance) < 10 * tol);
+  }
+}
+
+TEST_CASE("elastic_test_bpm: a packed 2D sample, linear in E_c, nu_M set by k_n / k_s", "[calibration]") {
+  const auto smp = cal::make_sample<2>(cal::packing_description::reference(2), 600, 11);
+  const auto r = cal::elastic_test_bpm(smp, 1e9, 1.0, 2.5);
+  const auto r3 = cal::elastic_test_bpm(smp, 3e9, 1.0, 2.5);
+  INFO("E_M / E_c " << r.E_ratio << ", nu_M " << r.nu_M << ", U / W - 1 " << r.energy_balance);
+  REQUIRE(r.converged);
+  // every spring is proportional to E_c: the test is linear
+  CHECK(r3.E_ratio == Approx(r.E_ratio).epsilon(1e-6));
+  CHECK(r3.nu_M == Approx(r.nu_M).epsilon(1e-6));
+  // at equilibrium the platens' work is the strain energy
+  CHECK(std::abs(r.energy_balance) < 1e-3);
+  // softer shear springs let the sample contract more: nu_M grows with k_n / k_s
+  const auto r1 = cal::elastic_test_bpm(smp, 1e9, 1.0, 1.0), r10 = cal::elastic_test_bpm(smp, 1e9, 1.0, 10.0);
+  CHECK(r1.nu_M < r.nu_M);
+  CHECK(r.nu_M < r10.nu_M);
+  // the normal springs carry most of the stiffness and scale with the area, lambda^2
+  const auto rh = cal::elastic_test_bpm(smp, 1e9, 0.5, 2.5);
+  CHECK(r.E_ratio / rh.E_ratio > 3);
+  CHECK(r.E_ratio / rh.E_ratio < 5);
 }
 
 TEST_CASE("tension_strength: bad input is an error naming the value", "[calibration][strength][errors]") {

@@ -3,6 +3,10 @@
 // relations r_mu = f(nu_M), E_mu = g(r_mu) E_M of the paper (section 2.3), and their
 // inverse calibrate(E_M, nu_M) -> (E_mu, r_mu) (those in calibration/table.hpp).
 // docs/calibration.md shows the curves, the scatter over seeds and what accuracy costs.
+// The virtual test takes any bond law on space<D, S>, S float or double
+// (elastic_test_with; elastic_test for the beam, elastic_test_bpm for the parallel bond,
+// docs/laws.md): the particles and the relaxation in S, the strain fit and the stresses
+// in double.
 //
 // Virtual test (elastic_test). A box sample (make_sample: pack + exact-Z bond network) is
 // stretched along one axis a by a small strain eps (1e-4: geometrically linear):
@@ -47,13 +51,15 @@
 // which equalises the bond frequencies of small and large particles; the equilibrium does
 // not depend on the masses.
 //
-// Linearity: every bond stiffness is proportional to E_mu, so at eps = 1e-4 E_M / E_mu
-// and nu_M depend on r_mu (and nu_mu, the beam's torsion Poisson ratio, fixed at 0.3)
-// and on the packing only; the sweep checks E_M proportional to E_mu numerically.
+// Linearity: every bond stiffness is proportional to E_mu (E_c), so at eps = 1e-4 E_M / E_mu
+// and nu_M depend on r_mu (and nu_mu, the beam's torsion Poisson ratio, fixed at 0.3; for
+// the parallel bond on lambda and k_n / k_s) and on the packing only; the tests check
+// E_M proportional to E_mu (E_c) numerically.
 #pragma once
 
 #include <beamdem/beamdem.hpp>
 #include <beamdem/calibration/table.hpp>
+#include <beamdem/calibration/tension_rig.hpp>
 #include <beamdem/core/error.hpp>
 #include <beamdem/packing/bond_network.hpp>
 #include <beamdem/packing/domain.hpp>
@@ -271,50 +277,6 @@ struct elastic_result {
 
 namespace detail {
 
-/// Smooth platens: after the bonds, records the bond force along `axis` on every platen
-/// particle and removes it, so the platens keep their coordinate along the axis but move
-/// and turn freely otherwise. Must be the last effect of the scene.
-template <class Sp>
-struct smooth_platens {
-  using space_type = Sp;
-  int axis = 0;
-  std::vector<index> lo, hi;
-  std::vector<double> f_lo, f_hi;  ///< recorded axial bond force per member (N)
-  double F_lo = 0, F_hi = 0;
-
-  template <class Scene>
-  void accumulate(Scene& s) {
-    auto take = [&](const std::vector<index>& m, std::vector<double>& f, double& F) {
-      f.resize(m.size());
-      F = 0;
-      for (std::size_t k = 0; k < m.size(); ++k) {
-        f[k] = s.p.f(axis, m[k]);
-        F += f[k];
-        s.p.f(axis, m[k]) = 0;
-      }
-    };
-    take(lo, f_lo, F_lo);
-    take(hi, f_hi, F_hi);
-  }
-};
-
-/// The tension test's set-up shared by elastic_test and tension_strength: relaxation
-/// masses (m_i proportional to R_i, file comment) and the two platen layers, the particles
-/// within `end_layer` mean diameters of the faces normal to `axis`.
-template <int D>
-void set_up_tension(particles<space<D, double>>& p, smooth_platens<space<D, double>>& pl, const sample<D>& smp, int axis,
-                    double end_layer) {
-  const double Rm = smp.mean_radius, layer = end_layer * 2 * Rm;
-  pl.axis = axis;
-  for (index i = 0; i < p.size(); ++i) {
-    const double R = p.radius(i), m = 1500.0 * 4.0 / 3.0 * std::numbers::pi * Rm * Rm * R;
-    p.set_mass(i, m, 0.4 * m * R * R);
-    if (smp.p.x(axis, i) - smp.lo(axis) < layer) pl.lo.push_back(i);
-    else if (smp.hi(axis) - smp.p.x(axis, i) < layer) pl.hi.push_back(i);
-  }
-  if (pl.lo.empty() || pl.hi.empty()) beamdem::detail::fail("calibration: a platen layer holds no particle");
-}
-
 inline void check_options(const elastic_options& o, int D) {
   if (o.axis < 0 || o.axis >= D) beamdem::detail::fail("calibration: axis = ", o.axis, " must lie in [0, ", D, ")");
   if (!(std::abs(o.strain) > 0 && std::abs(o.strain) <= 1e-2))
@@ -326,12 +288,17 @@ inline void check_options(const elastic_options& o, int D) {
 
 }  // namespace detail
 
-/// Quasi-static uniaxial test of the sample with beams (E_mu, r_mu); see the file comment.
-template <int D>
-elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, const elastic_options& o = {}) {
-  using Sp = space<D, double>;
-  using vector = typename Sp::vector;
-  using law = cohesive_beam<Sp>;
+/// Quasi-static uniaxial test of the sample bonded by any bond law (laws/bond_law.hpp) on
+/// space<D, S>, S float or double: the sample's particles in S, the strain fit and the
+/// stresses in double; see the file comment. E_ratio is left 0 (the law's modulus is the
+/// caller's: elastic_test, elastic_test_bpm fill it).
+template <bond_law Law, int D>
+elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const elastic_options& o = {}) {
+  using Sp = typename Law::space_type;
+  static_assert(Sp::dim == D, "beamdem::calibration::elastic_test_with: the law's dimension must be the sample's");
+  using S = typename Sp::scalar;
+  using vector = Eigen::Matrix<double, D, 1>;
+  using law = Law;
   using platens = detail::smooth_platens<Sp>;
   using sc = scene<Sp, bond_forces<law>, platens>;
   detail::check_options(o, D);
@@ -342,7 +309,7 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
   const vector c = (smp.lo + smp.hi) / 2;
   const vector edge = smp.hi - smp.lo;
 
-  sc s{smp.p, bond_forces<law>(law(E_mu, r_mu, o.nu_mu)), platens{}};
+  sc s{detail::particles_in<Sp>(smp), bond_forces<law>(law_), platens{}};
   auto& bf = s.template get<bond_forces<law>>();
   bf.connect(s.p, smp.pairs);
   auto& pl = s.template get<platens>();
@@ -352,14 +319,20 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
   for (index i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) {
       const double X = smp.p.x(d, i) - c(d);
-      s.p.x(d, i) = smp.p.x(d, i) + (d == a ? eps : -0.25 * eps) * X;
+      if constexpr (std::is_same_v<S, double>) s.p.x(d, i) = smp.p.x(d, i) + (d == a ? eps : -0.25 * eps) * X;
+    }
+  if constexpr (!std::is_same_v<S, double>)
+    for (index i = 0; i < n; ++i) {
+      vector x = smp.p.x.col(i);
+      for (int d = 0; d < D; ++d) x(d) += (d == a ? eps : -0.25 * eps) * (smp.p.x(d, i) - c(d));
+      detail::set_position(s.p, i, x);
     }
   s.prepare();
   s.compute_forces();
   const double F0 = 0.5 * (std::abs(pl.F_lo) + std::abs(pl.F_hi));
-  relax_options<double> ro;
-  ro.force_scale = F0 > 0 ? F0 : 1.0;
-  ro.tolerance = o.tolerance;
+  relax_options<S> ro;
+  ro.force_scale = S(F0 > 0 ? F0 : 1.0);
+  ro.tolerance = S(o.tolerance);
   ro.max_steps = o.max_steps;
   ro.throw_if_not_converged = false;
   const auto rr = relax(s, ro);
@@ -372,13 +345,15 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
   const double F = 0.5 * (pl.F_lo - pl.F_hi);  // > 0 in tension: bonds pull the hi platen back (-) and lo forward (+)
   r.reaction = std::abs(F);
   r.reaction_balance = std::abs(pl.F_lo + pl.F_hi) / r.reaction;
-  r.residual = residual_force(s) / r.reaction;
+  r.residual = double(residual_force(s)) / r.reaction;
   r.platen = index(pl.lo.size() + pl.hi.size());
   // the bonds pull the hi platen towards -a in tension: the applied (external) force is -f
   double W = 0;
-  for (std::size_t k = 0; k < pl.lo.size(); ++k) W -= 0.5 * pl.f_lo[k] * (s.p.x(a, pl.lo[k]) - smp.p.x(a, pl.lo[k]));
-  for (std::size_t k = 0; k < pl.hi.size(); ++k) W -= 0.5 * pl.f_hi[k] * (s.p.x(a, pl.hi[k]) - smp.p.x(a, pl.hi[k]));
-  const double U = bf.energy(s);
+  for (std::size_t k = 0; k < pl.lo.size(); ++k)
+    W -= 0.5 * pl.f_lo[k] * (detail::position(s.p, pl.lo[k])(a) - smp.p.x(a, pl.lo[k]));
+  for (std::size_t k = 0; k < pl.hi.size(); ++k)
+    W -= 0.5 * pl.f_hi[k] * (detail::position(s.p, pl.hi[k])(a) - smp.p.x(a, pl.hi[k]));
+  const double U = double(bf.energy(s));
   r.energy_balance = U / W - 1;
   r.kinetic_ratio = double(rr.kinetic) / U;
 
@@ -395,7 +370,7 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
     Eigen::Matrix<double, D + 1, 1> row;
     row(0) = 1;
     for (int d = 0; d < D; ++d) row(d + 1) = (smp.p.x(d, i) - c(d)) / edge(d);  // scaled: well conditioned
-    const vector u = s.p.x.col(i) - smp.p.x.col(i);
+    const vector u = detail::position(s.p, i) - smp.p.x.col(i);
     AtA += row * row.transpose();
     AtU += row * u.transpose();
     ++r.interior;
@@ -428,20 +403,37 @@ elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, cons
     if constexpr (D == 2) V *= o.thickness_2d > 0 ? o.thickness_2d : 2 * Rm;
     for (index k = 0; k < bf.b.size(); ++k) {
       const auto [i, j] = bf.b.ends[k];
-      const vector mid = (s.p.x.col(i) + s.p.x.col(j)) / 2;
+      const vector mid = (detail::position(s.p, i) + detail::position(s.p, j)) / 2;
       bool inside = true;
       for (int d = 0; d < D; ++d) {
         const double m = o.interior_margin * 2 * Rm;
         inside = inside && mid(d) - smp.lo(d) >= m && smp.hi(d) - mid(d) >= m;
       }
-      if (inside) sum -= bf.b.load[k].f(a) * (s.p.x(a, j) - s.p.x(a, i));
+      if (inside) sum -= double(bf.b.load[k].f(a)) * double(s.p.chord(i, j)(a));
     }
     r.stress_interior = sum / V;
     r.E_M_interior = r.stress_interior / r.strain_axial;
   }
   r.E_M = o.stress_from_reaction ? r.E_M_reaction : r.E_M_interior;
-  r.E_ratio = r.E_M / E_mu;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+/// The test with beams (E_mu, r_mu, o.nu_mu) in S (double by default).
+template <int D, class S = double>
+elastic_result elastic_test(const sample<D>& smp, double E_mu, double r_mu, const elastic_options& o = {}) {
+  elastic_result r = elastic_test_with(smp, cohesive_beam<space<D, S>>(S(E_mu), S(r_mu), S(o.nu_mu)), o);
+  r.E_ratio = r.E_M / E_mu;
+  return r;
+}
+
+/// The test with parallel bonds (E_c, lambda, kn_over_ks) in S (double by default);
+/// E_ratio = E_M / E_c.
+template <int D, class S = double>
+elastic_result elastic_test_bpm(const sample<D>& smp, double E_c, double lambda, double kn_over_ks,
+                                const elastic_options& o = {}) {
+  elastic_result r = elastic_test_with(smp, parallel_bond<space<D, S>>(S(E_c), S(lambda), S(kn_over_ks)), o);
+  r.E_ratio = r.E_M / E_c;
   return r;
 }
 
