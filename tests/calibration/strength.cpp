@@ -9,6 +9,7 @@
 #include "test_support.hpp"
 
 #include <beamdem/calibration/elastic.hpp>
+#include <beamdem/calibration/parallel_bond.hpp>
 #include <beamdem/calibration/strength.hpp>
 #include <beamdem/laws/failure.hpp>
 
@@ -153,6 +154,17 @@ TEST_CASE("elastic_test_bpm: a packed 2D sample, linear in E_c, nu_M set by k_n 
   const auto rh = cal::elastic_test_bpm(smp, 1e9, 0.5, 2.5);
   CHECK(r.E_ratio / rh.E_ratio > 3);
   CHECK(r.E_ratio / rh.E_ratio < 5);
+}
+
+TEST_CASE("calibrate_bpm: finds k_n / k_s and E_c for a target (E_M, nu_M) on the sample", "[calibration]") {
+  const auto smp = cal::make_sample<2>(cal::packing_description::reference(2), 600, 11);
+  const auto p = cal::calibrate_bpm(smp, 2e9, 0.25);
+  INFO("E_c " << p.E_c << ", k_n / k_s " << p.kn_over_ks << " after " << p.tests << " tests");
+  CHECK(p.check.E_M == Approx(2e9).epsilon(1e-6));
+  CHECK(std::abs(p.check.nu_M - 0.25) <= 1e-3);
+  CHECK(p.lambda == 1);
+  CHECK_THROWS_WITH(cal::calibrate_bpm(smp, 2e9, 0.7), Catch::Contains("nu_M = 0.7 lies outside ["));
+  CHECK_THROWS_WITH(cal::calibrate_bpm(smp, -1.0, 0.25), Catch::Contains("E_M (Pa) = -1"));
 }
 
 TEST_CASE("tension_strength: bad input is an error naming the value", "[calibration][strength][errors]") {
