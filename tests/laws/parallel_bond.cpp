@@ -1,9 +1,12 @@
 // The parallel bond against its closed forms (Potyondy and Cundall 2004): each spring of
 // a single bond under a small perturbation of one degree of freedom, the energy, the
-// stresses a failure criterion reads, and bad parameters.
+// stresses a failure criterion reads, bad parameters, and the exact rest tangent against
+// the finite-difference one.
 #include "beam_fixtures.hpp"
 #include "test_support.hpp"
 
+#include <beamdem/integrate/direct_static.hpp>
+#include <beamdem/integrate/linear_tangent.hpp>
 #include <catch2/catch.hpp>
 
 using namespace beamdem;
@@ -157,4 +160,22 @@ TEST_CASE("parallel_bond: bad parameters name the value and the limit", "[laws][
   const parallel_bond<Sp> law(2e9, 0.5, 2.5);
   CHECK_THROWS_WITH(b.add(law, p, 0, 1), Catch::Contains("at l_i = -") && Catch::Contains("(0, L0 = 5e-04)"));
   CHECK_THROWS_WITH(b.add(law, p, 1, 2), Catch::Contains("rest length L0 = 0"));
+}
+
+TEMPLATE_TEST_CASE_SIG("parallel_bond: the rest tangent from linear_deformation is the finite-difference tangent",
+                       "[laws][bpm]", ((int D), D), 2, 3) {
+  using Sp = space<D, double>;
+  test::lattice_cluster<Sp> c(4, 3, 3, 2e-3, 1500, 21, 0.15);
+  if constexpr (D == 3)  // reference orientations that are not the identity: the frames r_i matter
+    for (beamdem::index i = 0; i < c.p.size(); ++i)
+      c.p.set_orientation(i, test::turned<Sp>(0.4 + 0.3 * i, Eigen::Vector3d(1, -0.5 * i, 2)));
+  bond_forces<parallel_bond<Sp>> bf(parallel_bond<Sp>(2e9, 0.8, 2.5));
+  bf.connect(c.p, c.pairs);
+  std::int64_t n = 0;
+  const auto dof = free_dofs(c.p, n);
+  const Eigen::MatrixXd K = Eigen::MatrixXd(linear_bond_tangent(c.p, bf.b, dof, n));
+  const Eigen::MatrixXd Kfd = Eigen::MatrixXd(bond_tangent(c.p, bf.b, dof, n));
+  const double diff = (K - Kfd).norm() / K.norm();
+  INFO(n << " dofs: ||K - K_fd|| / ||K|| = " << diff);
+  CHECK(diff < 1e-8);
 }
