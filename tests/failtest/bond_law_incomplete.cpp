@@ -1,4 +1,4 @@
-// expect: bond_law<Law>.*required expression .+L::loads\(st, d\).+ is invalid
+// expect: BondLaw<Law>.*required expression .+L::loads\(st, d\).+ is invalid
 // A bond law without loads(state, deformation) must not make a bond_forces effect: the
 // compiler names the concept and the missing requirement.
 #include <beamdem/effects/bond_forces.hpp>

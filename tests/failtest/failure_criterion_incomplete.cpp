@@ -1,4 +1,4 @@
-// expect: failure_criterion<Failure, typename Sp::scalar>.*no operand of the disjunction is satisfied
+// expect: FailureCriterion<Failure, typename Sp::scalar>.*no operand of the disjunction is satisfied
 // An enabled failure criterion without check() (or check_local()) must not make a law.
 #include <beamdem/laws/cohesive_beam.hpp>
 

@@ -292,7 +292,7 @@ inline void check_options(const elastic_options& o, int D) {
 /// space<D, S>, S float or double: the sample's particles in S, the strain fit and the
 /// stresses in double; see the file comment. E_ratio is left 0 (the law's modulus is the
 /// caller's: elastic_test, elastic_test_bpm fill it).
-template <bond_law Law, int D>
+template <BondLaw Law, int D>
 elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const elastic_options& o = {}) {
   using Sp = typename Law::space_type;
   static_assert(Sp::dim == D, "beamdem::calibration::elastic_test_with: the law's dimension must be the sample's");

@@ -28,8 +28,8 @@ namespace beamdem {
 template <Space Sp>
 struct rayleigh_damping;
 
-/// The bonds of one law (a bond_law, laws/bond_law.hpp) as a scene effect.
-template <bond_law Law>
+/// The bonds of one law (a BondLaw, laws/bond_law.hpp) as a scene effect.
+template <BondLaw Law>
 struct bond_forces {
   using space_type = typename Law::space_type;
   using Sp = space_type;

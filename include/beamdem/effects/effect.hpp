@@ -80,7 +80,7 @@ concept has_energy = requires(const E& e, const Sc& s) {
 
 /// E names no space_type, or the scene's.
 template <class E, class Sp>
-concept effect_on_space =
+concept EffectOnSpace =
     !requires { typename E::space_type; } || requires { requires std::is_same_v<typename E::space_type, Sp>; };
 
 template <class E, class Sc>
@@ -105,7 +105,7 @@ BEAMDEM_EFFECT_HOOK_OK(energy)
 /// E is an effect of the scene type Scene: it has at least one hook, and every member
 /// named like a hook is that hook in its exact form (see the header's comment).
 template <class E, class Scene>
-concept effect = std::move_constructible<E> && detail::has_a_hook<E, Scene> &&
+concept Effect = std::move_constructible<E> && detail::has_a_hook<E, Scene> &&
                  detail::hook_prepare_ok<E, Scene> && detail::hook_accumulate_ok<E, Scene> &&
                  detail::hook_before_step_ok<E, Scene> && detail::hook_after_step_ok<E, Scene> &&
                  detail::hook_stable_dt_ok<E, Scene> && detail::hook_limit_dt_ok<E, Scene> &&
@@ -113,7 +113,7 @@ concept effect = std::move_constructible<E> && detail::has_a_hook<E, Scene> &&
 
 namespace detail {
 
-/// The checks of effect<E, Scene>, one static_assert (and one sentence) each, so that the
+/// The checks of Effect<E, Scene>, one static_assert (and one sentence) each, so that the
 /// compiler names the rule an effect breaks. Called by the scene's constructors.
 template <class E, class Sc>
 constexpr bool check_effect() {

@@ -120,7 +120,7 @@ std::vector<std::int64_t> free_dofs(const particles<Sp>& p, std::int64_t& count)
 /// particles' current configuration, over the free dofs numbered by free_dofs(); the dofs
 /// of the particles flagged in `tied` get a diagonal spring of tie times the mean diagonal
 /// (of the translation or rotation dofs).
-template <Space Sp, bond_law Law>
+template <Space Sp, BondLaw Law>
 sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
                                          const std::vector<std::int64_t>& dof, std::int64_t n_free,
                                          const std::vector<char>& tied = {}, double tie = 0) {

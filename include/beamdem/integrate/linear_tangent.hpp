@@ -1,6 +1,6 @@
 // beamdem/integrate/linear_tangent.hpp: the exact tangent of the bonds at the stress-free
 // rest state, the stiffness of the linear elastic lattice (the quasi-static fracture path's
-// K, scenes/quasi_static_fracture.hpp), for any bond_law (laws/bond_law.hpp).
+// K, scenes/quasi_static_fracture.hpp), for any BondLaw (laws/bond_law.hpp).
 //
 // Linearity. The bonds are linearised about the rest state: for a bond of rest chord
 // L0 n0 and end displacements (u_i, theta_i), (u_j, theta_j), the law's
@@ -31,7 +31,7 @@ namespace beamdem {
 namespace detail {
 
 /// The linearised bond of one law at rest (see the header's comment).
-template <Space Sp, bond_law Law>
+template <Space Sp, BondLaw Law>
 struct linear_beam {
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
@@ -79,7 +79,7 @@ struct linear_beam {
 
 /// Lower triangle of the linearised bonds' stiffness at rest over the free dofs numbered
 /// by free_dofs (the tangent bond_tangent approximates by finite differences there).
-template <Space Sp, bond_law Law>
+template <Space Sp, BondLaw Law>
 sparse_matrix linear_bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b, const std::vector<std::int64_t>& dof,
                                   std::int64_t n_free) {
   using lb = detail::linear_beam<Sp, Law>;

@@ -50,7 +50,7 @@ using beam_stiffness = bond_stiffness<S>;
 ///   (std::uint8_t: 0 while the bond holds; bond_forces writes 1 + failure_mode into it
 ///   and tests it before every evaluation); `L::deformation` the law's own generalised
 ///   deformations of one bond, with members `n` (unit chord) and `L` (its length, m).
-/// - `L::failure_type` satisfies failure_criterion<F, S>, and `L::can_break` is
+/// - `L::failure_type` satisfies FailureCriterion<F, S>, and `L::can_break` is
 ///   `failure_type::enabled` (a constant expression).
 /// - `law.make_state(p, i, j)` (a const member: the law's parameters) returns the state of
 ///   a new bond (i, j) whose current configuration is its stress-free reference; it
@@ -81,7 +81,7 @@ using beam_stiffness = bond_stiffness<S>;
 /// correction, packing/surface_correction.hpp), `L::template strain_energy<double>` (the
 /// energy in double for float states).
 template <class L>
-concept bond_law =
+concept BondLaw =
     requires {
       typename L::space_type;
       typename L::state;
@@ -89,7 +89,7 @@ concept bond_law =
       typename L::failure_type;
       { L::can_break } -> std::convertible_to<bool>;
     } && Space<typename L::space_type> &&
-    failure_criterion<typename L::failure_type, typename L::space_type::scalar> &&
+    FailureCriterion<typename L::failure_type, typename L::space_type::scalar> &&
     requires(const L& law, const typename L::state& st, typename L::state& mst, const typename L::deformation& d,
              const particles<typename L::space_type>& p, index i, const typename L::space_type::vector& x,
              const typename L::space_type::angular& th,

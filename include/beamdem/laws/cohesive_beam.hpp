@@ -93,9 +93,9 @@ struct cohesive_beam_state<space<3, S>> {
   std::uint8_t broken = 0;
 };
 
-/// The Euler-Bernoulli cohesive beam, a bond_law (laws/bond_law.hpp).
+/// The Euler-Bernoulli cohesive beam, a BondLaw (laws/bond_law.hpp).
 template <Space Sp, class Failure = no_failure>
-  requires failure_criterion<Failure, typename Sp::scalar>
+  requires FailureCriterion<Failure, typename Sp::scalar>
 class cohesive_beam {
 public:
   using space_type = Sp;

@@ -41,7 +41,7 @@ concept local_stress_criterion = requires(const F& f, std::int64_t k, S sigma_n)
   { f.smoothing } -> std::convertible_to<int>;
 };
 template <class F, class S>
-concept failure_criterion = requires {
+concept FailureCriterion = requires {
   { F::enabled } -> std::convertible_to<bool>;
 } && (!F::enabled || per_bond_criterion<F, S> || local_stress_criterion<F, S>);
 

@@ -68,9 +68,9 @@ struct parallel_bond_state<space<3, S>> {
   std::uint8_t broken = 0;
 };
 
-/// The parallel bond of Potyondy and Cundall (2004), a bond_law (laws/bond_law.hpp).
+/// The parallel bond of Potyondy and Cundall (2004), a BondLaw (laws/bond_law.hpp).
 template <Space Sp, class Failure = no_failure>
-  requires failure_criterion<Failure, typename Sp::scalar>
+  requires FailureCriterion<Failure, typename Sp::scalar>
 class parallel_bond {
 public:
   using space_type = Sp;

@@ -9,7 +9,7 @@
 //   S limit_dt(const Scene&, S dt) const  tightens another effect's bound (damping)
 //   S energy(const Scene&) const          stored energy (J), for balances
 //
-// The constructors check every effect against the concept effect<E, Scene>
+// The constructors check every effect against the concept Effect<E, Scene>
 // (effects/effect.hpp): an effect without any hook (a misspelt name) or with a member
 // named like a hook in another form (a const Scene& accumulate) does not compile.
 // A hook an effect does not define costs nothing: no storage, loop, branch or virtual
@@ -41,7 +41,7 @@ public:
   S time = S(0);                  ///< simulated time (s)
   std::int64_t steps = 0;         ///< steps taken
 
-  static_assert((detail::effect_on_space<Effects, Sp> && ...),
+  static_assert((detail::EffectOnSpace<Effects, Sp> && ...),
                 "beamdem::scene<Space, Effects...>: every effect must be built on the scene's Space");
 
   scene() { static_assert((detail::check_effect<Effects, scene>() && ...)); }
