@@ -42,6 +42,12 @@ if(beamdem_cholmod_FOUND)
 else()
   message(STATUS "beamdem: CHOLMOD not found (Debian libsuitesparse-dev; tools/ensure-deps --solvers), component cholmod off")
 endif()
+include(cmake/beamdemPetsc.cmake)
+if(beamdem_petsc_FOUND)
+  message(STATUS "beamdem: PETSc ${BEAMDEM_PETSC_VERSION} found, component petsc (solvers/petsc.hpp) on")
+else()
+  message(STATUS "beamdem: PETSc or MPI not found (Debian petsc-dev; tools/ensure-deps --solvers), component petsc off")
+endif()
 
 install(TARGETS beamdem EXPORT beamdemTargets)
 install(DIRECTORY include/beamdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -53,7 +59,7 @@ configure_package_config_file(cmake/beamdemConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/beamdemConfig.cmake ${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
-              cmake/beamdemCholmod.cmake
+              cmake/beamdemCholmod.cmake cmake/beamdemPetsc.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/beamdem)
 
 # Warnings and flags for our own targets (not propagated to users).

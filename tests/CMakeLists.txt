@@ -28,7 +28,8 @@ list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest)/")
 list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Tests of optional components, built where the component is found, labelled optional
 # (.ci/run runs them after tools/ensure-deps --solvers).
-list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/solvers/cholmod.cpp)
+list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/solvers/cholmod.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/solvers/petsc.cpp)
 if(BEAMDEM_TEST_SKIP_HEAVY)
   foreach(heavy ${beamdem_heavy_tests})
     list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/${heavy})
@@ -56,6 +57,13 @@ if(TARGET beamdem::cholmod)
   target_include_directories(test_solvers_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME solvers_cholmod COMMAND test_solvers_cholmod)
   set_tests_properties(solvers_cholmod PROPERTIES LABELS optional)
+endif()
+if(TARGET beamdem::petsc)
+  add_executable(test_solvers_petsc solvers/petsc.cpp $<TARGET_OBJECTS:beamdem_catch_main>)
+  target_link_libraries(test_solvers_petsc PRIVATE beamdem_dev beamdem::petsc Catch2::Catch2)
+  target_include_directories(test_solvers_petsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME solvers_petsc COMMAND test_solvers_petsc)
+  set_tests_properties(solvers_petsc PROPERTIES LABELS optional ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 # ctest -j starts the tests of higher COST first: the longest ones (seconds under the
@@ -106,7 +114,8 @@ endif()
 # Every public header compiles on its own: one generated translation unit per header.
 file(GLOB_RECURSE beamdem_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/beamdem/*.hpp)
 # the optional components' headers: checked by their own tests where the component is found
-list(REMOVE_ITEM beamdem_headers ${PROJECT_SOURCE_DIR}/include/beamdem/solvers/cholmod.hpp)
+list(REMOVE_ITEM beamdem_headers ${PROJECT_SOURCE_DIR}/include/beamdem/solvers/cholmod.hpp
+            ${PROJECT_SOURCE_DIR}/include/beamdem/solvers/petsc.hpp)
 set(header_tus "")
 foreach(h ${beamdem_headers})
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/include ${h})
