@@ -13,3 +13,8 @@ if(TARGET beamdem::cholmod)
   target_link_libraries(bench_solvers PRIVATE beamdem::cholmod)
   target_compile_definitions(bench_solvers PRIVATE BEAMDEM_BENCH_CHOLMOD=1)
 endif()
+# ... and the optional PETSc backend (GAMG and BoomerAMG on the 3D tangent).
+if(TARGET beamdem::petsc)
+  target_link_libraries(bench_solvers PRIVATE beamdem::petsc)
+  target_compile_definitions(bench_solvers PRIVATE BEAMDEM_BENCH_PETSC=1)
+endif()

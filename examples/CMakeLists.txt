@@ -27,6 +27,17 @@ else()
 endif()
 target_include_directories(diametral_compression_cholmod PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_sources(diametral_compression PRIVATE $<TARGET_OBJECTS:diametral_compression_cholmod>)
+# --solver gamg: the same on PETSc (petsc/on.cpp, the optional component petsc), else a stub.
+if(TARGET beamdem::petsc)
+  add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/on.cpp)
+  target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev beamdem::petsc)
+  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_PETSC_LINK_LIBRARIES} MPI::MPI_CXX)
+else()
+  add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/off.cpp)
+  target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev)
+endif()
+target_include_directories(diametral_compression_petsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_sources(diametral_compression PRIVATE $<TARGET_OBJECTS:diametral_compression_petsc>)
 
 if(BEAMDEM_BUILD_TESTS)
   # The main job end to end on small tablets: exit status, summary.json keys, the halo
@@ -53,6 +64,14 @@ if(BEAMDEM_BUILD_TESTS AND TARGET beamdem::cholmod)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_cholmod -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cholmod.cmake)
   set_tests_properties(example_main_job_cholmod PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS optional)
+endif()
+
+if(BEAMDEM_BUILD_TESTS AND TARGET beamdem::petsc)
+  # --solver gamg against --solver direct on the same 3D tablet (check_gamg.cmake).
+  add_test(NAME example_main_job_gamg
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_gamg -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gamg.cmake)
+  set_tests_properties(example_main_job_gamg PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS optional)
 endif()
 
 if(BEAMDEM_BUILD_TESTS)

@@ -281,7 +281,7 @@ if(NOT solver STREQUAL "direct" OR res GREATER 1e-6 OR sxx GREATER -2.25 OR sxx 
 endif()
 execute_process(COMMAND ${EXE} --no-plot --no-vtk --solver cholesky --out ${OUT}/bad
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "--solver cholesky: must be fire, direct or cholmod")
+if(rc EQUAL 0 OR NOT err MATCHES "--solver cholesky: must be fire, direct, cholmod or gamg")
   message(FATAL_ERROR "--solver cholesky should be refused; got status ${rc}: ${err}")
 endif()
 

@@ -32,7 +32,7 @@ struct args {
   bool single = false;  ///< --float: the whole test in single precision
   double sigma_f = 2e7, weibull_m = 0, rate = 2e-5;
   std::string criterion = "beam";
-  std::string backend = "eigen";  ///< --solver cholmod: the direct path's linear solver backend
+  std::string backend = "eigen";  ///< --solver cholmod, gamg: the direct path's linear solver backend
   long stop_after = 0;
   int smoothing = 3;
   std::string out = "out/diametral_compression", json;
@@ -74,7 +74,8 @@ private:
 template <class Sp>
 std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::build_report<typename Sp::scalar>& rep);
 /// Solves the test to equilibrium with a progress bar and prints the balance (scene.hpp);
-/// backend "cholmod" runs the direct path on solvers/cholmod.hpp (when built with it).
+/// backend "cholmod" runs the direct path on solvers/cholmod.hpp, "gamg" on solvers/petsc.hpp
+/// (when built with them).
 template <class Sp>
 bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, const std::string& backend);
 
@@ -83,6 +84,12 @@ bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, cons
 template <class Sp>
 bd::diametral_compression_result solve_on_cholmod(bd::diametral_compression<Sp>& test,
                                                   const std::function<void(const bd::relax_progress&)>& progress);
+
+/// The direct path on PETSc's CG with GAMG (petsc/on.cpp where the component is found,
+/// else petsc/off.cpp): the one unit that needs PETSc's and MPI's headers.
+template <class Sp>
+bd::diametral_compression_result solve_on_petsc(bd::diametral_compression<Sp>& test,
+                                                const std::function<void(const bd::relax_progress&)>& progress);
 
 /// The test, packed, solved and read (run.hpp); 0 on success.
 template <int D, class T>

@@ -85,8 +85,10 @@ const char* usage =
     "                   bonds' tangent stiffness, integrate/direct_static.hpp: 2D runs in\n"
     "                   seconds, memory grows with the factor; JSON direct_*; the 2D\n"
     "                   default), cholmod (the same on CHOLMOD's supernodal Cholesky,\n"
-    "                   solvers/cholmod.hpp, when built with it) or fire (FIRE\n"
-    "                   relaxation, the 3D default)\n"
+    "                   solvers/cholmod.hpp, when built with it), gamg (the same on\n"
+    "                   PETSc's CG with algebraic multigrid, solvers/petsc.hpp, when\n"
+    "                   built with it: memory O(N), for 3D) or fire (FIRE relaxation,\n"
+    "                   the 3D default)\n"
     "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
     "  --nu_M nu        material Poisson ratio (default 0.24)\n"
     "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
@@ -152,11 +154,12 @@ int parse_preset(examples::cli& cl, bd::presets::preset& p, bool full) {
   o.max_steps = cl.get_int("max-steps", o.max_steps, 1, 1000000000000LL);
   using solver = bd::diametral_compression_options::solver_kind;
   const std::string sv = cl.get("solver", std::string(o.solver == solver::direct ? "direct" : "fire"));
-  if (sv != "direct" && sv != "fire" && sv != "cholmod") {
-    std::fprintf(stderr, "error: --solver %s: must be fire, direct or cholmod\n", sv.c_str());
+  if (sv != "direct" && sv != "fire" && sv != "cholmod" && sv != "gamg") {
+    std::fprintf(stderr, "error: --solver %s: must be fire, direct, cholmod or gamg\n", sv.c_str());
     return 2;
   }
   o.solver = sv == "fire" ? solver::fire : solver::direct;
+  o.factor_free = sv == "gamg";
   p.beams.E_M = cl.get_positive("E_M", p.beams.E_M), p.beams.nu_M = cl.get("nu_M", p.beams.nu_M, range::open(-1, 0.5));
   if (cl.has("E_mu")) p.beams.E_mu = cl.get_positive("E_mu", 0.0);
   if (cl.has("r_mu")) p.beams.r_mu = cl.get_positive("r_mu", 0.0);
@@ -238,7 +241,8 @@ int main(int argc, char** argv) {
   a.full = cl.has("full");
   bd::presets::preset p;
   if (const int rc = parse_preset(cl, p, a.full)) return rc;
-  a.backend = cl.get("solver", std::string()) == "cholmod" ? "cholmod" : "eigen";
+  const std::string backend = cl.get("solver", std::string());
+  a.backend = backend == "cholmod" || backend == "gamg" ? backend : "eigen";
   // beam parameters from the shipped calibration of this run's packing, else of the
   // nearest shipped packing with a note (presets::calibrate; docs/calibration.md), unless given
   try {

@@ -64,7 +64,11 @@ void summary_of_test(bd::io::json_object& js, const bd::diametral_compression<Sp
   js.set("F", res.F).set("F_left", res.F_left).set("F_right", res.F_right).set("force_balance", res.balance);
   js.set("equilibrium_residual", res.residual).set("relax_steps", static_cast<long long>(res.steps));
   const bool direct = o.solver == bd::diametral_compression_options::solver_kind::direct;
-  js.set("solver", std::string(!direct ? "fire" : test.direct_report().solver == "cholmod_llt" ? "cholmod" : "direct"));
+  const std::string& backend = test.direct_report().solver;
+  js.set("solver", std::string(!direct                            ? "fire"
+                               : backend == "cholmod_llt"          ? "cholmod"
+                               : backend.starts_with("petsc_")    ? "gamg"
+                                                                  : "direct"));
   js.set("platens", test.sprung() ? "sprung" : "rigid");
   if (direct) {
     const auto& dr = test.direct_report();

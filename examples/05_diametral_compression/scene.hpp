@@ -47,6 +47,11 @@ bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, cons
       bd::detail::fail("--solver cholmod: double precision only (drop --float)");
     else
       res = solve_on_cholmod(test, show);
+  } else if (backend == "gamg") {
+    if constexpr (std::is_same_v<typename Sp::scalar, float>)
+      bd::detail::fail("--solver gamg: double precision only (drop --float)");
+    else
+      res = solve_on_petsc(test, show);
   } else {
     res = test.solve(show);
   }

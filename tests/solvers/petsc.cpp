@@ -93,7 +93,7 @@ TEMPLATE_TEST_CASE_SIG("petsc_gamg solves a lattice's tangent as eigen_ldlt does
       CHECK(r.name == "petsc_gamg");
       CHECK(r.factor_nonzeros >= 2 * L.K.nonZeros() - L.K.rows());  // the finest level is K itself
     } else {
-      CHECK(r.name == "petsc_boomeramg");
+      CHECK(r.name == "petsc_hypre");
     }
     p.factorize(L.K, L.Z);  // again: the old matrix and preconditioner are released
     CHECK(relative_residual(L.K, p.solve(L.g), L.g) <= 1.01 * o.tolerance);

@@ -117,6 +117,9 @@ struct diametral_compression_options {
   /// Newton iterations on a sparse LDLT factor of the bonds' tangent
   /// (integrate/direct_static.hpp; much faster in 2D, memory grows with the factor's fill).
   enum class solver_kind { fire, direct } solver = solver_kind::fire;
+  /// The direct path's backend holds no factor (an iterative one: solvers/petsc.hpp): the
+  /// memory estimate counts the tangent and the multigrid hierarchy, O(N), not a factor.
+  bool factor_free = false;
   std::uint64_t seed = 1;
 };
 
@@ -198,7 +201,7 @@ public:
       what << ")";
     }
     what << (direct ? ", direct solver" : ", fire solver");
-    mem_ = estimate_memory<D>(packed, solved, direct);
+    mem_ = estimate_memory<D>(packed, solved, direct, o.factor_free);
     require_memory(what.str(), mem_, o.memory_limit);
     const radius_distribution<S> sizes(S(mean_r), S(o.cv));
     pack_options<S> po;

@@ -9,7 +9,11 @@
 //   direct solver:        0.65 kB per particle of the body (the tangent and its numbering)
 //                         and 14 bytes per nonzero of the sparse factor, whose count grows
 //                         as 14 N log2 N in 2D (the fill of a planar lattice under a
-//                         nested-dissection-like ordering) and as 29.5 N^1.5 in 3D,
+//                         nested-dissection-like ordering) and as 29.5 N^1.5 in 3D;
+//                         with an iterative backend (factor_free: CG with algebraic
+//                         multigrid, solvers/petsc.hpp) no factor but the tangent, its
+//                         copy in the backend and the multigrid hierarchy, 3 kB (2D) and
+//                         12 kB (3D) per particle of the body,
 // with N the particles of the body (a drilled hole packs the whole tablet first, N / (1 -
 // lambda^2) particles, then removes the hole's). It matched the measured peaks within 15 %
 // from 5,000 to 1,000,000 particles; float runs take less. A run whose estimate exceeds
@@ -41,13 +45,15 @@ struct memory_estimate {
 /// Peak memory of a run of dimension D: `packed` particles packed, `solved` particles in
 /// the body, with the direct solver (factor) or FIRE (no factor).
 template <int D>
-memory_estimate estimate_memory(double packed, double solved, bool direct) {
+memory_estimate estimate_memory(double packed, double solved, bool direct, bool factor_free = false) {
   static_assert(D == 2 || D == 3);
   if (!(packed >= 0 && solved >= 0))
     detail::refuse("estimate_memory: particle counts ", packed, " and ", solved, " must be >= 0");
   memory_estimate m;
   m.particles = 10e6 + (D == 2 ? 0.65e3 : 1.45e3) * packed;
-  if (direct && solved > 1) {
+  if (direct && factor_free) {
+    m.factor = (D == 2 ? 3e3 : 12e3) * solved;
+  } else if (direct && solved > 1) {
     const double nnz = D == 2 ? 14 * solved * std::log2(solved) : 29.5 * std::pow(solved, 1.5);
     m.factor = 0.65e3 * solved + 14 * nnz;
   }

@@ -18,7 +18,8 @@
 //     residual: the same norm as the scene's residual checks) and throws beamdem::error,
 //     with PETSc's reason, the iterations, the residual and the tolerance, when CG stops
 //     otherwise (max_iterations, an indefinite matrix or preconditioner, a breakdown).
-//   - report(): iterations and residual of the last solve; factor_nonzeros is the stored
+//   - report(): the name petsc_<PETSc's PC type> (petsc_gamg; petsc_hypre for BoomerAMG),
+//     iterations and residual of the last solve; factor_nonzeros is the stored
 //     nonzeros of every multigrid level's operator (full storage; GAMG only, 0 for
 //     BoomerAMG, whose hierarchy lives in hypre), the preconditioner's memory next to K's.
 // Block size: the dofs are per particle (integrate/direct_static.hpp's numbering), B =
@@ -188,7 +189,9 @@ public:
     pc::check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
     pc::check(KSPSetUp(ksp_), "KSPSetUp (the preconditioner's set-up)");
     r_.factor_seconds += detail::seconds_since(t);
-    r_.name = o_.preconditioner == petsc_options::amg::gamg ? "petsc_gamg" : "petsc_boomeramg";
+    PCType type = nullptr;
+    pc::check(PCGetType(p, &type), "PCGetType");
+    r_.name = std::string("petsc_") + (type ? type : "?");  // petsc_gamg; petsc_hypre (BoomerAMG), or as PETSc's options chose
     r_.dofs = K.rows();
     r_.matrix_nonzeros = K.nonZeros();
     r_.factor_nonzeros = hierarchy_nonzeros(p);
