@@ -64,6 +64,12 @@ if(TARGET beamdem::petsc)
   target_include_directories(test_solvers_petsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME solvers_petsc COMMAND test_solvers_petsc)
   set_tests_properties(solvers_petsc PROPERTIES LABELS optional ENVIRONMENT OMP_NUM_THREADS=1)
+  # the [mpi] case on two ranks (--oversubscribe: CI machines may have fewer cores; OpenMPI
+  # refuses to start as root, as CI containers run, without the two OMPI_ variables)
+  add_test(NAME solvers_petsc_mpi COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                                          $<TARGET_FILE:test_solvers_petsc> "[mpi]")
+  set_tests_properties(solvers_petsc_mpi PROPERTIES LABELS optional
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
 # ctest -j starts the tests of higher COST first: the longest ones (seconds under the

@@ -3,7 +3,9 @@
 // BoomerAMG) on the tangent of jittered 2D and 3D beam lattices held on one face, against
 // the direct solve of eigen_ldlt; the block size read from the rigid-body modes; an
 // indefinite matrix, a solve out of iterations and bad options refused with the reason;
-// and the direct static path on it against the Euler-Bernoulli cantilever.
+// and the direct static path on it against the Euler-Bernoulli cantilever. The case
+// tagged [mpi] runs again under `mpirun -np 2` (ctest solvers_petsc_mpi): the solve split
+// across the ranks gives the one-rank field to the tolerance.
 #include <beamdem/solvers/petsc.hpp>  // first: the header stands alone
 
 #include "beam_fixtures.hpp"
@@ -18,6 +20,9 @@
 using namespace beamdem;
 
 namespace {
+
+/// PETSc and MPI for the whole run, finalised at exit (mpirun wants MPI_Finalize).
+void start_petsc() { static petsc_environment petsc; }
 
 /// The rest tangent of an m^D jittered lattice of beams held on its face x = 0 (its
 /// particles prescribed), its rigid-body modes, and a load.
@@ -66,6 +71,7 @@ sparse_matrix laplacian(int m) {
 
 TEMPLATE_TEST_CASE_SIG("petsc_gamg solves a lattice's tangent as eigen_ldlt does, to its tolerance", "[solvers][petsc]",
                        ((int D), D), 2, 3) {
+  start_petsc();
   const held_lattice<D> L(D == 2 ? 24 : 9);
   eigen_ldlt e;
   e.factorize(L.K);
@@ -99,6 +105,31 @@ TEMPLATE_TEST_CASE_SIG("petsc_gamg solves a lattice's tangent as eigen_ldlt does
     CHECK(relative_residual(L.K, p.solve(L.g), L.g) <= 1.01 * o.tolerance);
     CHECK(p.report().refactorizations == 2);
   }
+}
+
+TEST_CASE("petsc_gamg distributed: the field split across the ranks is the one-rank field", "[solvers][petsc][mpi]") {
+  start_petsc();
+  const held_lattice<3> L(8);
+  int ranks = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+  petsc_gamg one;  // PETSC_COMM_SELF: the whole matrix on this rank
+  one.factorize(L.K, L.Z);
+  const Eigen::VectorXd x1 = one.solve(L.g);
+  petsc_options o;
+  o.distributed = true;
+  petsc_gamg split(o);
+  split.factorize(L.K, L.Z);
+  const Eigen::VectorXd x = split.solve(L.g);
+  INFO(ranks << " ranks, " << split.local_rows() << " of " << L.K.rows() << " rows here from " << split.first_row()
+             << ", " << split.report().iterations << " iterations (one rank: " << one.report().iterations << ")");
+  CHECK(split.local_rows() % 6 == 0);  // whole particles
+  if (ranks > 1) CHECK(split.local_rows() < L.K.rows());
+  long long total = split.local_rows();
+  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_LONG_LONG, MPI_SUM, PETSC_COMM_WORLD);
+  CHECK(total == L.K.rows());
+  CHECK(relative_residual(L.K, x, L.g) <= 1.01 * o.tolerance);
+  // two CG solves to 1e-10 of the same system: the same field to cond(K) * 1e-10
+  CHECK((x - x1).norm() <= 1e-6 * x1.norm());
 }
 
 TEST_CASE("petsc_gamg without a near-null space: block size 1", "[solvers][petsc]") {

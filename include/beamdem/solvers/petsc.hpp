@@ -38,16 +38,24 @@
 // PETSc reads its options database too (the command line given to petsc_environment,
 // PETSC_OPTIONS, ~/.petscrc), under the prefix "beamdem_": -beamdem_ksp_monitor,
 // -beamdem_pc_gamg_threshold 0.02, ... override the options here (docs/solvers.md).
-// One process here: the matrix lives on PETSC_COMM_SELF, whatever MPI_COMM_WORLD holds.
+// Ranks: by default the matrix lives on PETSC_COMM_SELF, one process whatever
+// MPI_COMM_WORLD holds. With petsc_options::distributed it lives on PETSC_COMM_WORLD as an
+// MPIAIJ matrix: every rank passes the same K, Z and g (the scene replicated on every
+// rank), keeps a contiguous range of whole particles' rows (PETSc's split of the
+// particles, in the dof numbering's order), solves its part, and gets the whole x back
+// (VecScatterCreateToAll). Each rank then holds the replicated K and Z, its rows of the
+// PETSc matrix and of the multigrid hierarchy, and the gathered x.
 #pragma once
 
 #include <beamdem/solvers/linear_solver.hpp>
 
 #include <petscksp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace beamdem {
 
@@ -58,6 +66,7 @@ struct petsc_options {
   double tolerance = 1e-10;        ///< relative residual ||K x - g|| / ||g|| of a solve
   int max_iterations = 1000;       ///< CG iterations before the solve is an error
   int block_size = 0;              ///< dofs per particle; 0: Z.cols() when the numbering allows (above)
+  bool distributed = false;        ///< the solve across the ranks of PETSC_COMM_WORLD (above)
 };
 
 namespace detail::petsc {
@@ -145,15 +154,30 @@ public:
     auto t = std::chrono::steady_clock::now();
     bs_ = o_.block_size > 0 ? o_.block_size : block_size_of(Z);
     if (n % bs_ != 0) detail::fail("petsc_gamg: block_size = ", bs_, " does not divide the ", n, " dofs");
-    // full symmetric storage, row by row (PETSc's AIJ is CSR)
+    // full symmetric storage, row by row (PETSc's AIJ is CSR); this rank's rows
     Eigen::SparseMatrix<double, Eigen::RowMajor, int> A = K.selfadjointView<Eigen::Lower>();
     A.makeCompressed();
-    pc::check(MatCreate(PETSC_COMM_SELF, &A_), "MatCreate");
-    pc::check(MatSetSizes(A_, n, n, n, n), "MatSetSizes");
-    pc::check(MatSetType(A_, MATSEQAIJ), "MatSetType");
+    const MPI_Comm comm = o_.distributed ? PETSC_COMM_WORLD : PETSC_COMM_SELF;
+    PetscMPIInt rank = 0, ranks = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &ranks);
+    const PetscInt blocks = n / bs_, mine = blocks / ranks + (rank < blocks % ranks ? 1 : 0);
+    const PetscInt first = bs_ * (rank * (blocks / ranks) + std::min<PetscInt>(rank, blocks % ranks));
+    local_ = bs_ * mine;
+    first_ = first;
+    std::vector<PetscInt> rows(static_cast<std::size_t>(local_) + 1);
+    for (PetscInt i = 0; i <= local_; ++i)
+      rows[static_cast<std::size_t>(i)] = A.outerIndexPtr()[first + i] - A.outerIndexPtr()[first];
+    const PetscInt* cols = A.innerIndexPtr() + A.outerIndexPtr()[first];
+    const PetscScalar* vals = A.valuePtr() + A.outerIndexPtr()[first];
+    pc::check(MatCreate(comm, &A_), "MatCreate");
+    pc::check(MatSetSizes(A_, local_, local_, n, n), "MatSetSizes");
+    pc::check(MatSetType(A_, ranks > 1 ? MATMPIAIJ : MATSEQAIJ), "MatSetType");
     pc::check(MatSetBlockSize(A_, bs_), "MatSetBlockSize");
-    pc::check(MatSeqAIJSetPreallocationCSR(A_, A.outerIndexPtr(), A.innerIndexPtr(), A.valuePtr()),
-              "MatSeqAIJSetPreallocationCSR (the copy of K)");
+    if (ranks > 1)
+      pc::check(MatMPIAIJSetPreallocationCSR(A_, rows.data(), cols, vals), "MatMPIAIJSetPreallocationCSR (the copy of K)");
+    else
+      pc::check(MatSeqAIJSetPreallocationCSR(A_, rows.data(), cols, vals), "MatSeqAIJSetPreallocationCSR (the copy of K)");
     pc::check(MatSetOption(A_, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption(MAT_SYMMETRIC)");
     pc::check(MatSetOption(A_, MAT_SPD, PETSC_TRUE), "MatSetOption(MAT_SPD)");
     if (Z.cols() > 0) {
@@ -163,16 +187,17 @@ public:
         copy_in(Z.col(k), modes[static_cast<std::size_t>(k)]);
       }
       MatNullSpace nsp = nullptr;
-      pc::check(MatNullSpaceCreate(PETSC_COMM_SELF, PETSC_FALSE, static_cast<PetscInt>(Z.cols()), modes.data(), &nsp),
+      pc::check(MatNullSpaceCreate(comm, PETSC_FALSE, static_cast<PetscInt>(Z.cols()), modes.data(), &nsp),
                 "MatNullSpaceCreate (the rigid-body modes)");
       pc::check(MatSetNearNullSpace(A_, nsp), "MatSetNearNullSpace");
       MatNullSpaceDestroy(&nsp);
       for (auto& v : modes) VecDestroy(&v);
     }
     pc::check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+    pc::check(VecScatterCreateToAll(x_, &gather_, &all_), "VecScatterCreateToAll");
     r_.analyse_seconds += detail::seconds_since(t);
     t = std::chrono::steady_clock::now();
-    pc::check(KSPCreate(PETSC_COMM_SELF, &ksp_), "KSPCreate");
+    pc::check(KSPCreate(comm, &ksp_), "KSPCreate");
     pc::check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
     pc::check(KSPSetType(ksp_, KSPCG), "KSPSetType(KSPCG)");
     pc::check(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
@@ -236,15 +261,19 @@ public:
                    " after ", its, " iterations, relative residual ", r_.residual, " (tolerance ", o_.tolerance,
                    ", max_iterations ", o_.max_iterations, ")", why);
     }
+    pc::check(VecScatterBegin(gather_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
+    pc::check(VecScatterEnd(gather_, x_, all_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
     const PetscScalar* a = nullptr;
-    pc::check(VecGetArrayRead(x_, &a), "VecGetArrayRead");
+    pc::check(VecGetArrayRead(all_, &a), "VecGetArrayRead");
     for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = double(a[i]);
-    VecRestoreArrayRead(x_, &a);
+    VecRestoreArrayRead(all_, &a);
     return x;
   }
 
   solver_report report() const { return r_; }
   int block_size() const { return bs_; }  ///< of the last factorize
+  std::int64_t local_rows() const { return local_; }  ///< this rank's rows of the last factorize
+  std::int64_t first_row() const { return first_; }   ///< the first of them
   const petsc_options& options() const { return o_; }
 
 private:
@@ -259,11 +288,12 @@ private:
         if ((Z(r, k) != 0) != (r % B == k)) return 1;
     return B;
   }
+  /// This rank's part of the whole vector v into x.
   template <class V>
-  static void copy_in(const V& v, Vec x) {
+  void copy_in(const V& v, Vec x) const {
     PetscScalar* a = nullptr;
     detail::petsc::check(VecGetArray(x, &a), "VecGetArray");
-    for (Eigen::Index i = 0; i < v.size(); ++i) a[i] = v(i);
+    for (PetscInt i = 0; i < local_; ++i) a[i] = v(first_ + i);
     VecRestoreArray(x, &a);
   }
   /// Stored nonzeros of the operators of every level of a PCMG hierarchy (GAMG), else 0.
@@ -291,13 +321,17 @@ private:
     if (A_) MatDestroy(&A_);
     if (x_) VecDestroy(&x_);
     if (b_) VecDestroy(&b_);
+    if (gather_) VecScatterDestroy(&gather_);
+    if (all_) VecDestroy(&all_);
   }
 
   petsc_options o_;
   Mat A_ = nullptr;
   KSP ksp_ = nullptr;
-  Vec x_ = nullptr, b_ = nullptr;
+  Vec x_ = nullptr, b_ = nullptr, all_ = nullptr;
+  VecScatter gather_ = nullptr;
   int bs_ = 1;
+  PetscInt local_ = 0, first_ = 0;
   solver_report r_;
 };
 static_assert(linear_solver<petsc_gamg>);
