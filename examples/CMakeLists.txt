@@ -72,6 +72,12 @@ if(BEAMDEM_BUILD_TESTS AND TARGET beamdem::petsc)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_gamg -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gamg.cmake)
   set_tests_properties(example_main_job_gamg PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS optional)
+  # --solver gamg on one rank against mpirun -np 2 (OpenMPI refuses root without the OMPI_ pair)
+  add_test(NAME example_main_job_gamg_mpi
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_gamg_mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gamg.cmake)
+  set_tests_properties(example_main_job_gamg_mpi PROPERTIES LABELS optional
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
 if(BEAMDEM_BUILD_TESTS)
