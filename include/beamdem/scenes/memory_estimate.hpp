@@ -13,7 +13,8 @@
 //                         with an iterative backend (factor_free: CG with algebraic
 //                         multigrid, solvers/petsc.hpp) no factor but the tangent, its
 //                         copy in the backend and the multigrid hierarchy, 3 kB (2D) and
-//                         12 kB (3D) per particle of the body,
+//                         15.5 kB (3D) per particle of the body (measured with GAMG at
+//                         100,000 discs and at 20,000 and 100,000 spheres),
 // with N the particles of the body (a drilled hole packs the whole tablet first, N / (1 -
 // lambda^2) particles, then removes the hole's). It matched the measured peaks within 15 %
 // from 5,000 to 1,000,000 particles; float runs take less. A run whose estimate exceeds
@@ -52,7 +53,7 @@ memory_estimate estimate_memory(double packed, double solved, bool direct, bool 
   memory_estimate m;
   m.particles = 10e6 + (D == 2 ? 0.65e3 : 1.45e3) * packed;
   if (direct && factor_free) {
-    m.factor = (D == 2 ? 3e3 : 12e3) * solved;
+    m.factor = (D == 2 ? 3e3 : 15.5e3) * solved;
   } else if (direct && solved > 1) {
     const double nnz = D == 2 ? 14 * solved * std::log2(solved) : 29.5 * std::pow(solved, 1.5);
     m.factor = 0.65e3 * solved + 14 * nnz;
