@@ -58,7 +58,10 @@ if(TARGET beamdem::cholmod)
   add_test(NAME solvers_cholmod COMMAND test_solvers_cholmod)
   set_tests_properties(solvers_cholmod PROPERTIES LABELS optional)
 endif()
-if(TARGET beamdem::petsc)
+# PETSc's test stays out of a build with FPE traps (the sanitizer preset): the traps and the
+# leak checker would test PETSc's, hypre's and OpenMPI's own kernels and start-up, not this
+# library; the Release build's optional stage runs it.
+if(TARGET beamdem::petsc AND NOT BEAMDEM_FPE_TRAPS)
   add_executable(test_solvers_petsc solvers/petsc.cpp $<TARGET_OBJECTS:beamdem_catch_main>)
   target_link_libraries(test_solvers_petsc PRIVATE beamdem_dev beamdem::petsc Catch2::Catch2)
   target_include_directories(test_solvers_petsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
