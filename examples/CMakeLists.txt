@@ -36,6 +36,17 @@ add_custom_target(beamdem_git_commit
                   BYPRODUCTS ${beamdem_git_dir}/beamdem_git_commit.hpp VERBATIM)
 add_dependencies(diametral_compression beamdem_git_commit)
 set_source_files_properties(${dc_dir}/provenance.cpp PROPERTIES INCLUDE_DIRECTORIES ${beamdem_git_dir})
+# --solver gamg: the same on PETSc (petsc/on.cpp, the optional component petsc), else a stub.
+if(TARGET beamdem::petsc)
+  add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/on.cpp)
+  target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev beamdem::petsc)
+  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_PETSC_LINK_LIBRARIES} MPI::MPI_CXX)
+else()
+  add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/off.cpp)
+  target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev)
+endif()
+target_include_directories(diametral_compression_petsc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_sources(diametral_compression PRIVATE $<TARGET_OBJECTS:diametral_compression_petsc>)
 
 if(BEAMDEM_BUILD_TESTS)
   # The main job end to end on small tablets: exit status, summary.json keys, the halo
@@ -96,6 +107,20 @@ if(BEAMDEM_BUILD_TESTS AND TARGET beamdem::cholmod)
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_cholmod -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cholmod.cmake)
   set_tests_properties(example_main_job_cholmod PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS optional)
+endif()
+
+if(BEAMDEM_BUILD_TESTS AND TARGET beamdem::petsc)
+  # --solver gamg against --solver direct on the same 3D tablet (check_gamg.cmake).
+  add_test(NAME example_main_job_gamg
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression>
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_gamg -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gamg.cmake)
+  set_tests_properties(example_main_job_gamg PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 LABELS optional)
+  # --solver gamg on one rank against mpirun -np 2 (OpenMPI refuses root without the OMPI_ pair)
+  add_test(NAME example_main_job_gamg_mpi
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:diametral_compression> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/check_gamg_mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gamg.cmake)
+  set_tests_properties(example_main_job_gamg_mpi PROPERTIES LABELS optional
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
 if(BEAMDEM_BUILD_TESTS)
