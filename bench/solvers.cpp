@@ -1,4 +1,4 @@
-// bench/solvers.cpp: the linear_solver backends (solvers/linear_solver.hpp) on the tangent
+// bench/solvers.cpp: the LinearSolver backends (solvers/linear_solver.hpp) on the tangent
 // stiffness of the 2D diametral compression test (the main job's 2D preset, seed 1, the
 // tangent at the rest state as the scene factorises it):
 //

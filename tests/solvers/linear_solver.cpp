@@ -1,4 +1,4 @@
-// The linear_solver layer (solvers/linear_solver.hpp) against exact algebra: a 2D Laplacian
+// The LinearSolver layer (solvers/linear_solver.hpp) against exact algebra: a 2D Laplacian
 // solved to round-off, the reuse of a factor after rank-one and rank-r changes (conjugate
 // gradients preconditioned by the old factor converge in r + 1 iterations: the preconditioned
 // operator has at most r + 1 distinct eigenvalues), the fallback to a new factor when too many

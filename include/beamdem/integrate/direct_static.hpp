@@ -9,7 +9,7 @@
 // h_x = cbrt(eps) L (L the bond's current length), a rotation by h_theta = cbrt(eps) rad
 // about a world axis, applied as the integrators turn orientations (q <- exp(h/2) q).
 // K is symmetrised and its lower triangle over the free degrees of freedom (inv_mass != 0
-// for translations, inv_inertia != 0 for rotations) is factorised once by a linear_solver
+// for translations, inv_inertia != 0 for rotations) is factorised once by a LinearSolver
 // backend (solvers/linear_solver.hpp: eigen_ldlt by default, Eigen's SimplicialLDLT with an
 // AMD ordering; cholmod_llt, solvers/cholmod.hpp, when that component is used), which is
 // also given the free particles' rigid-body modes as the near-null space an algebraic
@@ -304,7 +304,7 @@ static_dofs number_static_dofs(Scene& s, const bonds<typename Scene::space_type,
 /// definite once floating clusters are tied (a prestressed one can make the finite-
 /// difference tangent indefinite on its rigid rotation, which an LL^T backend refuses).
 /// Fills dofs, floating, the nonzeros and the assembly and factorisation times.
-template <class Scene, class Law, linear_solver Solver>
+template <class Scene, class Law, LinearSolver Solver>
 direct_static_result factorize_tangent(Scene& s, const bonds<typename Scene::space_type, Law>& b,
                                        const direct_static_options<typename Scene::S>& o, Solver& solver) {
   using Sp = typename Scene::space_type;
@@ -348,7 +348,7 @@ direct_static_result factorize_tangent(Scene& s, const bonds<typename Scene::spa
 /// effect with mark_held(scene, flags) ties the particles it flags to the ground, so they
 /// hold the body as prescribed particles do. Prescribed particles keep their positions
 /// and orientations.
-template <class Scene, class Law, linear_solver Solver>
+template <class Scene, class Law, LinearSolver Solver>
 direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
                                    const direct_static_options<typename Scene::S>& o, Solver& solver) {
   using Sp = typename Scene::space_type;
@@ -433,7 +433,7 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
 }
 
 /// direct_static on a backend of its own (eigen_ldlt unless named), factorised once.
-template <linear_solver Solver = eigen_ldlt, class Scene, class Law>
+template <LinearSolver Solver = eigen_ldlt, class Scene, class Law>
 direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_type, Law>& b,
                                    const direct_static_options<typename Scene::S>& o = {}) {
   Solver solver;

@@ -28,7 +28,7 @@
 //      the norm alone let 50,000-disc runs stop at a 1.6 % imbalance),
 // (or, with options.solver = direct, replaces 3 by modified Newton iterations on one sparse
 // factor of the bonds' tangent at the stress-free rest state, integrate/direct_static.hpp,
-// on eigen_ldlt or the linear_solver backend passed to solve(backend), to tolerance / 100
+// on eigen_ldlt or the LinearSolver backend passed to solve(backend), to tolerance / 100
 // or the round-off floor of the residual), and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
 // `balance_tolerance` * F) and the residual be below the tolerance, else beamdem::error
 // (a run never returns an unconverged field silently). Kinetic energy is exactly zero at
@@ -283,15 +283,15 @@ public:
   diametral_compression_result solve(const std::function<void(const relax_progress&)>& progress = {}) {
     return solve_impl<eigen_ldlt>(progress, nullptr);
   }
-  /// The direct path (Newton on the bonds' tangent) on a linear_solver backend of the
+  /// The direct path (Newton on the bonds' tangent) on a LinearSolver backend of the
   /// caller's (solvers/cholmod.hpp, say), whatever options().solver says; the backend keeps
   /// its factor.
-  template <linear_solver L>
+  template <LinearSolver L>
   diametral_compression_result solve(L& backend, const std::function<void(const relax_progress&)>& progress = {}) {
     return solve_impl<L>(progress, &backend);
   }
 private:
-  template <linear_solver L>
+  template <LinearSolver L>
   diametral_compression_result solve_impl(const std::function<void(const relax_progress&)>& progress, L* backend) {
     const auto t0 = std::chrono::steady_clock::now();
     scene_type& s = *s_;
@@ -375,7 +375,7 @@ private:
 private:
   /// The direct path: Newton on the bonds' tangent until the residual and the balance
   /// hold (the force scale, unknown before the solution, refined as F emerges).
-  template <linear_solver L>
+  template <LinearSolver L>
   diametral_compression_result solve_direct(std::chrono::steady_clock::time_point t0, double F, double r0,
                                             const std::function<void(const relax_progress&)>& progress, L& backend) {
     scene_type& s = *s_;

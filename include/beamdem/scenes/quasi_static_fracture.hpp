@@ -204,7 +204,7 @@ void local_tensile_ratios(const particles<Sp>& p, const bonds<Sp, Law>& b, const
 /// the reference solve (the field is linear in it). The bonds that break are marked broken
 /// in b. The solves run on `solver`: a reused_factor<Base> (or any backend with update(K))
 /// reuses its factor after each step, another backend factorises anew every step.
-template <Space Sp, class Law, linear_solver Solver>
+template <Space Sp, class Law, LinearSolver Solver>
 quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds<Sp, Law>& b, std::int32_t group_a,
                                                    std::int32_t group_b, double delta_ref,
                                                    const quasi_static_fracture_options& o, Solver& solver) {
@@ -532,7 +532,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
 /// reference solve moves each platen by strain * R. Fills sigma_BTS = F_max / (pi R h)
 /// and the crack length along the loaded diameter. broken, if given, receives the bonds'
 /// broken flags at the end (for output).
-template <Space Sp, linear_solver Solver>
+template <Space Sp, LinearSolver Solver>
 quasi_static_fracture_result quasi_static_fracture(const diametral_compression<Sp>& test,
                                                    const quasi_static_fracture_options& o, Solver& solver,
                                                    std::vector<char>* broken = nullptr) {

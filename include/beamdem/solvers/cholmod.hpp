@@ -1,5 +1,5 @@
 // beamdem/solvers/cholmod.hpp: the supernodal sparse Cholesky of SuiteSparse's CHOLMOD as
-// a linear_solver backend (solvers/linear_solver.hpp), through Eigen's CholmodSupport.
+// a LinearSolver backend (solvers/linear_solver.hpp), through Eigen's CholmodSupport.
 //
 // The optional component `cholmod` of the package: `find_package(beamdem COMPONENTS
 // cholmod)` and link `beamdem::cholmod`, which brings CHOLMOD (Debian libsuitesparse-dev;
@@ -56,6 +56,6 @@ private:
   bool analysed_ = false;
   solver_report r_;
 };
-static_assert(linear_solver<cholmod_llt>);
+static_assert(LinearSolver<cholmod_llt>);
 
 }  // namespace beamdem

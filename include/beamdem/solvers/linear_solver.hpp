@@ -2,7 +2,7 @@
 // solver behind the quasi-static paths (integrate/direct_static.hpp, the fracture path), the
 // default backend on Eigen alone, and the reuse of a factor after a low-rank change.
 //
-// A backend L models `linear_solver` when, for K the lower triangle (column-major, int
+// A backend L models `LinearSolver` when, for K the lower triangle (column-major, int
 // indices) of a symmetric positive definite matrix over the free dofs and Z a dense basis
 // of its near-null space (the rigid-body modes of the free particles: D + A columns, which
 // direct factorisations ignore and algebraic multigrid uses to build its coarse spaces):
@@ -58,7 +58,7 @@ struct solver_report {
 using sparse_matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 template <class L>
-concept linear_solver = requires(L l, const sparse_matrix& K, const Eigen::MatrixXd& Z, const Eigen::VectorXd& g) {
+concept LinearSolver = requires(L l, const sparse_matrix& K, const Eigen::MatrixXd& Z, const Eigen::VectorXd& g) {
   l.factorize(K, Z);                                        // set up solves with K (throws if it cannot)
   { l.solve(g) } -> std::convertible_to<Eigen::VectorXd>;  // x with K x = g
   { l.report() } -> std::convertible_to<solver_report>;    // name, fill, iterations, times
@@ -123,7 +123,7 @@ private:
   bool analysed_ = false;
   solver_report r_;
 };
-static_assert(linear_solver<eigen_ldlt>);
+static_assert(LinearSolver<eigen_ldlt>);
 
 /// Options of reused_factor.
 struct reuse_options {
@@ -138,7 +138,7 @@ struct reuse_options {
 /// converges in r + 1 iterations in exact arithmetic; when it takes more than
 /// max_iterations (many changes accumulated), the current K is factorised and solved
 /// directly. `update(K)` records the current matrix; `solve(g)` solves with it.
-template <linear_solver Base>
+template <LinearSolver Base>
 class reused_factor {
 public:
   explicit reused_factor(reuse_options o = {}) : o_(o) {

@@ -1,5 +1,5 @@
 // beamdem/solvers/petsc.hpp: PETSc's conjugate gradients preconditioned by algebraic
-// multigrid as a linear_solver backend (solvers/linear_solver.hpp): `petsc_gamg`.
+// multigrid as a LinearSolver backend (solvers/linear_solver.hpp): `petsc_gamg`.
 //
 // The optional component `petsc` of the package: `find_package(beamdem COMPONENTS petsc)`
 // and link `beamdem::petsc`, which brings PETSc and MPI (Debian petsc-dev: PETSc 3.18 on
@@ -334,6 +334,6 @@ private:
   PetscInt local_ = 0, first_ = 0;
   solver_report r_;
 };
-static_assert(linear_solver<petsc_gamg>);
+static_assert(LinearSolver<petsc_gamg>);
 
 }  // namespace beamdem
