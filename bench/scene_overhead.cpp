@@ -32,13 +32,18 @@ using S = Sp::scalar;
 using law = cohesive_beam<Sp>;
 using bonds_only = scene<Sp, bond_forces<law>>;
 
-/// Effects that name the space but define no hook: the scene generates nothing for them.
+/// Effects with no per-step hook (only prepare, which runs once: an effect must have a
+/// hook, effects/effect.hpp): the step generates nothing for them.
 struct no_hooks {
   using space_type = Sp;
+  template <class Scene>
+  void prepare(Scene&) {}
 };
 struct no_hooks_with_data {
   using space_type = Sp;
   std::vector<double> unused = std::vector<double>(16, 0.0);
+  template <class Scene>
+  void prepare(Scene&) {}
 };
 using with_unused = scene<Sp, no_hooks, bond_forces<law>, no_hooks_with_data>;
 

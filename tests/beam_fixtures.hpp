@@ -82,4 +82,43 @@ struct lattice_cluster {
   }
 };
 
+/// A straight chain of 20 beams along x (radius R = 1 mm, E_mu 2 GPa, r_mu 0.5, nu_mu 0.3),
+/// clamped at particle 0, with an optional detached row of `extra` particles above it (the
+/// last one unbonded). tip_load() deflects the tip by 1e-4 L, in the geometrically linear
+/// range, where the beam elements reproduce the cantilever w = P L^3 / (3 E I) exactly.
+template <int D>
+struct chain {
+  using Sp = space<D, double>;
+  using law = cohesive_beam<Sp>;
+  using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
+  static constexpr int n = 21;
+  static constexpr double R = 1e-3, E = 2e9, r_mu = 0.5, nu = 0.3;
+  sc s{particles<Sp>{}, bond_forces<law>(law(E, r_mu, nu)), external_loads<Sp>{}};
+  double L = 2 * R * (n - 1), EI = E * section(r_mu * R).I;
+
+  explicit chain(int extra = 0) {
+    s.p.resize(n + extra);
+    std::vector<bond_pair> pairs;
+    for (int k = 0; k < n; ++k) {
+      s.p.set(k, vec<Sp>(2 * R * k, 0, 0), R, 1500);
+      if (k > 0) pairs.push_back({k - 1, k});
+    }
+    for (int k = 0; k < extra; ++k) {  // a detached row above the chain
+      s.p.set(n + k, vec<Sp>(2 * R * k, 10 * R, 0), R, 1500);
+      if (k > 0 && k < extra - 1) pairs.push_back({n + k - 1, n + k});  // the last one stays unbonded
+    }
+    s.p.prescribe(0);
+    s.template get<bond_forces<law>>().connect(s.p, pairs);
+  }
+  const bonds<Sp, law>& b() const { return s.template get<bond_forces<law>>().b; }
+  double tip_load() const { return 1e-4 * 3 * EI / (L * L); }
+  double deflection(double P) const { return P * L * L * L / (3 * EI); }  ///< the closed form
+  /// Loads the tip by P along axis dir.
+  void load_tip(double P, int dir) {
+    typename Sp::vector F = Sp::vector::Zero();
+    F(dir) = P;
+    s.template get<external_loads<Sp>>().add(n - 1, F);
+  }
+};
+
 }  // namespace beamdem::test

@@ -11,36 +11,7 @@
 
 using namespace beamdem;
 
-namespace {
-
-template <int D>
-struct chain {
-  using Sp = space<D, double>;
-  using law = cohesive_beam<Sp>;
-  using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
-  static constexpr int n = 21;  // 20 beams
-  static constexpr double R = 1e-3, E = 2e9, r_mu = 0.5, nu = 0.3;
-  sc s{particles<Sp>{}, bond_forces<law>(law(E, r_mu, nu)), external_loads<Sp>{}};
-  double L = 2 * R * (n - 1), EI = E * test::section(r_mu * R).I;
-
-  explicit chain(int extra = 0) {
-    s.p.resize(n + extra);
-    std::vector<bond_pair> pairs;
-    for (int k = 0; k < n; ++k) {
-      s.p.set(k, test::vec<Sp>(2 * R * k, 0, 0), R, 1500);
-      if (k > 0) pairs.push_back({k - 1, k});
-    }
-    for (int k = 0; k < extra; ++k) {  // a detached row above the chain
-      s.p.set(n + k, test::vec<Sp>(2 * R * k, 10 * R, 0), R, 1500);
-      if (k > 0 && k < extra - 1) pairs.push_back({n + k - 1, n + k});  // the last one stays unbonded
-    }
-    s.p.prescribe(0);
-    s.template get<bond_forces<law>>().connect(s.p, pairs);
-  }
-  const bonds<Sp, law>& b() const { return s.template get<bond_forces<law>>().b; }
-};
-
-}  // namespace
+using test::chain;
 
 TEMPLATE_TEST_CASE_SIG("direct_static: chain cantilever deflects P L^3 / (3 E I) and turns P L^2 / (2 E I)",
                        "[integrate][direct]", ((int D), D), 2, 3) {

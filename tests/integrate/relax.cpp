@@ -13,35 +13,17 @@ using namespace beamdem;
 // i.e. axial force noise k_n * 4e-9 m of the order of the tip load of a slender chain, so
 // the equilibrium residual cannot be resolved (float is for dynamics, docs/performance.md).
 TEMPLATE_TEST_CASE_SIG("relax: chain cantilever deflects P L^3 / (3 E I)", "[integrate][relax]", ((int D), D), 2, 3) {
-  using S = double;
-  using Sp = space<D, S>;
-  using law = cohesive_beam<Sp>;
-  using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
-  const int n = 21;  // 20 beams
-  const double R = 1e-3, E = 2e9, r_mu = 0.5;
-  sc s{particles<Sp>{}, bond_forces<law>(law(S(E), S(r_mu))), external_loads<Sp>{}};
-  s.p.resize(n);
-  std::vector<bond_pair> pairs;
-  for (int k = 0; k < n; ++k) {
-    s.p.set(k, test::vec<Sp>(2 * R * k, 0, 0), S(R), S(1500));
-    if (k > 0) pairs.push_back({k - 1, k});
-  }
-  s.p.prescribe(0);  // clamped: no translation, no rotation
-  s.template get<bond_forces<law>>().connect(s.p, pairs);
-  const double L = 2 * R * (n - 1), EI = E * test::section(r_mu * R).I;
-  const double P = 1e-4 * 3 * EI / (L * L);  // tip deflection 1e-4 L: geometrically linear
+  test::chain<D> c;
+  const double P = c.tip_load();
   const int dir = D == 3 ? 2 : 1;
-  typename Sp::vector F = Sp::vector::Zero();
-  F(dir) = S(P);
-  s.template get<external_loads<Sp>>().add(n - 1, F);
-  relax_options<S> o;
-  o.force_scale = S(P);
-  o.tolerance = S(1e-6);  // the round-off floor of the residual is ~4e-7 P here
+  c.load_tip(P, dir);
+  relax_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-6;  // the round-off floor of the residual is ~4e-7 P here
   o.max_steps = 2000000;
-  const auto r = relax(s, o);
-  const double w = s.p.x(dir, n - 1), w_theory = P * L * L * L / (3 * EI);
-  const double theta = s.template get<bond_forces<law>>().b.size();
-  INFO("steps " << r.steps << ", residual " << r.residual << ", deflection " << w << " vs " << w_theory << " " << theta);
+  const auto r = relax(c.s, o);
+  const double w = c.s.p.x(dir, c.n - 1), w_theory = c.deflection(P);
+  INFO("steps " << r.steps << ", residual " << r.residual << ", deflection " << w << " vs " << w_theory);
   CHECK(r.converged);
   CHECK(std::abs(w - w_theory) / w_theory < 0.01);
 }
@@ -62,19 +44,10 @@ TEST_CASE("relax: a scene that cannot reach equilibrium is an error", "[integrat
 TEST_CASE("relax: below the round-off floor the relaxation stops as stalled, long before max_steps",
           "[integrate][relax][errors]") {
   // the chain above: its residual floor is ~4e-7 P; ask for 1e-10 P
-  using Sp = space<2, double>;
-  using law = cohesive_beam<Sp>;
-  scene<Sp, bond_forces<law>, external_loads<Sp>> s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5)), {}};
-  const int n = 21;
-  std::vector<bond_pair> pairs;
-  for (int k = 0; k < n; ++k) {
-    s.p.add(Sp::vector(2e-3 * k, 0), 1e-3, 1500);
-    if (k > 0) pairs.push_back({k - 1, k});
-  }
-  s.p.prescribe(0);
-  s.get<bond_forces<law>>().connect(s.p, pairs);
-  const double L = 2e-3 * (n - 1), P = 1e-4 * 3 * 2e9 * test::section(0.5e-3).I / (L * L);
-  s.get<external_loads<Sp>>().add(n - 1, Sp::vector(0, P));
+  test::chain<2> c;
+  const double P = c.tip_load();
+  c.load_tip(P, 1);
+  auto& s = c.s;
   relax_options<double> o;
   o.force_scale = P;
   o.tolerance = 1e-10;

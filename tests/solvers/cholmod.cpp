@@ -69,28 +69,15 @@ TEST_CASE("reused_factor<cholmod_llt> converges in two iterations after a rank-o
 }
 
 TEST_CASE("direct_static on cholmod_llt: a chain cantilever deflects P L^3 / (3 E I)", "[solvers][cholmod]") {
-  using Sp = space<2, double>;
-  using law = cohesive_beam<Sp>;
-  scene<Sp, bond_forces<law>, external_loads<Sp>> s{particles<Sp>{}, bond_forces<law>(law(2e9, 0.5, 0.3)),
-                                                    external_loads<Sp>{}};
-  const int n = 21;
-  const double R = 1e-3, L = 2 * R * (n - 1), EI = 2e9 * test::section(0.5 * R).I;
-  s.p.resize(n);
-  std::vector<bond_pair> pairs;
-  for (int k = 0; k < n; ++k) {
-    s.p.set(k, test::vec<Sp>(2 * R * k, 0, 0), R, 1500);
-    if (k > 0) pairs.push_back({k - 1, k});
-  }
-  s.p.prescribe(0);
-  s.get<bond_forces<law>>().connect(s.p, pairs);
-  const double P = 1e-4 * 3 * EI / (L * L);
-  s.get<external_loads<Sp>>().add(n - 1, Sp::vector(0, P));
+  test::chain<2> ch;  // tests/beam_fixtures.hpp
+  const double P = ch.tip_load();
+  ch.load_tip(P, 1);
   direct_static_options<double> o;
   o.force_scale = P;
   o.tolerance = 1e-6;
   cholmod_llt c;
-  const auto r = direct_static(s, s.get<bond_forces<law>>().b, o, c);
+  const auto r = direct_static(ch.s, ch.b(), o, c);
   CHECK(r.converged);
   CHECK(r.solver == "cholmod_llt");
-  CHECK(s.p.x(1, n - 1) == Approx(P * L * L * L / (3 * EI)).epsilon(1e-3));
+  CHECK(ch.s.p.x(1, ch.n - 1) == Approx(ch.deflection(P)).epsilon(1e-3));
 }
