@@ -104,10 +104,12 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   const double K0h = ring.halo(a, 0, Rh, 1e-7).stress.yy / p, K1h = -ring.halo(0, a, Rh, 1e-7).stress.xx / p;
   INFO("K0 " << K0 << " (halo theory " << K0h << "), K1 " << K1 << " (halo theory " << K1h << ")");
   CHECK(r.balance < 0.01);
-  // seeds 1 to 6 of this disc: K0 within 5.8 %, K1 within 7.4 % of the ring averaged over
-  // the same 0.3 a halo (2026-12-22)
-  CHECK(K0 == Approx(K0h).epsilon(0.1));
-  CHECK(K1 == Approx(K1h).epsilon(0.1));
+  // seeds 1 to 6 of this disc (6,300 particles): K0 within 5.8 %, K1 within 7.4 % of the
+  // ring averaged over the same 0.3 a halo (2026-12-22); the sanitizer preset's half-size
+  // disc (3,300) scatters more (K0 19 % off at seed 1), so it keeps 25 %
+  const double k_tol = test::scale() < 1 ? 0.25 : 0.1;
+  CHECK(K0 == Approx(K0h).epsilon(k_tol));
+  CHECK(K1 == Approx(K1h).epsilon(k_tol));
   // at every particle: the estimator is binned at the reference positions, where the
   // body is defined, so a particle carved at the hole's edge that the load moves into
   // the hole is still a valid probe there
@@ -161,7 +163,8 @@ TEST_CASE("diametral_compression: a thin ring and a run larger than the memory a
   CHECK_THROWS_AS(diametral_compression<Sp>(o), invalid_input);
   CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("1000000000 particles packed") &&
                                                       Catch::Contains("24 GB are available (memory_limit)"));
-  o = small(100000, 0.999);
+  o = small(500, 0.999);
+  o.particles = 100000;  // not scaled: refused before packing, whatever the preset
   o.memory_limit = 24e9;
   CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("then drilled to lambda = 0.999"));
   // the limit is the caller's: 1 MB is less than any packing
