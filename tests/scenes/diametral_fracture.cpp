@@ -13,6 +13,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 using namespace beamdem;
 using Sp = space<2, double>;
@@ -199,6 +204,113 @@ TEST_CASE("diametral_fracture: runs are reproducible", "[scenes][fracture]") {
   CHECK(ra.F_max == rb.F_max);
   CHECK(ra.broken_bonds == rb.broken_bonds);
   CHECK(ra.steps == rb.steps);
+}
+
+namespace {
+struct stop_here {};
+bool same_point(const fracture_point& a, const fracture_point& b) {
+  return a.time == b.time && a.delta == b.delta && a.F == b.F && a.F_left == b.F_left && a.F_right == b.F_right && a.W == b.W &&
+         a.U == b.U && a.K == b.K && a.D == b.D && a.E_broken == b.E_broken && a.broken == b.broken;
+}
+}  // namespace
+
+TEST_CASE("diametral_fracture: a run resumed from a checkpoint ends bit for bit as the run never stopped",
+          "[scenes][fracture][checkpoint]") {
+  // beams break on both sides of the checkpoint, and the local criterion's smoothing and
+  // the damping's dissipation carry over: every evolving value must be in the file
+  const diametral_compression<Sp> t(tablet_2d(800));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("beamdem_test_fracture_checkpoint_" + std::to_string(::getpid()) + ".bmds")).string();
+  const std::string run = "tablet 800, sigma_f 20e6";
+  diametral_fracture<Sp> whole(t, max_tensile_stress<double>(20e6));
+  const auto rw = whole.run();
+  REQUIRE(rw.failed);
+  REQUIRE(rw.curve.size() > 10);
+  // stopped at the output point after the first breakage, or two thirds down the curve
+  std::size_t at = 0;
+  while (at + 1 < rw.curve.size() && rw.curve[at].broken == 0) ++at;
+  at = std::min(at + 1, rw.curve.size() * 2 / 3);
+  INFO("checkpoint at point " << at << " of " << rw.curve.size() << ", " << rw.curve[at].broken << " beams broken");
+  {
+    diametral_fracture<Sp> first(t, max_tensile_stress<double>(20e6));
+    std::size_t k = 0;
+    CHECK_THROWS_AS(first.run([&](const fracture_point&) {
+      if (k++ == at) {
+        first.save_checkpoint(path, run);
+        throw stop_here{};
+      }
+    }),
+                    stop_here);
+  }
+  diametral_fracture<Sp> second(t, max_tensile_stress<double>(20e6));
+  second.load_checkpoint(path, run);
+  std::size_t seen = 0;
+  const auto rr = second.run([&](const fracture_point&) { ++seen; });
+  CHECK(seen == rw.curve.size() - at - 1);  // progress sees only the new points
+  REQUIRE(rr.curve.size() == rw.curve.size());
+  for (std::size_t k = 0; k < rw.curve.size(); ++k) REQUIRE(same_point(rr.curve[k], rw.curve[k]));
+  CHECK(rr.F_max == rw.F_max);
+  CHECK(rr.F_first == rw.F_first);
+  CHECK(rr.delta_at_peak == rw.delta_at_peak);
+  CHECK(rr.steps == rw.steps);
+  CHECK(rr.broken_bonds == rw.broken_bonds);
+  CHECK(rr.energy_balance_error == rw.energy_balance_error);
+  const auto& pw = whole.get_scene().p;
+  const auto& pr = second.get_scene().p;
+  CHECK(pw.x == pr.x);
+  CHECK(pw.v == pr.v);
+  CHECK(pw.q == pr.q);
+  // another run's fingerprint, a corrupt file and a missing one are refused before anything is restored
+  diametral_fracture<Sp> third(t, max_tensile_stress<double>(20e6));
+  CHECK_THROWS_WITH(third.load_checkpoint(path, "tablet 900"), Catch::Contains("was written by another run") &&
+                                                                   Catch::Contains("tablet 800") && Catch::Contains("tablet 900"));
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('x');
+  }
+  CHECK_THROWS_WITH(third.load_checkpoint(path, run), Catch::Contains("checksum"));
+  std::filesystem::remove(path);
+  CHECK_THROWS_AS(third.load_checkpoint(path, run), invalid_input);
+}
+
+TEST_CASE("diametral_compression: a tablet built from its saved packing is the tablet that was packed",
+          "[scenes][fracture][checkpoint]") {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("beamdem_test_tablet_packing_" + std::to_string(::getpid()) + ".bmdp")).string();
+  for (const double lambda : {0.0, 0.3}) {
+    INFO("lambda " << lambda);
+    auto o = tablet_2d(lambda > 0 ? 1200 : 800);
+    o.lambda = lambda;
+    o.surface_correction = lambda > 0;
+    o.save_packing_file = path;
+    const diametral_compression<Sp> packed(o);
+    o.save_packing_file.clear();
+    o.packing_file = path;
+    const diametral_compression<Sp> loaded(o);
+    const auto pa = packed.reference_particles(), pb = loaded.reference_particles();
+    REQUIRE(pa.size() == pb.size());
+    CHECK(pa.x == pb.x);
+    CHECK(pa.radius.isApprox(pb.radius, 0));
+    CHECK(pa.group == pb.group);
+    CHECK(packed.network().pairs == loaded.network().pairs);
+    CHECK(packed.network().Z == loaded.network().Z);
+    CHECK(packed.alpha() == loaded.alpha());
+    // the same tablet loads to the same peak, bit for bit
+    diametral_fracture<Sp> fa(packed, max_tensile_stress<double>(20e6)), fb(loaded, max_tensile_stress<double>(20e6));
+    if (lambda == 0) CHECK(fa.run().F_max == fb.run().F_max);
+    // another body, or a count that sets another mean radius, is refused by name
+    auto other = o;
+    other.R = 0.5 * o.R;
+    CHECK_THROWS_WITH(diametral_compression<Sp>(other), Catch::Contains("outside the body") && Catch::Contains(path));
+    other = o;
+    other.particles = 4 * o.particles;
+    CHECK_THROWS_WITH(diametral_compression<Sp>(other), Catch::Contains("mean radius") && Catch::Contains("at most 5 %"));
+  }
+  std::filesystem::remove(path);
+  auto o = tablet_2d(800);
+  o.packing_file = path;
+  CHECK_THROWS_AS(diametral_compression<Sp>(o), invalid_input);
 }
 
 TEST_CASE("diametral_fracture: bad options are errors naming the value", "[scenes][fracture][errors]") {

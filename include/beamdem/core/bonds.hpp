@@ -25,6 +25,10 @@ struct bond_load {
   typename Sp::vector f = Sp::vector::Zero();
   typename Sp::angular mi = Sp::angular::Zero();
   typename Sp::angular mj = Sp::angular::Zero();
+  template <class Archive>
+  void fields(Archive& a) {  // io/checkpoint.hpp
+    a(f, mi, mj);
+  }
 };
 
 /// A pair of particle indices (i, j), i != j.

@@ -47,6 +47,10 @@ struct bond_forces {
     vector position;       ///< bond midpoint at failure (m)
     failure_mode mode;
     S energy;              ///< strain energy released (J)
+    template <class Archive>
+    void fields(Archive& a) {  // io/checkpoint.hpp
+      a(bond, time, position, mode, energy);
+    }
   };
   std::vector<breakage> broken_log;  ///< in order of failure (bond order within a step)
   S broken_energy = S(0);           ///< total strain energy of the broken beams (J)
@@ -79,6 +83,17 @@ struct bond_forces {
   }
 
   index broken_count() const { return static_cast<index>(broken_log.size()); }
+
+  /// Checkpoints (io/checkpoint.hpp): every bond's law state (the broken flags among it),
+  /// the last loads, the breakage log and the released energy. The bond ends are the
+  /// scene's configuration, checked by count.
+  template <class Archive>
+  void state(Archive& a) {
+    std::uint64_t n = b.ends.size();
+    a(n);
+    if (n != b.ends.size()) detail::fail("bond_forces: a checkpoint of ", n, " bonds, this scene has ", b.ends.size());
+    a(b.state, b.load, broken_log, broken_energy);
+  }
 
   /// Whether the criterion reads the local stress (local_tensile_stress): it is then
   /// checked after the bond loop, over all bonds at once, not per bond inside it.

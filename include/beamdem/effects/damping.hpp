@@ -75,6 +75,11 @@ struct rayleigh_damping {
   void prepare(Scene& s) {
     power_ = track_dissipation ? power(s) : S(0);
   }
+  /// Checkpoints (io/checkpoint.hpp): the dissipated energy and the last step's power.
+  template <class Archive>
+  void state(Archive& a) {
+    a(dissipated, power_);
+  }
   template <class Scene>
   void after_step(Scene& s, S dt) {
     if (!track_dissipation || alpha == S(0)) return;

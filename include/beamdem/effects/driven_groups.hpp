@@ -209,6 +209,22 @@ struct driven_groups {
     }
   }
 
+  /// Checkpoints (io/checkpoint.hpp): each group's velocity, reaction, displacement, work
+  /// and spring state; the members are found again by prepare(), and their count must
+  /// agree.
+  template <class Archive>
+  void state(Archive& a) {
+    std::uint64_t n = groups.size();
+    a(n);
+    if (n != groups.size()) detail::fail("driven_groups: a checkpoint of ", n, " groups, this scene drives ", groups.size());
+    for (auto& g : groups) {
+      std::uint64_t m = g.members.size();
+      a(g.id, m, g.velocity, g.reaction, g.moment, g.displacement, g.work, g.spring, g.weight, g.u0, g.stretch, g.rest_taken);
+      if (m != g.members.size())
+        detail::fail("driven_groups: group ", g.id, " had ", m, " particles in the checkpoint, ", g.members.size(), " now");
+    }
+  }
+
   /// Reactions at the current forces (call after compute_forces()).
   template <class Scene>
   void measure_all(const Scene& s) {

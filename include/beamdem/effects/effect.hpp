@@ -13,6 +13,11 @@
 //   S limit_dt(const Scene& s, S dt) const   tightens the others' bound dt (damping)
 //   S energy(const Scene& s) const      energy the effect stores (J), for balances
 //
+// Not a hook: `template <class Archive> void state(Archive& a)` lists the members that
+// evolve, for checkpoints (io/checkpoint.hpp); an effect where nothing evolves declares
+// `static constexpr bool stateless = true` instead, and a scene with an effect that does
+// neither cannot be checkpointed (scene::checkpointable).
+//
 // The four hooks that change the scene take it by non-const reference: one declared with a
 // const Scene&, or by value, could not add its forces (or would add them to a copy), so it
 // is refused. The three that read it are const members taking a const Scene&: the scene
@@ -112,6 +117,16 @@ concept Effect = std::move_constructible<E> && detail::has_a_hook<E, Scene> &&
                  detail::hook_energy_ok<E, Scene>;
 
 namespace detail {
+
+/// Any archive (io/checkpoint.hpp), for detecting an effect's `state` member.
+struct archive_probe {
+  template <class... T>
+  void operator()(T&&...) {}
+};
+/// E lists its evolving members for checkpoints (`template <class Archive> void
+/// state(Archive&)`), or declares `static constexpr bool stateless = true`.
+template <class E>
+concept archives_state = requires(E& e, archive_probe& a) { e.state(a); } || requires { requires E::stateless; };
 
 /// The checks of Effect<E, Scene>, one static_assert (and one sentence) each, so that the
 /// compiler names the rule an effect breaks. Called by the scene's constructors.

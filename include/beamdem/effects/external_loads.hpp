@@ -22,6 +22,7 @@ struct external_loads {
     angular torque;
   };
   std::vector<load> loads;
+  static constexpr bool stateless = true;  ///< the loads are the caller's configuration (io/checkpoint.hpp)
 
   void add(index particle, const vector& force, const angular& torque = angular::Zero()) {
     for (int d = 0; d < Sp::dim; ++d) require_finite("external_loads: force component", force(d));

@@ -13,6 +13,7 @@ struct gravity {
   using vector = typename Sp::vector;
 
   vector g = vector::Zero();  ///< acceleration (m/s^2)
+  static constexpr bool stateless = true;  ///< nothing evolves (io/checkpoint.hpp)
 
   gravity() = default;
   explicit gravity(const vector& g_) : g(g_) {}

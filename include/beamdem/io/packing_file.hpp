@@ -28,6 +28,7 @@
 #include <beamdem/core/bonds.hpp>
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
+#include <beamdem/detail/fnv1a.hpp>
 
 #include <algorithm>
 #include <array>
@@ -58,12 +59,6 @@ struct packing_data {
 };
 
 namespace detail {
-
-inline std::uint64_t fnv1a(const unsigned char* p, std::size_t n) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (std::size_t k = 0; k < n; ++k) h = (h ^ p[k]) * 1099511628211ull;
-  return h;
-}
 
 struct byte_writer {
   std::vector<unsigned char> buf;

@@ -91,6 +91,10 @@ struct cohesive_beam_state<space<3, S>> {
   Eigen::Quaternion<S> r_i, r_j;  ///< reference frames in the body frames of i and j
   S a;
   std::uint8_t broken = 0;
+  template <class Archive>
+  void fields(Archive& ar) {  // io/checkpoint.hpp
+    ar(L0, k_n, k_b, k_t, r_i, r_j, a, broken);
+  }
 };
 
 /// The Euler-Bernoulli cohesive beam, a BondLaw (laws/bond_law.hpp).

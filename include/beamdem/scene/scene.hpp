@@ -49,6 +49,10 @@ public:
     static_assert((detail::check_effect<Effects, scene>() && ...));
   }
 
+  /// True if every effect archives its evolving state or declares it has none: state()
+  /// and the checkpoints built on it (io/checkpoint.hpp) compile.
+  static constexpr bool checkpointable = (detail::archives_state<Effects> && ...);
+
   /// True if the scene names effect E.
   template <class E>
   static constexpr bool has = (std::is_same_v<E, Effects> || ...);
@@ -111,6 +115,26 @@ public:
     return U;
   }
   S total_energy() const { return kinetic_energy() + stored_energy(); }
+
+  /// The evolving state, saved and restored by one list (io/checkpoint.hpp): the
+  /// particles' evolving arrays, the time and the step count, then each effect's own
+  /// `state(a)`. An effect with neither `state` nor `static constexpr bool stateless =
+  /// true` is refused at compile time: its checkpoint would resume differently.
+  template <class Archive>
+  void state(Archive& a) {
+    a(p.x, p.x_lo, p.v, p.f, p.q, p.w, p.t, p.inv_mass, p.inv_inertia, time, steps);
+    for_each([&](auto& e) {
+      using E = std::remove_cvref_t<decltype(e)>;
+      if constexpr (requires { e.state(a); }) {
+        e.state(a);
+      } else {
+        static_assert(detail::archives_state<E>,
+                      "beamdem::scene::state: an effect of this scene keeps evolving state it does not archive; give it "
+                      "`template <class Archive> void state(Archive&)` (io/checkpoint.hpp), or declare `static constexpr "
+                      "bool stateless = true` if nothing of it evolves");
+      }
+    });
+  }
 
   template <class F>
   void for_each(F&& f) {

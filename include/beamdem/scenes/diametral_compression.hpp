@@ -43,6 +43,7 @@
 #include <beamdem/effects/driven_groups.hpp>
 #include <beamdem/integrate/direct_static.hpp>
 #include <beamdem/integrate/relax.hpp>
+#include <beamdem/io/packing_file.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/packing/bond_network.hpp>
 #include <beamdem/packing/carve.hpp>
@@ -144,20 +145,35 @@ public:
     particles<Sp> p, whole;
     std::vector<index> kept;
     std::vector<bond_pair> whole_pairs;
+    std::vector<bond_pair> loaded_pairs;
+    const auto packed_in = [&](const cylinder<Sp>& b) {
+      if (o.packing_file.empty()) return pack(b, sizes, po, report);
+      return load_packed(o.packing_file, b, mean_r, loaded_pairs, report);
+    };
     if (o.lambda > 0 && o.carve_hole) {  // drill the hole into a packed tablet (packing/carve.hpp)
       diametral_compression_options solid = o;
       solid.lambda = 0;
       const cylinder<Sp> solid_body = make_body(solid);
-      whole = pack(solid_body, sizes, po, report);
+      whole = packed_in(solid_body);
       kept = carve_indices(whole, body_);
+      if (o.surface_correction) whole_pairs = loaded_pairs.empty() ? bond_network(whole, solid_body, bo).pairs : loaded_pairs;
+      if (!o.save_packing_file.empty()) save_packing(o.save_packing_file, whole, whole_pairs);
       p = subset(whole, kept);
       if (report) report->particles = p.size();
-      if (o.surface_correction) whole_pairs = bond_network(whole, solid_body, bo).pairs;
-      else whole = particles<Sp>{};
+      if (!o.surface_correction) whole = particles<Sp>{};
+      net_ = bond_network(p, body_, bo);
     } else {
-      p = pack(body_, sizes, po, report);
+      p = packed_in(body_);
+      if (loaded_pairs.empty()) {
+        net_ = bond_network(p, body_, bo);
+      } else {  // the file's bonds, with the statistics bond_network gives
+        net_ = {};
+        net_.pairs = std::move(loaded_pairs);
+        net_.gap = std::numeric_limits<S>::quiet_NaN();  // not known: the file holds the pairs only
+        coordination<S>(net_.pairs, p.size(), net_.histogram, net_.Z, net_.fraction_below_3);
+      }
+      if (!o.save_packing_file.empty()) save_packing(o.save_packing_file, p, net_.pairs);
     }
-    net_ = bond_network(p, body_, bo);
     mean_d_ = 2 * mean_r;
     alpha_ = o.alpha > 0 ? o.alpha : std::max(o.alpha_min, std::asin(std::min(1.0, 3 * mean_d_ / o.R)));
     if (!(alpha_ > 0 && alpha_ < std::numbers::pi / 2))
@@ -424,6 +440,46 @@ public:
   const memory_estimate& memory() const { return mem_; }
 
 private:
+  /// The particles of a packing file, checked against the body and the mean radius the
+  /// options set (options::packing_file); its bonds into `pairs`.
+  static particles<Sp> load_packed(const std::string& path, const cylinder<Sp>& b, double mean_r,
+                                   std::vector<bond_pair>& pairs, pack_report<S>* report) {
+    const auto t0 = std::chrono::steady_clock::now();
+    packing_data<Sp> d;
+    try {
+      d = load_packing<Sp>(path);
+    } catch (const invalid_input&) {
+      throw;
+    } catch (const error& e) {
+      detail::refuse("diametral_compression: packing_file: ", e.what());
+    }
+    const auto& p = d.particles;
+    if (p.size() == 0) detail::refuse("diametral_compression: packing_file ", path, " holds no particles");
+    double sum_r = 0, vol = 0;
+    for (index i = 0; i < p.size(); ++i) {
+      const double r = double(p.radius(i));
+      if (double(b.distance(p.x.col(i))) < r * (1 - 1e-9))
+        detail::refuse("diametral_compression: packing_file ", path, ": particle ", i, " (radius ", r, " m) reaches ",
+                       r - double(b.distance(p.x.col(i))), " m outside the body (R = ", double(b.radius()),
+                       " m): a packing of another body");
+      sum_r += r;
+      vol += D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r;
+    }
+    const double mean = sum_r / double(p.size());
+    if (std::abs(mean / mean_r - 1) > 0.05)
+      detail::refuse("diametral_compression: packing_file ", path, ": mean radius ", mean, " m, but the options' particle "
+                     "count sets ", mean_r, " m (", std::abs(mean / mean_r - 1) * 100, " % off, at most 5 %): pass the "
+                     "particle count of the run that saved it (", p.size(), " particles in the file)");
+    if (report) {
+      *report = {};
+      report->particles = p.size();
+      report->phi = S(vol / double(b.volume()));
+      report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    pairs = std::move(d.bonds);
+    return std::move(d.particles);
+  }
+
   static cylinder<Sp> make_body(const diametral_compression_options& o) {
     require_positive("diametral_compression: tablet radius R (m)", o.R);
     require_positive("diametral_compression: tablet height h (m)", o.h);

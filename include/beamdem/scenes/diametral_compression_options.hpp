@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <numbers>
 
 namespace beamdem {
@@ -66,6 +67,16 @@ struct diametral_compression_options {
   /// memory estimate counts the tangent and the multigrid hierarchy, O(N), not a factor.
   bool factor_free = false;
   std::uint64_t seed = 1;
+  /// Reuse a packing (io/packing_file.hpp): the particles that packing would give, read
+  /// from this file instead of packed (for a drilled hole, the whole tablet before
+  /// drilling), with their bonds when the file has them (a drilled tablet's are bonded
+  /// again after drilling, as when packed). Each particle must lie inside the body and
+  /// the mean radius within 5 % of the one `particles` sets; the run then matches the run
+  /// that saved the file bit for bit. Empty: pack.
+  std::string packing_file;
+  /// Save the packing (and the bonds of the particles it bonds) to this file, for
+  /// packing_file; empty: none.
+  std::string save_packing_file;
 };
 
 /// The state of the solved test.

@@ -36,6 +36,7 @@
 #include <beamdem/effects/damping.hpp>
 #include <beamdem/effects/driven_groups.hpp>
 #include <beamdem/integrate/velocity_verlet.hpp>
+#include <beamdem/io/checkpoint.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/laws/failure.hpp>
 #include <beamdem/scene/scene.hpp>
@@ -47,6 +48,7 @@
 #include <functional>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace beamdem {
@@ -165,12 +167,14 @@ public:
   double transit_time() const { return T_; }
 
   /// Loads until the force drops below drop * F_max (or to max_strain); `progress` sees
-  /// every output point.
+  /// every output point. After load_checkpoint(), continues from the checkpoint's state
+  /// (the first points of the curve are the checkpoint's, and progress sees only the new
+  /// ones): the result is bit for bit that of the run that was never stopped.
   fracture_result run(const std::function<void(const fracture_point&)>& progress = {}) {
     const auto t0 = std::chrono::steady_clock::now();
     scene_type& s = *s_;
     s.prepare();
-    fracture_result r;
+    fracture_result& r = r_;
     r.dt_crit = double(s.critical_dt());
     r.dt = o_.dt_fraction * r.dt_crit;
     r.speed = v_;
@@ -181,7 +185,17 @@ public:
     auto& dg = s.template get<driven_groups<Sp>>();
     const auto& bf = s.template get<bond_forces<law>>();
     dg.measure_all(s);
-    const double U0 = double(s.stored_energy());
+    const bool resumed = pending_.has_value();
+    if constexpr (scene_type::checkpointable) {
+      if (resumed) {  // after everything that prepares or evaluates the scene: the state is the checkpoint's
+        auto in = pending_->reader();
+        restore(in);
+        pending_.reset();
+      }
+    }
+    if (!resumed) U0_ = double(s.stored_energy());
+    const double U0 = U0_;
+    const double seconds_before = r.seconds;
     const long every = std::max(1L, std::lround(T_ / (o_.outputs_per_transit * r.dt)));
     const auto load = [&] { return 0.5 * (double(dg[right_group].reaction(0)) - double(dg[left_group].reaction(0))); };
     const auto point = [&] {
@@ -201,11 +215,12 @@ public:
       });
       q.broken = long(bf.broken_count());
       r.energy_balance_error = std::max(r.energy_balance_error, q.balance_error());
+      r.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       r.curve.push_back(q);
       if (progress) progress(q);
     };
-    point();
-    for (;;) {
+    if (!resumed) point();
+    while (!done_) {
       if (o_.ramp > 0) {
         // speed of the step's midpoint, so the displacement is the integral of the ramp
         const double u = std::min(1.0, (double(s.time) + 0.5 * r.dt) / (o_.ramp * T_));
@@ -221,18 +236,41 @@ public:
       if (F > r.F_max) r.F_max = F, r.delta_at_peak = delta;
       if (r.F_first == 0 && bf.broken_count() > 0) r.F_first = F, r.delta_first = delta;
       const bool failed = bf.broken_count() > 0 && F < o_.drop * r.F_max;
-      const bool end = (failed && o_.stop_at_failure) || delta >= o_.max_strain * R_ ||
-                       (o_.stop_after_broken > 0 && long(bf.broken_count()) >= o_.stop_after_broken);
+      done_ = (failed && o_.stop_at_failure) || delta >= o_.max_strain * R_ ||
+              (o_.stop_after_broken > 0 && long(bf.broken_count()) >= o_.stop_after_broken);
       if (failed) r.failed = true;
-      if (end || s.steps % every == 0) point();
-      if (end) break;
+      if (done_ || s.steps % every == 0) point();
     }
     r.steps = long(s.steps);
     r.sigma_t = r.F_max / (std::numbers::pi * R_ * h_);
     r.broken_bonds = long(bf.broken_count());
     r.broken_fraction = double(r.broken_bonds) / double(bf.b.size());
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
+  }
+
+  /// The loading so far: the points of the curve and the peak, as run() has them.
+  const fracture_result& result_so_far() const { return r_; }
+
+  /// Writes the state reached (call it from run()'s progress, at an output point) to
+  /// `path`, atomically (io/checkpoint.hpp). `fingerprint` names the run: every option
+  /// that shapes it, composed by the caller, so that a resume with other options is
+  /// refused. Needs every Extra effect to archive its state (scene::state).
+  void save_checkpoint(const std::string& path, const std::string& fingerprint) {
+    static_assert(scene_type::checkpointable, "diametral_fracture::save_checkpoint: an Extra effect does not archive its "
+                                              "state (scene::state, io/checkpoint.hpp)");
+    io::state_out out;
+    archive(out);
+    io::save_checkpoint<Sp::dim, S>(path, fingerprint, out);
+  }
+
+  /// Reads a checkpoint of this run (the same tablet and options, named by the same
+  /// fingerprint); the next run() continues from it. Throws beamdem::invalid_input for
+  /// a missing, corrupt or foreign file, before anything is restored.
+  void load_checkpoint(const std::string& path, const std::string& fingerprint) {
+    static_assert(scene_type::checkpointable, "diametral_fracture::load_checkpoint: an Extra effect does not archive its "
+                                              "state (scene::state, io/checkpoint.hpp)");
+    pending_ = io::load_checkpoint<Sp::dim, S>(path, fingerprint);
   }
 
 private:
@@ -249,10 +287,26 @@ private:
     return sum / double(bf.b.size());
   }
 
+  /// The run's own evolving state after the scene's: the curve, the peak, U_0, done.
+  template <class Archive>
+  void archive(Archive& a) {
+    s_->state(a);
+    a(r_.curve, r_.F_max, r_.delta_at_peak, r_.F_first, r_.delta_first, r_.energy_balance_error, r_.failed, r_.seconds, U0_,
+      done_);
+  }
+  void restore(io::state_in& in) {
+    archive(in);
+    if (!in.finished()) detail::refuse("diametral_fracture: the checkpoint holds more state than this run (another scene type?)");
+  }
+
   fracture_options o_;
   double R_, h_;
   double c_ = 0, T_ = 0, v_ = 0, alpha_ = 0;
   std::optional<scene_type> s_;
+  fracture_result r_;
+  double U0_ = 0;
+  bool done_ = false;
+  std::optional<io::checkpoint_file> pending_;
 };
 
 }  // namespace beamdem
