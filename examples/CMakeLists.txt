@@ -79,6 +79,13 @@ if(BEAMDEM_BUILD_TESTS)
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_sigterm.py $<TARGET_FILE:diametral_compression>
                    ${CMAKE_CURRENT_BINARY_DIR}/check_sigterm)
   set_tests_properties(example_main_job_sigterm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
+  # The same run stopped by SIGTERM and resumed from its checkpoint, on the packing the first
+  # run saved: the summary, the loading curve, the broken bonds and the snapshots equal the
+  # uninterrupted run's bit for bit (scripts/check_resume.py; --seed S replays the moment)
+  add_test(NAME example_main_job_resume
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_resume.py $<TARGET_FILE:diametral_compression>
+                   ${CMAKE_CURRENT_BINARY_DIR}/check_resume)
+  set_tests_properties(example_main_job_resume PROPERTIES ENVIRONMENT OMP_NUM_THREADS=2 TIMEOUT 300)
   # ParaView on that series: spheres by radius, coloured by a tensor component, the broken
   # bonds; the script checks what the pipeline sees and writes a picture
   find_program(BEAMDEM_PVBATCH pvbatch)

@@ -39,6 +39,17 @@ def read_vtp(path):
     assert out.GetNumberOfPoints() > 0, f"{path}: no points"
 
 
+def check_binary(path):
+    """A checkpoint (.bmds) or packing (.bmdp): its trailing FNV-1a hash covers every byte."""
+    with open(path, "rb") as f:
+        data = f.read()
+    assert len(data) > 16 and data[:8] in (b"BMDMSTAT", b"BMDMPACK"), f"{path}: not a beamdem file"
+    h = 14695981039346656037
+    for c in data[:-8]:
+        h = ((h ^ c) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    assert h == int.from_bytes(data[-8:], "little"), f"{path}: checksum mismatch (a partial file)"
+
+
 def check_folder(out, fracture_started, handled):
     """Every file complete and valid or absent; returns what was found."""
     found = sorted(os.listdir(out)) if os.path.isdir(out) else []
@@ -65,6 +76,8 @@ def check_folder(out, fracture_started, handled):
                 assert os.path.exists(os.path.join(out, s.get("file"))), f"{path}: lists a missing {s.get('file')}"
         elif name.endswith(".vtp"):
             read_vtp(path)
+        elif name.endswith(".bmds") or name.endswith(".bmdp"):
+            check_binary(path)
         elif not name.endswith(".png"):
             raise AssertionError(f"{path}: a file the check does not know")
     if fracture_started:

@@ -8,10 +8,12 @@
 #include "snapshot.hpp"
 
 #include <beamdem/effects/contacts.hpp>
+#include <beamdem/detail/fnv1a.hpp>
 #include <beamdem/io/csv.hpp>
 #include <beamdem/scenes/diametral_fracture.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -62,6 +64,32 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
   const auto& bf = f.bonds_effect();
   // the loading curve and the broken beams so far, rewritten atomically as they grow
   std::vector<bd::fracture_point> curve;
+  // checkpoints: named by the tablet (its particles and bonds) and every option of the loading
+  const std::string checkpoint_path = a.out + "/checkpoint.bmds";
+  const std::string run_name = [&] {
+    const auto p = test.reference_particles();
+    const auto& pairs = test.network().pairs;
+    const auto h = bd::detail::fnv1a(reinterpret_cast<const unsigned char*>(p.x.data()), sizeof(double) * std::size_t(p.x.size())) ^
+                   bd::detail::fnv1a(reinterpret_cast<const unsigned char*>(pairs.data()), sizeof(bd::bond_pair) * pairs.size());
+    char s[512];
+    std::snprintf(s, sizeof s,
+                  "%dD tablet of %lld particles and %zu bonds (hash %016llx), E_mu %.17g, r_mu %.17g, %s criterion, "
+                  "sigma_f %.17g, Weibull m %.17g, seed %llu, rate %.17g, smoothing %d, %s platens, stop after %ld",
+                  D, static_cast<long long>(p.size()), pairs.size(), static_cast<unsigned long long>(h), test.options().E_mu, test.options().r_mu,
+                  a.criterion.c_str(), a.sigma_f, a.weibull_m, static_cast<unsigned long long>(test.options().seed), a.rate, a.smoothing,
+                  test.sprung() ? "sprung" : "rigid", a.stop_after);
+    return std::string(s);
+  }();
+  constexpr bool can_checkpoint = decltype(f)::scene_type::checkpointable;
+  if constexpr (can_checkpoint) {
+    if (!a.resume.empty()) {
+      f.load_checkpoint(a.resume, run_name);
+      curve = f.result_so_far().curve;
+      std::printf("               resumed from %s at t = %.6g s, point %zu of the loading curve\n", a.resume.c_str(),
+                  curve.empty() ? 0.0 : curve.back().time, curve.size());
+      js.set("resumed_from", a.resume).set("resumed_at_point", static_cast<long long>(curve.size()));
+    }
+  }
   const auto write_logs = [&] {
     bd::io::csv_table c({"time", "delta", "F", "W", "U", "K", "D", "E_broken", "broken", "balance_error"});
     for (const auto& q : curve) c.add({q.time, q.delta, q.F, q.W, q.U, q.K, q.D, q.E_broken, double(q.broken), q.balance_error()});
@@ -86,6 +114,14 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
   const bd::particles<Sp> p_ref = test.reference_particles();
   const bool with_halo = vtk_with_halo(a, p_ref.size());
   double last_snapshot = -1;
+  if (series && !curve.empty()) {  // resumed: the snapshots of the points before the checkpoint, as written then
+    for (std::size_t k = 0; k < curve.size(); k += static_cast<std::size_t>(a.snapshots)) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/fracture_%06zu.vtp", series->size());
+      series->add(curve[k].time, a.out + name);
+      last_snapshot = curve[k].time;
+    }
+  }
   const auto snapshot = [&](const bd::fracture_point& q) {
     if (!series || !(q.time > last_snapshot)) return;
     const auto& s = f.get_scene();
@@ -114,6 +150,12 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
       const long k = static_cast<long>(curve.size()) - 1;
       if (a.snapshots > 0 && k % a.snapshots == 0) snapshot(q);
       if (k % flush_every == 0) write_logs();
+      if constexpr (can_checkpoint) {
+        if (a.checkpoint_every > 0 && k % a.checkpoint_every == 0) {
+          if (k % flush_every != 0) write_logs();  // the logs of the checkpoint's points are on disk with it
+          f.save_checkpoint(checkpoint_path, run_name);
+        }
+      }
       char extra_s[96];
       std::snprintf(extra_s, sizeof extra_s, "F %.4g N, %ld broken, balance %.1e", q.F, q.broken, q.balance_error());
       bar.update(std::min(1.0, q.delta / (a.o().R * fo.max_strain)), seconds_since(t0), extra_s);
@@ -123,6 +165,8 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
     bar.done();
     std::fprintf(stderr, "stopped by signal %d after %zu points of the loading curve: writing what the run has\n", e.signal,
                  curve.size());
+    if (a.checkpoint_every > 0 && std::filesystem::exists(checkpoint_path))
+      std::fprintf(stderr, "resume with the same options and --resume %s\n", checkpoint_path.c_str());
     write_logs();
     if (!curve.empty()) snapshot(curve.back());
     double F_max = 0;
@@ -151,6 +195,7 @@ void fracture_run(const args& a, const bd::diametral_compression<bd::space<D, do
   if (a.criterion == "local") js.set("smoothing", static_cast<long long>(a.smoothing));
   js.set("contacts", a.contacts).set("fracture_steps", static_cast<long long>(r.steps)).set("fracture_seconds", r.seconds);
   js.set("fracture_snapshots", static_cast<long long>(series ? series->size() : 0)).set("snapshot_every", static_cast<long long>(a.snapshots));
+  js.set("checkpoint_every", static_cast<long long>(a.checkpoint_every));
 }
 
 /// The run to failure with the criterion the options name.

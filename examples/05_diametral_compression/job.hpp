@@ -42,6 +42,8 @@ struct args {
   std::string criterion = "beam";
   std::string backend = "eigen";  ///< --solver cholmod, gamg: the direct path's linear solver backend
   long stop_after = 0;
+  long checkpoint_every = 0;  ///< --checkpoint K: OUT/checkpoint.bmds every K points of the loading curve (0: none)
+  std::string resume;         ///< --resume FILE: continue the run to failure from this checkpoint
   int smoothing = 3;
   std::string out = "out/diametral_compression", json;
   std::string command_line;  ///< the program and its arguments, as typed (provenance)

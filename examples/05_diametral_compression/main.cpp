@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <unistd.h>
 #include <exception>
 #include <string>
 
@@ -122,6 +123,14 @@ const char* usage =
     "  --snapshots K    with --to-failure: a fracture.pvd snapshot (fracture_NNNNNN.vtp)\n"
     "                   every K points of the loading curve (2 points per wave transit;\n"
     "                   default 10), the first and the last state always; 0: none\n"
+    "  --checkpoint K   with --to-failure: write OUT/checkpoint.bmds (atomically) every K\n"
+    "                   points of the loading curve, to resume from (not with --contacts)\n"
+    "  --resume FILE    with --to-failure: continue from that checkpoint; the same options\n"
+    "                   (and the same tablet: packed again, or from --packing) are\n"
+    "                   needed, the run ends bit for bit as the run never stopped\n"
+    "  --packing FILE   read the packed tablet and its bonds from FILE (written by\n"
+    "                   --save-packing or examples/03_packing) instead of packing\n"
+    "  --save-packing FILE  write the packed tablet and its bonds to FILE\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
     "  --sprung-platens push the contact zones through springs as a uniform traction (the\n"
@@ -199,6 +208,10 @@ void parse_run(examples::cli& cl, args& a) {
   a.smoothing = static_cast<int>(cl.get_int("smoothing", a.smoothing));
   a.contacts = cl.has("contacts");
   a.single = cl.has("float");
+  a.checkpoint_every = static_cast<long>(cl.get_int("checkpoint", 0, 0, 1000000000));
+  a.resume = cl.get("resume", std::string());
+  o.packing_file = cl.get("packing", std::string());
+  o.save_packing_file = cl.get_output_file("save-packing", std::string(), true);
 }
 
 /// An error naming the value and its limit; false (the run is refused).
@@ -233,6 +246,15 @@ bool valid(const examples::cli& cl, const args& a) {
     return refuse("error: --smoothing %d: the local criterion's bond rings must lie in [0, 8]\n", a.smoothing);
   if (a.criterion != "beam" && a.criterion != "local")
     return refuse("error: --criterion %s: must be beam or local\n", a.criterion.c_str());
+  if ((a.checkpoint_every > 0 || !a.resume.empty()) && !a.to_failure)
+    return refuse("error: --checkpoint and --resume need --to-failure (the static solve is not resumed: it is redone)\n");
+  if ((a.checkpoint_every > 0 || !a.resume.empty()) && a.contacts)
+    return refuse("error: --checkpoint and --resume do not work with --contacts yet: the contacts' neighbour lists and "
+                  "tangential springs are not archived (io/checkpoint.hpp)\n");
+  if (!a.resume.empty() && access(a.resume.c_str(), R_OK) != 0)
+    return refuse("error: --resume %s: the checkpoint cannot be read\n", a.resume.c_str());
+  if (!o.packing_file.empty() && access(o.packing_file.c_str(), R_OK) != 0)
+    return refuse("error: --packing %s: the packing file cannot be read\n", o.packing_file.c_str());
   if (a.single && a.to_failure) return refuse("error: --to-failure runs in double precision only; drop --float\n");
   for (const double y : a.halo_height_sweep)
     if (!(y > 0 && y <= 1)) return refuse("error: --halo-height-sweep %g: h_h / h must lie in (0, 1]\n", y);

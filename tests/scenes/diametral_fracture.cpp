@@ -244,6 +244,7 @@ TEST_CASE("diametral_fracture: a run resumed from a checkpoint ends bit for bit 
   }
   diametral_fracture<Sp> second(t, max_tensile_stress<double>(20e6));
   second.load_checkpoint(path, run);
+  CHECK(second.result_so_far().curve.size() == at + 1);
   std::size_t seen = 0;
   const auto rr = second.run([&](const fracture_point&) { ++seen; });
   CHECK(seen == rw.curve.size() - at - 1);  // progress sees only the new points

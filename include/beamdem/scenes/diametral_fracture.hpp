@@ -265,12 +265,17 @@ public:
   }
 
   /// Reads a checkpoint of this run (the same tablet and options, named by the same
-  /// fingerprint); the next run() continues from it. Throws beamdem::invalid_input for
-  /// a missing, corrupt or foreign file, before anything is restored.
+  /// fingerprint); the next run() continues from it, and result_so_far() holds the
+  /// checkpoint's curve at once. Throws beamdem::invalid_input for a missing, corrupt or
+  /// foreign file before anything is restored (a file that passes those checks but holds
+  /// another scene type's state throws while restoring, and leaves this object unusable).
   void load_checkpoint(const std::string& path, const std::string& fingerprint) {
     static_assert(scene_type::checkpointable, "diametral_fracture::load_checkpoint: an Extra effect does not archive its "
                                               "state (scene::state, io/checkpoint.hpp)");
     pending_ = io::load_checkpoint<Sp::dim, S>(path, fingerprint);
+    s_->prepare();  // the platen groups' members, which the state checks against
+    auto in = pending_->reader();
+    restore(in);  // now, so result_so_far() holds the checkpoint's curve; run() restores again once it has prepared
   }
 
 private:
