@@ -80,15 +80,22 @@ if(BEAMDEM_BUILD_TESTS)
                    ${CMAKE_CURRENT_BINARY_DIR}/check_sigterm)
   set_tests_properties(example_main_job_sigterm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
   # ParaView on that series: spheres by radius, coloured by a tensor component, the broken
-  # bonds; the script checks what the pipeline sees and writes a picture
+  # bonds; the script checks what the pipeline sees and writes a picture. Debian's pvbatch
+  # needs an X display, so it runs under xvfb-run; without either the test is off
+  # (tools/ensure-deps --paraview installs both). Label optional: not every machine has it.
   find_program(BEAMDEM_PVBATCH pvbatch)
-  if(BEAMDEM_PVBATCH)
+  find_program(BEAMDEM_XVFB_RUN xvfb-run)
+  if(BEAMDEM_PVBATCH AND BEAMDEM_XVFB_RUN)
     add_test(NAME example_main_job_paraview
-             COMMAND ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py ${vtp_out}/fracture_2d/fracture.pvd
-                     ${vtp_out}/fracture_2d.png)
-    set_tests_properties(example_main_job_paraview PROPERTIES FIXTURES_REQUIRED main_job_vtp)
+             COMMAND ${BEAMDEM_XVFB_RUN} -a ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py
+                     ${vtp_out}/fracture_2d/fracture.pvd ${vtp_out}/fracture_2d.png XX)
+    set_tests_properties(example_main_job_paraview PROPERTIES FIXTURES_REQUIRED main_job_vtp LABELS optional)
+  elseif(BEAMDEM_PVBATCH)
+    message(STATUS "beamdem: xvfb-run not found (Debian's pvbatch needs an X display), the ParaView script test "
+                   "(scripts/paraview_fracture.py) is off; tools/ensure-deps --paraview installs it")
   else()
-    message(STATUS "beamdem: pvbatch not found, the ParaView script test (scripts/paraview_fracture.py) is off")
+    message(STATUS "beamdem: pvbatch not found, the ParaView script test (scripts/paraview_fracture.py) is off; "
+                   "tools/ensure-deps --paraview installs it")
   endif()
 endif()
 
