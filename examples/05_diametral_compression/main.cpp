@@ -10,7 +10,8 @@
 //                                         spheres, about 11 minutes and 2.1 GB
 //
 // Output folder (--out, default out/diametral_compression): summary.json, profile_x.csv
-// (sigma_yy* along x), profile_y.csv (sigma_xx* along y), stress.vtp (particles with their
+// (sigma_yy* along x, then sigma_xx*), profile_y.csv (sigma_xx* along y, then sigma_yy*),
+// each with the Michell fit's two components, stress.vtp (particles with their
 // Zhou and halo stress tensors, normalised, and the bonds with their loads: VTK XML for
 // ParaView), plots via scripts/plot_diametral.py; with --to-failure also fracture_curve.csv,
 // broken_bonds.csv and the time series fracture.pvd (docs/outputs.md).

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <type_traits>
 
@@ -74,9 +75,10 @@ inline const char* reading_label(bool by_fit) {
   return by_fit ? "the Michell fit; --reading halo: the halo" : "the halo; --reading fit: the Michell fit";
 }
 
-/// The centre of a solid tablet: printed, and written to the summary.
+/// The centre of a solid tablet: printed, and written to the summary. Returns the Michell
+/// fit, which the profiles read too.
 template <class Sp>
-void report_centre(const args& a, const bd::diametral_reader<Sp>& rd, double mean_d, bd::io::json_object& js) {
+bd::michell_field report_centre(const args& a, const bd::diametral_reader<Sp>& rd, double mean_d, bd::io::json_object& js) {
   const auto c = rd.centre();
   const auto &s = c.halo.dem, &th = c.arc, &thh = c.halo.theory, &sf = c.fit, &sft = c.fit_theory;
   const auto& fit = c.fit_field;
@@ -118,11 +120,13 @@ void report_centre(const args& a, const bd::diametral_reader<Sp>& rd, double mea
                  "warning: the centre halo holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
                  "its centre stresses (sigma_*_center_halo) measure the particles, not the field; use a larger --halo or more --particles\n",
                  c.halo.particles, rd.shape().radius, mean_d);
+  return c.fit_field;
 }
 
-/// K0 and K1 at the edge of the hole: printed, and written to the summary.
+/// K0 and K1 at the edge of the hole: printed, and written to the summary. Returns the
+/// Michell fit, which the profiles read too.
 template <class Sp>
-void report_hole(const args& a, const bd::diametral_reader<Sp>& rd, double mean_d, bd::io::json_object& js) {
+bd::michell_field report_hole(const args& a, const bd::diametral_reader<Sp>& rd, double mean_d, bd::io::json_object& js) {
   const auto k = rd.hole();
   const auto& h = k.halo;
   const double K0 = h.K0, K1 = h.K1, P0 = k.K0_point, P1 = k.K1_point, K0h = h.K0_theory, K1h = h.K1_theory;
@@ -163,6 +167,7 @@ void report_hole(const args& a, const bd::diametral_reader<Sp>& rd, double mean_
                  "warning: a halo at the hole edge holds only %d particle(s) (R_h = %.3g m, mean diameter %.3g m): "
                  "its K0 and K1 (K0_halo, K1_halo) measure the particles, not the field; use a larger --halo or more --particles\n",
                  fewest, rd.shape().radius, mean_d);
+  return k.fit_field;
 }
 
 /// The same equilibrium read with other halo radii or heights (the study of R_h, at no
@@ -210,15 +215,21 @@ void sweep(const args& a, const bd::diametral_reader<Sp>& rd, const std::vector<
   }
 }
 
-/// A mid-plane profile: sigma_yy* along x (axis 0) or sigma_xx* along y (axis 1).
+/// A mid-plane profile along x (axis 0) or y (axis 1): first its main component (sigma_yy*
+/// along x, sigma_xx* along y; the first six columns, which tools/ring_fit.cpp and
+/// scripts/profile_noise.sh read), then the other component's DEM, closed form, halo and
+/// point-load columns, and both components of the Michell fit where it holds,
+/// a <= r <= r_out (nan elsewhere).
 template <class Sp>
-void profile(const args& a, const bd::diametral_reader<Sp>& rd, int axis, const std::string& file) {
+void profile(const args& a, const bd::diametral_reader<Sp>& rd, const bd::michell_field& fit, int axis,
+             const std::string& file) {
   const int n_prof = 81, comp = axis == 0 ? 1 : 0;  // along x: sigma_yy; along y: sigma_xx
   const double R = a.o().R, hole = a.o().lambda * R;
   const bool with_hole = rd.with_hole();
-  const std::string nm = axis == 0 ? "sigma_yy" : "sigma_xx";
+  const std::string nm = axis == 0 ? "sigma_yy" : "sigma_xx", om = axis == 0 ? "sigma_xx" : "sigma_yy";
   bd::io::csv_table t({axis == 0 ? "x_over_R" : "y_over_R", nm + "_dem", nm + "_theory", nm + "_theory_halo",
-                       nm + "_point_loads", "halo_particles"});
+                       nm + "_point_loads", "halo_particles", om + "_dem", om + "_theory", om + "_theory_halo",
+                       om + "_point_loads", "sigma_xx_fit", "sigma_yy_fit"});
   std::vector<typename Sp::vector> pts;
   std::vector<double> u;
   for (int k = 0; k < n_prof; ++k) {
@@ -234,8 +245,13 @@ void profile(const args& a, const bd::diametral_reader<Sp>& rd, int axis, const 
     const auto th = rd.theory(x, y);
     const auto thh = rd.theory_halo(x, y);
     const auto pl = with_hole ? th : rd.disc_point().normalised_stress(x, y);
+    const int oc = 1 - comp;
+    const double r = std::hypot(x, y), nan = std::numeric_limits<double>::quiet_NaN();
+    const bool in_fit = r >= fit.hole_radius() && r <= fit.outer_radius() && fit.modes() > 0;
+    const auto f = in_fit ? (1 / rd.stress_unit()) * fit.stress(x, y) : bd::analytic::plane_stress<double>{};
     t.add({u[k], rd.star(v[k])(comp, comp), comp == 1 ? th.yy : th.xx, comp == 1 ? thh.yy : thh.xx,
-           comp == 1 ? pl.yy : pl.xx, double(v[k].count)});
+           comp == 1 ? pl.yy : pl.xx, double(v[k].count), rd.star(v[k])(oc, oc), oc == 1 ? th.yy : th.xx,
+           oc == 1 ? thh.yy : thh.xx, oc == 1 ? pl.yy : pl.xx, in_fit ? f.xx : nan, in_fit ? f.yy : nan});
   }
   t.write(a.out + "/" + file);
 }
@@ -284,13 +300,13 @@ int run(const args& a) {
   bd::io::json_object js;
   summary_of_test(js, *test, rep, rd, res);
   js.set("reading", a.reading);  // the estimator behind the headline keys (docs/diametral-compression.md, "Which reading")
-  if (rd.with_hole()) report_hole(a, rd, test->mean_diameter(), js);
-  else report_centre(a, rd, test->mean_diameter(), js);
+  const auto fit = rd.with_hole() ? report_hole(a, rd, test->mean_diameter(), js)
+                                  : report_centre(a, rd, test->mean_diameter(), js);
   sweep(a, rd, a.halo_sweep, false, js);
   sweep(a, rd, a.halo_height_sweep, true, js);
   std::filesystem::create_directories(a.out);
-  profile(a, rd, 0, "profile_x.csv");
-  profile(a, rd, 1, "profile_y.csv");
+  profile(a, rd, fit, 0, "profile_x.csv");
+  profile(a, rd, fit, 1, "profile_y.csv");
   const snapshot_inputs in{rd.shape(), double(rep.pack.phi), a.o().h};
   if (a.vtk) {
     std::fflush(stdout);
