@@ -12,7 +12,8 @@ OUT_DIR (or as PREFIX_NAME.png when PREFIX is given, e.g. docs/img/dc_2d):
   DEM's halo reading beside the closed form (Hondros, or the ring with a hole), the same
   averaged over the halo, the point-load field, and the DEM's Michell fit over the region
   it was fitted on (the columns sigma_xx_fit, sigma_yy_fit; files written before those
-  columns show the fit's centre or hole-edge reading from summary.json only). A halo that
+  columns show the fit's centre or hole-edge reading from summary.json only; the fit is
+  made for the centre or the hole's edge and swings near its outer radius). A halo that
   held no particle (halo_particles 0) reads 0 in the CSV: it is left out, not drawn as 0.
 - field.png: sigma_xx*, sigma_yy* and the largest principal stress sigma_1* of every
   particle (the halo stress where stress.vtp carries it, else the particle's own Zhou
@@ -103,11 +104,10 @@ def plot_profile(out, prefix, axis, summary):
                 ax.plot(*zip(*pts), "D", color="tab:green", ms=6, label="DEM, Michell fit (summary.json)")
         if dem is not None:
             d = np.where(empty, np.nan, dem)
-            ax.plot(u, d, "o", ms=3.5, color="tab:red", label="DEM, halo estimator")
-            shown.append(d)
             n_empty = int(np.sum(empty & np.isfinite(u)))
-            if n_empty:
-                ax.text(0.02, 0.02, f"{n_empty} empty halo(s) left out", transform=ax.transAxes, fontsize=7)
+            left_out = f" ({n_empty} empty halo{'s' if n_empty > 1 else ''} left out)" if n_empty else ""
+            ax.plot(u, d, "o", ms=3.5, color="tab:red", label="DEM, halo estimator" + left_out)
+            shown.append(d)
         if not shown:
             ax.text(0.5, 0.5, f"no {comp} columns in profile_{axis}.csv", ha="center", va="center", transform=ax.transAxes)
         else:
