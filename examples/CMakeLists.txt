@@ -81,13 +81,15 @@ if(BEAMDEM_BUILD_TESTS)
   set_tests_properties(example_main_job_sigterm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 300)
   # ParaView on that series: spheres by radius, coloured by a tensor component, the broken
   # bonds; the script checks what the pipeline sees and writes a picture. Debian's pvbatch
-  # needs an X display, so it runs under xvfb-run; without either the test is off
-  # (tools/ensure-deps --paraview installs both). Label optional: not every machine has it.
+  # needs an X display, so it runs under xvfb-run, whose Xvfb must not reset when its first
+  # client leaves (-noreset: without it a third of the runs lost the display, "bad X server
+  # connection"); without either program the test is off (tools/ensure-deps --paraview
+  # installs both). Label optional: not every machine has it.
   find_program(BEAMDEM_PVBATCH pvbatch)
   find_program(BEAMDEM_XVFB_RUN xvfb-run)
   if(BEAMDEM_PVBATCH AND BEAMDEM_XVFB_RUN)
     add_test(NAME example_main_job_paraview
-             COMMAND ${BEAMDEM_XVFB_RUN} -a ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py
+             COMMAND ${BEAMDEM_XVFB_RUN} -a -s "-noreset -screen 0 1280x1024x24" ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py
                      ${vtp_out}/fracture_2d/fracture.pvd ${vtp_out}/fracture_2d.png XX)
     set_tests_properties(example_main_job_paraview PROPERTIES FIXTURES_REQUIRED main_job_vtp LABELS optional)
   elseif(BEAMDEM_PVBATCH)

@@ -3,10 +3,12 @@ spheres scaled by radius, coloured by one component of the Zhou stress tensor on
 diverging map centred on 0, with the broken bonds drawn as black tubes over them, at the last
 snapshot; writes a PNG.
 
-usage: xvfb-run -a pvbatch scripts/paraview_fracture.py OUT/fracture.pvd picture.png [component]
+usage: xvfb-run -a -s "-noreset -screen 0 1280x1024x24" \
+           pvbatch scripts/paraview_fracture.py OUT/fracture.pvd picture.png [component]
 
 component: XX (default), YY, ZZ, XY, YZ, XZ or Magnitude. Debian's pvbatch needs an X
-display, hence xvfb-run (package xvfb; tools/ensure-deps --paraview). Before drawing, the
+display, hence xvfb-run (package xvfb; tools/ensure-deps --paraview), whose server must
+not reset when its first client leaves (-noreset; docs/outputs.md). Before drawing, the
 script checks what the pipeline sees: the series has at least two times, the Zhou tensor
 has 9 components, the glyphs cover every particle and the last snapshot has broken bonds;
 after setting the colours it checks that the colour map reads that component (not the
