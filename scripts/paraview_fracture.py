@@ -12,15 +12,19 @@ not reset when its first client leaves (-noreset; docs/outputs.md). Before drawi
 script checks what the pipeline sees: the series has at least two times, the Zhou tensor
 has 9 components, the glyphs cover every particle and the last snapshot has broken bonds;
 after setting the colours it checks that the colour map reads that component (not the
-magnitude) over the component's own range. A failed check exits with status 1. In 2D the
-bonds are lifted towards the camera by the largest radius so that the spheres do not hide
-them; in 3D, where the crack runs inside the tablet, the spheres are drawn translucent.
+magnitude) over the range of that component: symmetric about 0, to its 99th percentile
+of |value|, so that the few particles at the platens do not wash the rest out. A failed
+check exits with status 1. In 2D the bonds are lifted towards the camera by the largest
+radius so that the spheres do not hide them; in 3D, where the crack runs inside the
+tablet, the spheres are drawn translucent.
 Written for ParaView 5.10 and 5.11 (paraview.simple), the steps of docs/outputs.md,
 "In ParaView".
 """
 import sys
 
+import numpy as np
 from paraview import servermanager
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from paraview.simple import (PVDReader, Glyph, Threshold, ExtractSurface, Transform, Tube, Show, Hide, ColorBy, CreateRenderView,
                              ResetCamera, GetColorTransferFunction, GetScalarBar, SaveScreenshot, UpdatePipeline)
 
@@ -79,8 +83,8 @@ def main():
             fail(f"component {component}: expected one of {', '.join(COMPONENTS)} or Magnitude")
         lut.VectorMode = "Component"
         lut.VectorComponent = COMPONENTS[component]
-        lo, hi = tensor.GetRange(COMPONENTS[component])
-        m = max(abs(lo), abs(hi)) or 1.0
+        v = vtk_to_numpy(tensor)[:, COMPONENTS[component]]
+        m = float(np.percentile(np.abs(v), 99)) or 1.0  # the 1 % largest (at the platens) saturate
         lo, hi = -m, m  # centred on 0: tension red, compression blue
     lut.RescaleTransferFunction(lo, hi)
     lut.AutomaticRescaleRangeMode = "Never"

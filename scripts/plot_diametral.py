@@ -227,7 +227,8 @@ def plot_field(out, prefix, summary, parts):
         ax.set_title(f"${sym(comp)}$", fontsize=10)
     est = "halo stress at each particle" if which.startswith("halo") else "each particle's own (Zhou) stress"
     fig.suptitle(f"{summary['dim']}D, {summary['particles']} particles, lambda = {summary.get('lambda', 0):g}: "
-                 f"{est} (stress.vtp {which}){slab}; colours centred on 0, 1st to 99th percentile", fontsize=9)
+                 f"{est} in the solved static state (stress.vtp {which}){slab};\ncolours centred on 0, "
+                 "1st to 99th percentile", fontsize=9)
     fig.tight_layout()
     name = out_name(out, prefix, "field.png")
     fig.savefig(name, dpi=130)
@@ -290,8 +291,13 @@ def plot_fracture(out, prefix, summary, parts):
     ax.set_ylim(-1.05, 1.05)
     ax.set_xlabel("x / R (loading axis)")
     ax.set_ylabel("y / R")
-    three = f" (beams of |z| <= h/4; particles{slab[1:]})" if summary["dim"] == 3 else ""
-    ax.set_title(f"broken beams: {summary.get('broken_bonds', b.size)}, from particle to particle{three}", fontsize=9)
+    n = summary.get("broken_bonds", b.size)
+    if summary["dim"] == 3:
+        title = (f"broken beams: {n}, those of |z| <= h/4 drawn,\nover the particles of "
+                 f"|z| <= {summary['mean_diameter'] * 1e3:.2g} mm (one mean diameter)")
+    else:
+        title = f"broken beams: {n}, from particle to particle"
+    ax.set_title(title, fontsize=9)
     fig.tight_layout()
     cracks = out_name(out, prefix, "cracks.png")
     fig.savefig(cracks, dpi=130)
