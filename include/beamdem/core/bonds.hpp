@@ -3,7 +3,7 @@
 //
 // Forces are computed per bond into `load` (no scattering), then gathered per particle
 // through the adjacency in a fixed order: no atomics, and bit-identical results for any
-// thread count (DESIGN.md, "Performance shape").
+// thread count (docs/design.md, "Performance shape").
 #pragma once
 
 #include <beamdem/core/error.hpp>

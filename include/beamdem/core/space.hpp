@@ -6,9 +6,10 @@
 //   space::orientation  Eigen::Rotation2D<S> (2D), unit Eigen::Quaternion<S> (3D)
 // and the free functions cross, rotate, advance, perp below, overloaded on D.
 //
-// Design note: DESIGN.md has `angular` as a bare scalar in 2D. A 1-vector keeps one
-// structure-of-arrays column type (Matrix<S, A, Dynamic>) and one code path for the
-// torque gather, damping and energy sums; `w(0)` reads it as a scalar.
+// Design note (docs/design.md, "Departures from the first sketch"): `angular` is a
+// 1-vector in 2D, not a bare scalar. It keeps one structure-of-arrays column type
+// (Matrix<S, A, Dynamic>) and one code path for the torque gather, damping and energy
+// sums; `w(0)` reads it as a scalar.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // beamdem/detail/parallel.hpp: OpenMP loops and reductions whose results do not depend
-// on the number of threads (DESIGN.md, "Performance shape").
+// on the number of threads (docs/design.md, "Performance shape").
 #pragma once
 
 #include <algorithm>
