@@ -1,4 +1,8 @@
-// beamdem/beamdem.hpp: umbrella header (everything but the optional I/O and packing).
+// beamdem/beamdem.hpp: umbrella header of the core: particles, bonds, the bond laws,
+// the effects, the scene and the integrators. Packing (packing/), stress estimators
+// (stress/), closed forms (analytic/), calibration (calibration/), ready-made tests
+// (scenes/), I/O (io/) and the solver backends (solvers/) are included by their own
+// headers, each of which compiles alone.
 #pragma once
 
 #include <beamdem/version.hpp>  // first: its #error names C++20 before any C++20 code fails

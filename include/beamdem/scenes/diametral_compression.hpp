@@ -451,7 +451,9 @@ private:
     } catch (const invalid_input&) {
       throw;
     } catch (const error& e) {
-      detail::refuse("diametral_compression: packing_file: ", e.what());
+      std::string what = e.what();
+      if (what.rfind("beamdem: ", 0) == 0) what.erase(0, 9);  // refuse() adds it again
+      detail::refuse("diametral_compression: packing_file: ", what);
     }
     const auto& p = d.particles;
     if (p.size() == 0) detail::refuse("diametral_compression: packing_file ", path, " holds no particles");

@@ -160,30 +160,30 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   const bool shear = o.criterion == "tensile_shear" || o.criterion == "local_tensile_shear";
   const bool local = o.criterion == "local_tensile_stress" || o.criterion == "local_tensile_shear";
   if (!shear && !local && o.criterion != "max_tensile_stress")
-    detail::fail("quasi_static_fracture: criterion = \"", o.criterion,
+    detail::refuse("quasi_static_fracture: criterion = \"", o.criterion,
                  "\" is not known: it must be max_tensile_stress, tensile_shear, local_tensile_stress or "
                  "local_tensile_shear");
   if (local) {
-    if (!(o.phi > 0 && o.phi <= 1)) detail::fail("quasi_static_fracture: solid fraction phi = ", o.phi, " must lie in (0, 1]");
+    if (!(o.phi > 0 && o.phi <= 1)) detail::refuse("quasi_static_fracture: solid fraction phi = ", o.phi, " must lie in (0, 1]");
     require_positive("quasi_static_fracture: thickness (m)", o.thickness);
     if (!(o.smoothing >= 0 && o.smoothing <= 8))
-      detail::fail("quasi_static_fracture: smoothing = ", o.smoothing, " bond rings must lie in [0, 8]");
+      detail::refuse("quasi_static_fracture: smoothing = ", o.smoothing, " bond rings must lie in [0, 8]");
   }
   require_positive("quasi_static_fracture: beam tensile strength sigma_f (Pa)", o.sigma_f);
   if (shear) require_positive("quasi_static_fracture: beam shear strength tau_f (Pa)", o.tau_f);
   require_in_half_open("quasi_static_fracture: tolerance", o.tolerance, 0.0, 1.0);
   if (!(o.stop_fraction > 0 && o.stop_fraction < 1))
-    detail::fail("quasi_static_fracture: stop_fraction = ", o.stop_fraction, " must lie in (0, 1)");
-  if (!(o.max_events >= 1)) detail::fail("quasi_static_fracture: max_events = ", o.max_events, " must be >= 1");
+    detail::refuse("quasi_static_fracture: stop_fraction = ", o.stop_fraction, " must lie in (0, 1)");
+  if (!(o.max_events >= 1)) detail::refuse("quasi_static_fracture: max_events = ", o.max_events, " must be >= 1");
   require_positive("quasi_static_fracture: floating_stiffness", o.floating_stiffness);
   require_positive("quasi_static_fracture: residual_limit", o.residual_limit);
   require_positive("quasi_static_fracture: energy_limit", o.energy_limit);
   require_positive("quasi_static_fracture: reference approach delta_ref (m)", delta_ref);
   if (!o.factor.empty() && o.factor.size() != static_cast<std::size_t>(b.size()))
-    detail::fail("quasi_static_fracture: factor has ", o.factor.size(), " strength factors for ", b.size(), " bonds");
+    detail::refuse("quasi_static_fracture: factor has ", o.factor.size(), " strength factors for ", b.size(), " bonds");
   for (std::size_t k = 0; k < o.factor.size(); ++k)
     if (!std::isfinite(o.factor[k]) || !(o.factor[k] > 0))
-      detail::fail("quasi_static_fracture: strength factor[", k, "] = ", o.factor[k], " must be finite and > 0");
+      detail::refuse("quasi_static_fracture: strength factor[", k, "] = ", o.factor[k], " must be finite and > 0");
   const index n = p.size();
   if (!b.adjacency_valid(n)) b.build_adjacency(n);
   index in_a = 0, in_b = 0;
@@ -477,7 +477,7 @@ quasi_static_fracture_result quasi_static_fracture(const diametral_compression<S
                                                    const quasi_static_fracture_options& o, Solver& solver,
                                                    std::vector<char>* broken = nullptr) {
   if (test.sprung())
-    detail::fail("quasi_static_fracture: the platens must be rigid (platens = rigid), not sprung: the path moves "
+    detail::refuse("quasi_static_fracture: the platens must be rigid (platens = rigid), not sprung: the path moves "
                  "prescribed particles");
   using law = typename diametral_compression<Sp>::law;
   const particles<Sp> p = test.reference_particles();
