@@ -3,7 +3,9 @@
 #include <beamdem/packing/stats.hpp>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -218,4 +220,51 @@ TEST_CASE("compress, then deflate: same fraction, no cavity a particle fits in",
   pack_options<double> jam;  // a compression beyond jamming names compress_phi, not the target
   jam.compress_phi = 0.93;
   CHECK_THROWS_WITH(pack(disc<double>(30.0), sizes, jam), Catch::Contains("compress_phi = 0.93 is not reachable"));
+}
+
+TEST_CASE("the progress hook: stages in order, fraction and clock non-decreasing, the report's phi at the end",
+          "[pack][progress]") {
+  const radius_distribution<double> sizes(1.0, 0.3);
+  const disc<double> body(30.0, 0.2);
+  for (const double compress : {0.0, 0.83}) {
+    pack_options<double> o;
+    o.seed = 11;
+    o.compress_phi = compress;
+    pack_report<double> quiet_rep, rep;
+    const auto quiet = pack(body, sizes, o, &quiet_rep);
+    std::vector<pack_progress> calls;
+    o.progress = [&](const pack_progress& pp) { calls.push_back(pp); };
+    o.progress_seconds = 0;  // every 16 iterations
+    const auto p = pack(body, sizes, o, &rep);
+    INFO("compress_phi " << compress << ", " << calls.size() << " calls, " << rep.stages << " stages");
+    REQUIRE(calls.size() >= 3);
+    for (std::size_t k = 1; k < calls.size(); ++k) {
+      CHECK(calls[k].stage >= calls[k - 1].stage);
+      CHECK(calls[k].seconds >= calls[k - 1].seconds);
+      CHECK(calls[k].fraction >= calls[k - 1].fraction);
+      CHECK(calls[k].iterations >= calls[k - 1].iterations);
+      CHECK((calls[k].final_stage || !calls[k - 1].final_stage));
+    }
+    CHECK(calls.front().stage == 1);
+    CHECK(calls.front().fraction < 0.1);
+    for (std::size_t k = 0; k + 1 < calls.size(); ++k) {
+      CHECK(!calls[k].done);
+      CHECK(calls[k].fraction < 1);
+      CHECK(calls[k].phi_goal == Approx(compress > 0 ? compress : default_target_phi<2>));
+    }
+    const pack_progress& last = calls.back();
+    CHECK(last.done);
+    CHECK(last.fraction == 1);
+    CHECK(last.stage == rep.stages);
+    CHECK(last.phi == rep.phi);  // bit for bit: the same sum
+    CHECK(last.phi_goal == Approx(default_target_phi<2>));
+    CHECK(last.iterations == rep.iterations);
+    CHECK(std::count_if(calls.begin(), calls.end(), [](const pack_progress& c) { return c.final_stage; }) >= 2);
+    // the hook changes nothing in the packing
+    REQUIRE(p.size() == quiet.size());
+    CHECK((p.x.array() == quiet.x.array()).all());
+    CHECK((p.radius == quiet.radius).all());
+    CHECK(rep.iterations == quiet_rep.iterations);
+    CHECK(rep.phi == quiet_rep.phi);
+  }
 }

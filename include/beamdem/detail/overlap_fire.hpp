@@ -210,8 +210,13 @@ protected:
 
   enum class outcome { converged, stalled, budget };
 
-  // FIRE down to max overlap <= tol (m).
+  // FIRE down to max overlap <= tol (m); tick() is called every 16 iterations, with the
+  // sums of the current forces in tot_ (pack()'s progress; an empty tick costs nothing).
   outcome relax(double tol, long budget) {
+    return relax(tol, budget, [] {});
+  }
+  template <class Tick>
+  outcome relax(double tol, long budget, Tick&& tick) {
     alpha_ = 0.1;
     dt_ = 0.1;
     dt_prev_ = S(dt_);
@@ -224,6 +229,7 @@ protected:
       forces();
       if (tot_.max_ov <= tol) return outcome::converged;
       if (it >= budget || iterations_ >= opt_.max_iterations) return outcome::budget;
+      if (it % 16 == 0) tick();
       if (it % window == 0) {
         // jammed: the energy has a positive minimum; unjammed systems keep losing energy
         slow = (e_window > 0 && tot_.E > 0.98 * e_window) ? slow + 1 : 0;

@@ -83,7 +83,7 @@ public:
       : base(dom, opt), sizes_(sizes) {}
 
   particles<Sp> run(pack_report<S>* report) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = t0_ = last_call_ = std::chrono::steady_clock::now();
     const double phi = opt_.target_phi > S(0) ? double(opt_.target_phi) : default_target_phi<D>;
     if (!(phi > 0 && phi < 1)) fail("pack: target phi = ", phi, " must lie in (0, 1)");
     require_positive("pack density rho", opt_.density);
@@ -101,11 +101,23 @@ public:
     particles<Sp> p;
     p.resize(n_);
     for (index i = 0; i < n_; ++i) p.set(i, x_.col(i), r_[i], opt_.density, opt_.group);
+    double vol = 0;
+    if (report || opt_.progress)
+      for (index i = 0; i < n_; ++i) vol += volume_of(r_[i]);
+    if (opt_.progress) {  // the last call: what the report will say
+      pack_progress pp = progress_;
+      pp.final_stage = true;
+      pp.done = true;
+      pp.phi = double(S(vol / double(dom_.volume())));
+      pp.phi_goal = phi;
+      pp.iterations = iterations_;
+      pp.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      pp.fraction = 1;
+      opt_.progress(pp);
+    }
     if (report) {
       final_overlaps(*report);
       report->particles = n_;
-      double vol = 0;
-      for (index i = 0; i < n_; ++i) vol += volume_of(r_[i]);
       report->phi = S(vol / double(dom_.volume()));
       report->iterations = iterations_;
       report->stages = stages_;
@@ -190,6 +202,34 @@ private:
 
   double phi_now(double phi) const { return phi * std::pow(double(s_), D); }
 
+  // pack_progress of the stage running (fields other than the overlap and the clock set
+  // by relax_all), passed on when progress_seconds have passed since the last call.
+  void report_progress() {
+    if (!opt_.progress) return;
+    const double d_mean = 2 * double(rmean_);
+    if (progress_.final_stage && !(overlap_start_ > 0))  // the first tick of the stage: its start
+      overlap_start_ = std::max(tot_.max_ov / d_mean, progress_.overlap_goal);
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_call_).count() < opt_.progress_seconds) return;
+    last_call_ = now;
+    pack_progress& pp = progress_;
+    pp.overlap = tot_.max_ov / d_mean;
+    pp.iterations = iterations_;
+    pp.seconds = std::chrono::duration<double>(now - t0_).count();
+    double f;
+    if (!pp.final_stage) {
+      f = pp.phi_goal > phi_start_ ? (pp.phi - phi_start_) / (pp.phi_goal - phi_start_) : 0.0;
+      f = pack_progress::growth_share * std::clamp(f, 0.0, 1.0);
+    } else {
+      const double span = std::log(overlap_start_ / pp.overlap_goal);
+      const double got = pp.overlap > 0 ? std::log(overlap_start_ / pp.overlap) : span;
+      f = span > 0 ? std::clamp(got / span, 0.0, 1.0) : 1.0;
+      f = pack_progress::growth_share + (1 - pack_progress::growth_share) * f;
+    }
+    pp.fraction = std::max(pp.fraction, std::min(f, 0.999));  // 1 only when done
+    opt_.progress(pp);
+  }
+
   void relax_all(double phi) {
     const double d_mean = 2 * double(rmean_);
     double eps = 0.02;
@@ -204,8 +244,17 @@ private:
       const bool last = s_ == S(1);
       const double tol = last ? double(opt_.overlap_tolerance) * d_mean : 0.01 * d_mean * double(s_);
       const long before = iterations_;
-      const outcome o = relax(tol, last ? opt_.max_iterations : 10000);
+      if (opt_.progress) {
+        progress_.stage = stages_;
+        progress_.final_stage = last;
+        progress_.phi = phi_now(phi);
+        progress_.phi_goal = phi;
+        progress_.overlap_goal = tol / d_mean;
+        if (stages_ == 1) phi_start_ = progress_.phi;
+      }
+      const outcome o = relax(tol, last ? opt_.max_iterations : 10000, [this] { report_progress(); });
       const long its = iterations_ - before;
+      report_progress();
       if (opt_.verbose)
         std::fprintf(stderr, "beamdem::pack: stage %d phi %.5f iterations %ld max overlap %.3g d energy %.3g builds %d\n",
                      stages_, phi_now(phi), its, tot_.max_ov / d_mean, tot_.E, builds_);
@@ -280,6 +329,9 @@ private:
 
   const radius_distribution<S>& sizes_;
   int stages_ = 0;
+  std::chrono::steady_clock::time_point t0_, last_call_;
+  pack_progress progress_;
+  double phi_start_ = 0, overlap_start_ = 0;
 };
 
 }  // namespace detail

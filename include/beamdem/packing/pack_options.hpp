@@ -8,6 +8,7 @@
 
 #include <concepts>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace beamdem {
@@ -28,6 +29,35 @@ public:
   double phi_reached;
 };
 
+/// What pack() tells pack_options::progress while it runs. The packing is a sequence of
+/// FIRE stages (packing/pack.hpp, step 3): growth stages, each at radii s R with s rising
+/// towards 1 by a step that adapts to the cost of the last stage, so their number is not
+/// known in advance, then one final stage at s = 1 that relaxes the largest overlap to
+/// overlap_tolerance. `fraction` is an estimate of the work done, defined as:
+///   - growth stages: growth_share x (phi - phi_start) / (phi_goal - phi_start), phi the
+///     fraction of the stage's radii, phi_start that of the first stage;
+///   - final stage: growth_share + (1 - growth_share) x log(overlap_start / overlap) /
+///     log(overlap_start / overlap_goal), on a log scale because FIRE divides the overlap
+///     by a roughly constant factor per iteration, never decreasing within the stage;
+///   - 1 at the last call (done), after the deflation and the projection into the body.
+/// growth_share = 0.7: the growth stages took 64 to 75 % of the time of 2D packings of
+/// 20,000 and 100,000 discs, straight and compressed to 0.835 (2026-12-22). The fraction is
+/// an estimate for a progress bar, not a measure: a stage that jams makes it stand still
+/// until pack() throws.
+struct pack_progress {
+  static constexpr double growth_share = 0.7;
+  int stage = 0;              ///< FIRE stages begun, from 1 (the last call: the final stage's)
+  bool final_stage = false;   ///< the stage at the full radii (s = 1)
+  bool done = false;          ///< the last call: pack() has finished; phi is pack_report::phi
+  double phi = 0;             ///< fraction of the current radii (with compress_phi: of the compressed ones)
+  double phi_goal = 0;        ///< compress_phi when compressing, else target_phi; done: target_phi
+  double overlap = 0;         ///< largest overlap (pair or wall) / mean diameter, now
+  double overlap_goal = 0;    ///< the stage's tolerance / mean diameter (final stage: overlap_tolerance)
+  long iterations = 0;        ///< FIRE iterations of the whole run so far
+  double seconds = 0;         ///< since pack() started
+  double fraction = 0;        ///< estimate of the work done, in [0, 1] and non-decreasing (see above)
+};
+
 template <std::floating_point S>
 struct pack_options {
   S target_phi = S(0);             ///< volume (3D) or area (2D) fraction; 0: default_target_phi<D>
@@ -44,6 +74,11 @@ struct pack_options {
   long max_iterations = 200000;    ///< FIRE iteration budget of the whole run
   index max_particles = 40'000'000;
   bool verbose = false;            ///< one line per stage on stderr
+  /// Called while packing (pack_progress): at most once per progress_seconds during the
+  /// FIRE stages (the clock is read every 16 iterations), and once at the end with done
+  /// set. Empty: not called, and pack() does no extra work.
+  std::function<void(const pack_progress&)> progress;
+  double progress_seconds = 0.5;   ///< least time between two progress calls (s); 0: every 16 iterations
 };
 
 template <std::floating_point S>
