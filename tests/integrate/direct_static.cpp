@@ -9,6 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <vector>
+
 using namespace beamdem;
 
 using test::chain;
@@ -202,4 +205,69 @@ TEST_CASE("direct_static: bad input and unreachable equilibria are errors", "[in
     o.max_iterations = 3;
     CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("after 3 Newton iterations"));
   }
+}
+
+TEMPLATE_TEST_CASE_SIG("direct_static: the progress hook sees each phase once, in order, and changes nothing",
+                       "[integrate][direct][progress]", ((int D), D), 2, 3) {
+  chain<D> quiet, watched;
+  const double P = quiet.tip_load();
+  quiet.load_tip(P, 1);
+  watched.load_tip(P, 1);
+  direct_static_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-6;
+  eigen_ldlt a, b;
+  const auto r0 = direct_static(quiet.s, quiet.b(), o, a);
+  std::vector<static_progress> calls;
+  o.progress = [&](const static_progress& e) { calls.push_back(e); };
+  const auto r1 = direct_static(watched.s, watched.b(), o, b);
+  // nothing changes with the hook: the same state bit for bit
+  CHECK((quiet.s.p.x.array() == watched.s.p.x.array()).all());
+  CHECK((quiet.s.p.q.array() == watched.s.p.q.array()).all());
+  CHECK(r0.iterations == r1.iterations);
+  CHECK(r0.residual == r1.residual);
+  CHECK(r0.factor_nonzeros == r1.factor_nonzeros);
+  // begin and end of each phase once, in the order they run; nothing between another's
+  const std::vector<static_phase> order{static_phase::assembly, static_phase::analysis, static_phase::factorisation,
+                                        static_phase::solve};
+  std::vector<static_phase> begun, ended;
+  for (std::size_t k = 0; k < calls.size(); ++k) {
+    const auto& e = calls[k];
+    INFO("call " << k << ": " << name_of(e.phase) << (e.done ? " end" : "") << ", fraction " << e.fraction);
+    if (k > 0 && calls[k - 1].phase == e.phase) {
+      CHECK(e.seconds >= calls[k - 1].seconds);
+      CHECK(e.fraction >= calls[k - 1].fraction);
+      CHECK(!calls[k - 1].done);
+    } else {
+      CHECK(!e.done);  // a phase starts with its begin
+      CHECK(e.fraction == 0);
+      begun.push_back(e.phase);
+    }
+    if (e.done) {
+      CHECK(e.fraction == 1);
+      ended.push_back(e.phase);
+    }
+    if (e.phase == static_phase::solve) CHECK(e.target == o.tolerance);
+  }
+  CHECK(begun == order);
+  CHECK(ended == order);
+  // the factorisation's estimate: eigen_ldlt analyses first, so it has one
+  const auto f = std::find_if(calls.begin(), calls.end(), [](const static_progress& e) {
+    return e.phase == static_phase::factorisation && !e.done;
+  });
+  REQUIRE(f != calls.end());
+  CHECK(f->eta >= 0);
+  // the solve reports each Newton iteration, with its residual
+  const auto solves = std::count_if(calls.begin(), calls.end(), [](const static_progress& e) {
+    return e.phase == static_phase::solve && !e.done && e.fraction > 0;
+  });
+  CHECK(solves >= r1.iterations);
+  CHECK(calls[calls.size() - 2].residual == r1.residual);
+  // on a held factor only the solve runs
+  calls.clear();
+  o.reuse_factor = true;
+  watched.load_tip(P, 1);  // twice the load
+  direct_static(watched.s, watched.b(), o, b);
+  REQUIRE(!calls.empty());
+  for (const auto& e : calls) CHECK(e.phase == static_phase::solve);
 }

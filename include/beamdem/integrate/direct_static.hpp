@@ -40,6 +40,7 @@
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/particles.hpp>
 #include <beamdem/core/space.hpp>
+#include <beamdem/integrate/direct_static_options.hpp>
 #include <beamdem/integrate/relax.hpp>
 #include <beamdem/laws/bond_law.hpp>
 #include <beamdem/solvers/linear_solver.hpp>
@@ -50,38 +51,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
 
 namespace beamdem {
-
-template <class S>
-struct direct_static_options {
-  S force_scale = S(1);    ///< N: the residual is compared with tolerance * force_scale
-  S tolerance = S(1e-8);   ///< relative residual at convergence
-  int max_iterations = 20; ///< Newton iterations (each one force evaluation and one solve)
-  double floating_stiffness = 1e-8;  ///< tie of a floating particle's dofs / mean diagonal of K
-  bool throw_if_not_converged = true;
-  /// With a backend that holds a factor (a second call with the same backend object):
-  /// iterate on that factor instead of assembling and factorising the tangent anew (modified
-  /// Newton from a tangent of an earlier, nearby state).
-  bool reuse_factor = false;
-};
-
-struct direct_static_result {
-  std::int64_t dofs = 0;         ///< free degrees of freedom
-  std::int64_t matrix_nonzeros = 0;  ///< lower triangle of K_ff
-  std::int64_t factor_nonzeros = 0;  ///< of the LDLT factor L
-  std::int64_t floating = 0;     ///< free particles in clusters no bond links to a prescribed one
-  int iterations = 0;            ///< Newton iterations taken
-  double residual = 0;           ///< final relative residual r / force_scale
-  bool converged = false;
-  bool stalled = false;          ///< stopped after three iterations without progress
-  bool reused = false;           ///< iterated on the backend's earlier factor (reuse_factor)
-  std::string solver;            ///< the backend's name
-  double assemble_seconds = 0, factor_seconds = 0, solve_seconds = 0;
-};
 
 namespace detail {
 
@@ -120,10 +95,12 @@ std::vector<std::int64_t> free_dofs(const particles<Sp>& p, std::int64_t& count)
 /// particles' current configuration, over the free dofs numbered by free_dofs(); the dofs
 /// of the particles flagged in `tied` get a diagonal spring of tie times the mean diagonal
 /// (of the translation or rotation dofs).
+/// `done`, if set, is called with the share of the bonds assembled after every 16,384.
 template <Space Sp, BondLaw Law>
 sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
                                          const std::vector<std::int64_t>& dof, std::int64_t n_free,
-                                         const std::vector<char>& tied = {}, double tie = 0) {
+                                         const std::vector<char>& tied = {}, double tie = 0,
+                                         const std::function<void(double)>& done = {}) {
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
   constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A, E = 2 * B, O = Sp::orientation_dim;
@@ -136,52 +113,57 @@ sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
   Eigen::Matrix<double, E, 1> gp, gm;
   double diagonal[2] = {0, 0};  // rotation, translation dofs (their units differ)
   std::int64_t count[2] = {0, 0};
-  for (index k = 0; k < b.size(); ++k) {
-    const auto& st = b.state[static_cast<std::size_t>(k)];
-    if (st.broken) continue;
-    const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
-    const vector x0[2] = {p.x.col(ends[0]), p.x.col(ends[1])};
-    const coeffs q0[2] = {p.q.col(ends[0]), p.q.col(ends[1])};
-    const S hx = step * (x0[1] - x0[0]).norm(), hr = step;
-    auto loads = [&](const vector* x, const coeffs* q, Eigen::Matrix<double, E, 1>& g) {
-      const bond_load<Sp> l = Law::evaluate(st, x[0], x[1], q[0], q[1]);
-      g.template segment<D>(0) = (-l.f).template cast<double>();
-      g.template segment<A>(D) = l.mi.template cast<double>();
-      g.template segment<D>(B) = l.f.template cast<double>();
-      g.template segment<A>(B + D) = l.mj.template cast<double>();
-    };
-    for (int c = 0; c < E; ++c) {
-      const int e = c / B, m = c % B;
-      vector x[2] = {x0[0], x0[1]};
-      coeffs q[2] = {q0[0], q0[1]};
-      S h;
-      if (m < D) {
-        h = hx;
-        x[e](m) += h;
-        loads(x, q, gp);
-        x[e](m) -= 2 * h;
-        loads(x, q, gm);
-      } else {
-        h = hr;
-        angular th = angular::Zero();
-        th(m - D) = h;
-        q[e] = detail::turned<Sp>(q0[e], th);
-        loads(x, q, gp);
-        q[e] = detail::turned<Sp>(q0[e], angular(-th));
-        loads(x, q, gm);
+  constexpr index chunk = 16384;  // bonds between two calls of done
+  for (index k0 = 0; k0 < b.size(); k0 += chunk) {
+    const index k1 = std::min<index>(b.size(), k0 + chunk);
+    for (index k = k0; k < k1; ++k) {
+      const auto& st = b.state[static_cast<std::size_t>(k)];
+      if (st.broken) continue;
+      const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
+      const vector x0[2] = {p.x.col(ends[0]), p.x.col(ends[1])};
+      const coeffs q0[2] = {p.q.col(ends[0]), p.q.col(ends[1])};
+      const S hx = step * (x0[1] - x0[0]).norm(), hr = step;
+      auto loads = [&](const vector* x, const coeffs* q, Eigen::Matrix<double, E, 1>& g) {
+        const bond_load<Sp> l = Law::evaluate(st, x[0], x[1], q[0], q[1]);
+        g.template segment<D>(0) = (-l.f).template cast<double>();
+        g.template segment<A>(D) = l.mi.template cast<double>();
+        g.template segment<D>(B) = l.f.template cast<double>();
+        g.template segment<A>(B + D) = l.mj.template cast<double>();
+      };
+      for (int c = 0; c < E; ++c) {
+        const int e = c / B, m = c % B;
+        vector x[2] = {x0[0], x0[1]};
+        coeffs q[2] = {q0[0], q0[1]};
+        S h;
+        if (m < D) {
+          h = hx;
+          x[e](m) += h;
+          loads(x, q, gp);
+          x[e](m) -= 2 * h;
+          loads(x, q, gm);
+        } else {
+          h = hr;
+          angular th = angular::Zero();
+          th(m - D) = h;
+          q[e] = detail::turned<Sp>(q0[e], th);
+          loads(x, q, gp);
+          q[e] = detail::turned<Sp>(q0[e], angular(-th));
+          loads(x, q, gm);
+        }
+        K.col(c) = -(gp - gm) / (2 * double(h));
       }
-      K.col(c) = -(gp - gm) / (2 * double(h));
-    }
-    const Eigen::Matrix<double, E, E> Ks = 0.5 * (K + K.transpose());
-    for (int c = 0; c < E; ++c) {
-      const std::int64_t dc = dof[static_cast<std::size_t>(ends[c / B]) * B + c % B];
-      if (dc < 0) continue;
-      for (int r = 0; r < E; ++r) {
-        const std::int64_t dr = dof[static_cast<std::size_t>(ends[r / B]) * B + r % B];
-        if (dr >= dc) trip.emplace_back(dr, dc, Ks(r, c));
-        if (dr == dc) diagonal[r % B < D] += Ks(r, c), ++count[r % B < D];
+      const Eigen::Matrix<double, E, E> Ks = 0.5 * (K + K.transpose());
+      for (int c = 0; c < E; ++c) {
+        const std::int64_t dc = dof[static_cast<std::size_t>(ends[c / B]) * B + c % B];
+        if (dc < 0) continue;
+        for (int r = 0; r < E; ++r) {
+          const std::int64_t dr = dof[static_cast<std::size_t>(ends[r / B]) * B + r % B];
+          if (dr >= dc) trip.emplace_back(dr, dc, Ks(r, c));
+          if (dr == dc) diagonal[r % B < D] += Ks(r, c), ++count[r % B < D];
+        }
       }
     }
+    if (done) done(double(k1) / double(b.size()));
   }
   if (!tied.empty()) {
     const double spring[2] = {tie * diagonal[0] / double(std::max<std::int64_t>(count[0], 1)),
@@ -274,6 +256,44 @@ Eigen::MatrixXd rigid_body_modes(const particles<Sp>& p, const std::vector<std::
 }
 
 namespace detail {
+/// Calls of direct_static_options::progress for one phase: begin(), at(), end().
+class phase_reporter {
+public:
+  phase_reporter(const std::function<void(const static_progress&)>& f, static_phase p) : f_(f) {
+    if (!f_) return;
+    e_.phase = p;
+    t0_ = std::chrono::steady_clock::now();
+  }
+  void begin(double eta = -1, double target = 0) {
+    if (!f_) return;
+    e_.eta = eta;
+    e_.target = target;
+    f_(e_);
+  }
+  void at(double fraction, int iteration = 0, double residual = 0) {
+    if (!f_) return;
+    e_.fraction = std::max(e_.fraction, std::clamp(fraction, 0.0, 1.0));
+    e_.iteration = iteration;
+    e_.residual = residual;
+    e_.seconds = seconds_since(t0_);
+    e_.eta = -1;
+    f_(e_);
+  }
+  void end() {
+    if (!f_) return;
+    e_.done = true;
+    e_.fraction = 1;
+    e_.eta = 0;
+    e_.seconds = seconds_since(t0_);
+    f_(e_);
+  }
+
+private:
+  const std::function<void(const static_progress&)>& f_;
+  static_progress e_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
 /// The free dofs and the floating particles of a scene, as direct_static numbers them.
 struct static_dofs {
   std::vector<std::int64_t> dof;
@@ -312,12 +332,16 @@ direct_static_result factorize_tangent(Scene& s, const bonds<typename Scene::spa
   if (!(o.floating_stiffness > 0))
     detail::fail("direct_static: floating_stiffness = ", o.floating_stiffness, " must be > 0");
   auto t = std::chrono::steady_clock::now();
+  detail::phase_reporter assembly(o.progress, static_phase::assembly);
+  assembly.begin();
   const detail::static_dofs d = detail::number_static_dofs(s, b);
   direct_static_result out;
   out.dofs = d.count;
   out.floating = d.floating_count;
   const auto& dof = d.dof;
-  sparse_matrix K = bond_tangent(s.p, b, dof, d.count, d.floating, o.floating_stiffness);
+  std::function<void(double)> bonds_done;
+  if (o.progress) bonds_done = [&](double f) { assembly.at(f); };
+  sparse_matrix K = bond_tangent(s.p, b, dof, d.count, d.floating, o.floating_stiffness, bonds_done);
   {  // the effects' own stiffness (lower triangle over the free dofs)
     std::vector<Eigen::Triplet<double, std::int64_t>> trip;
     const auto add = [&](index i, int ci, index j, int cj, double k) {
@@ -332,8 +356,21 @@ direct_static_result factorize_tangent(Scene& s, const bonds<typename Scene::spa
     }
   }
   out.assemble_seconds = detail::seconds_since(t);
+  assembly.end();
   t = std::chrono::steady_clock::now();
+  if constexpr (requires { solver.analyse(K); }) {  // the ordering apart, where the backend offers it
+    detail::phase_reporter analysis(o.progress, static_phase::analysis);
+    analysis.begin();
+    solver.analyse(K);
+    analysis.end();
+  }
+  detail::phase_reporter factorisation(o.progress, static_phase::factorisation);
+  double eta = -1;
+  if constexpr (requires { { solver.factor_seconds_estimate() } -> std::convertible_to<double>; })
+    if (o.progress) eta = solver.factor_seconds_estimate();
+  factorisation.begin(eta);
   solver.factorize(K, rigid_body_modes(s.p, dof, d.count));
+  factorisation.end();
   out.factor_seconds = detail::seconds_since(t);
   const solver_report sr = solver.report();
   out.matrix_nonzeros = sr.matrix_nonzeros;
@@ -382,11 +419,20 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
   Eigen::VectorXd g(out.dofs), du;
   double best = std::numeric_limits<double>::infinity();
   int idle = 0;
+  detail::phase_reporter solving(o.progress, static_phase::solve);
+  solving.begin(-1, double(o.tolerance));
+  double r_first = -1;
   for (;;) {
     s.compute_forces();
     out.residual = double(residual_force(s) / o.force_scale);
     if (!std::isfinite(out.residual))
       detail::fail("direct_static: non-finite residual after ", out.iterations, " iterations");
+    if (o.progress) {
+      if (r_first < 0) r_first = out.residual;
+      const double span = std::log(r_first / double(o.tolerance));
+      solving.at(span > 0 && out.residual > 0 ? std::log(r_first / out.residual) / span : 1.0, out.iterations,
+                 out.residual);
+    }
     if (out.residual <= double(o.tolerance)) {
       out.converged = true;
       break;
@@ -423,6 +469,7 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
     out.solve_seconds += secs(t, now());
     ++out.iterations;
   }
+  solving.end();
   if (!out.converged && o.throw_if_not_converged)
     detail::fail("direct_static: relative residual ", out.residual, " above the tolerance ", o.tolerance, " after ",
                  out.iterations, " Newton iterations",

@@ -16,6 +16,9 @@
 //   - `l.report()` returns a solver_report: the backend's name, the factor's nonzeros (or
 //     the preconditioner's operator complexity for multigrid), iterations of the last solve
 //     and the time of each phase.
+// Optional, for progress reports (direct_static_options::progress): `l.analyse(K)` runs
+// the symbolic analysis alone (factorize then skips it for a matrix of that pattern), and
+// `l.factor_seconds_estimate()` predicts the time of the next factorisation (< 0: none).
 // The backends:
 //   - eigen_ldlt (here): Eigen's SimplicialLDLT with AMD ordering; no dependency beyond
 //     Eigen, the default build's backend. Memory and time grow with the fill of a column-
@@ -97,8 +100,36 @@ void analyse_and_factorize(F& f, const sparse_matrix& K, sparse_matrix& pattern,
 /// The default backend: Eigen's simplicial LDL^T with an AMD ordering.
 class eigen_ldlt {
 public:
+  /// Rate of the factorisation, in multiply-adds sum_k c_k^2 (c_k the nonzeros of column k
+  /// of L below the diagonal) per second, that factor_seconds_estimate() assumes until this
+  /// object has timed one of its own: the tangents of diametral tests of 20,000 and
+  /// 100,000 discs (2D) and 20,000 spheres (3D; 250 s) factorised at 1.2 to 1.8e9 on one
+  /// core of the 2026-12-22 test machine, so a first estimate is within about 1.5 times
+  /// there, and off by the ratio of another machine's speed elsewhere.
+  static constexpr double default_rate = 1.2e9;
+
+  /// The AMD ordering and the symbolic factorisation of K's pattern (done again only when
+  /// the pattern changes); then factor_seconds_estimate() predicts the factorisation.
+  void analyse(const sparse_matrix& K) {
+    if (analysed_ && detail::same_pattern(K, pattern_)) return;
+    const auto t = std::chrono::steady_clock::now();
+    ldlt_.analyzePattern(K);
+    pattern_ = K;
+    analysed_ = true;
+    r_.analyse_seconds += detail::seconds_since(t);
+    flops_ = ldlt_.predicted_flops();
+  }
+  /// Seconds the next factorisation should take: the multiply-adds of the analysed pattern
+  /// over the rate this object last measured (default_rate before its first); < 0 before
+  /// any analysis.
+  double factor_seconds_estimate() const { return analysed_ ? flops_ / rate_ : -1.0; }
+
   void factorize(const sparse_matrix& K, const Eigen::MatrixXd& /*Z, unused by a direct solver*/ = {}) {
+    analyse(K);
+    const double f0 = r_.factor_seconds;
     detail::analyse_and_factorize(ldlt_, K, pattern_, analysed_, r_);
+    const double took = r_.factor_seconds - f0;
+    if (took > 0.1 && flops_ > 0) rate_ = flops_ / took;  // shorter ones time the clock, not the kernel
     if (ldlt_.info() != Eigen::Success)
       detail::fail("eigen_ldlt: the factorisation of the ", K.rows(), "-dof matrix failed (info ", int(ldlt_.info()),
                    "): a zero pivot, singular stiffness (a mechanism, or a floating cluster left untied)");
@@ -118,9 +149,23 @@ public:
   solver_report report() const { return r_; }
 
 private:
-  Eigen::SimplicialLDLT<sparse_matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  // Eigen's LDL^T, with the column counts its symbolic analysis leaves in the factor's
+  // column pointers (before the numeric factorisation, which matrixL() would require)
+  struct ldlt_type : Eigen::SimplicialLDLT<sparse_matrix, Eigen::Lower, Eigen::AMDOrdering<int>> {
+    double predicted_flops() const {
+      const auto* Lp = this->m_matrix.outerIndexPtr();
+      double f = 0;
+      for (Eigen::Index k = 0; k < this->m_matrix.outerSize(); ++k) {
+        const double c = double(Lp[k + 1] - Lp[k]);
+        f += c * c;
+      }
+      return f;
+    }
+  };
+  ldlt_type ldlt_;
   sparse_matrix pattern_;
   bool analysed_ = false;
+  double flops_ = 0, rate_ = default_rate;
   solver_report r_;
 };
 static_assert(LinearSolver<eigen_ldlt>);
