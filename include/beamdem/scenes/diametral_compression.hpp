@@ -134,6 +134,7 @@ public:
     po.compress_phi = S(o.compress_phi);
     po.seed = o.seed;
     po.density = S(o.density);
+    po.progress = o.pack_progress;
     if (o.surface_correction && o.lambda > 0 && !o.carve_hole)
       detail::refuse("diametral_compression: surface_correction needs a drilled hole (carve_hole = true): a hole "
                    "packed against its wall (lambda = ", o.lambda, ") cut no bonds to restore");
@@ -307,6 +308,7 @@ private:
     auto& dg = s.template get<driven_groups<Sp>>();
     direct_static_options<S> dso;
     dso.throw_if_not_converged = false;
+    dso.progress = o_.solve_progress;
     double target = o_.tolerance / 100, res = r0;  // Newton is cheap past the factorisation
     long iterations = 0;
     const auto& bonds = s.template get<bond_forces<law>>().b;

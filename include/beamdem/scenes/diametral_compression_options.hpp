@@ -4,12 +4,14 @@
 #pragma once
 
 #include <beamdem/core/error.hpp>
+#include <beamdem/integrate/direct_static_options.hpp>
 #include <beamdem/packing/bond_network.hpp>
 #include <beamdem/packing/pack_options.hpp>
 #include <beamdem/packing/sizes.hpp>
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <numbers>
 
 namespace beamdem {
@@ -66,6 +68,11 @@ struct diametral_compression_options {
   /// memory estimate counts the tangent and the multigrid hierarchy, O(N), not a factor.
   bool factor_free = false;
   std::uint64_t seed = 1;
+  /// Progress of the packing (pack_options::progress: stage, phi against its goal, an
+  /// estimated fraction) and of the direct path's phases (direct_static_options::progress:
+  /// assembly, analysis, factorisation, each Newton pass's solve). Empty: none, at no cost.
+  std::function<void(const beamdem::pack_progress&)> pack_progress;
+  std::function<void(const beamdem::static_progress&)> solve_progress;
 };
 
 /// The state of the solved test.
