@@ -104,9 +104,10 @@ public:
   /// of L below the diagonal) per second, that factor_seconds_estimate() assumes until this
   /// object has timed one of its own: the tangents of diametral tests of 20,000 and
   /// 100,000 discs (2D) and 20,000 spheres (3D; 250 s) factorised at 1.2 to 1.8e9 on one
-  /// core of the 2026-12-22 test machine, so a first estimate is within about 1.5 times
-  /// there, and off by the ratio of another machine's speed elsewhere.
-  static constexpr double default_rate = 1.2e9;
+  /// core of the 2026-12-22 test machine while a build shared its two cores, and 100,000
+  /// discs at 2.7e9 on its own, so a first estimate is within a factor of 2 there, and off
+  /// by the ratio of another machine's speed elsewhere.
+  static constexpr double default_rate = 2e9;
 
   /// The AMD ordering and the symbolic factorisation of K's pattern (done again only when
   /// the pattern changes); then factor_seconds_estimate() predicts the factorisation.
