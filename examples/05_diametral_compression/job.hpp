@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -156,6 +157,129 @@ private:
   std::condition_variable cv_;
   bool stop_ = false;
   std::thread worker_;
+};
+
+/// A progress_bar redrawn every second by a thread of its own while the caller is blocked
+/// in a step that reports nothing while it runs (the factorisation): at elapsed / estimate,
+/// at most 99 %, when the step has an estimate of its time, else at 0 with the elapsed
+/// time alone. The caller draws the end after stop().
+class bar_ticker {
+public:
+  bar_ticker(progress_bar& bar, double estimate, std::string extra)
+      : bar_(bar), estimate_(estimate), extra_(std::move(extra)), t0_(clock_type::now()) {
+    worker_ = std::thread([this] {
+      std::unique_lock<std::mutex> lk(m_);
+      do {
+        const double t = seconds_since(t0_);
+        bar_.update(estimate_ > 0 ? std::min(t / estimate_, 0.99) : 0.0, t, extra_);
+      } while (!cv_.wait_for(lk, std::chrono::seconds(1), [this] { return stop_; }));
+    });
+  }
+  bar_ticker(const bar_ticker&) = delete;
+  bar_ticker& operator=(const bar_ticker&) = delete;
+  ~bar_ticker() { stop(); }
+  void stop() {
+    if (!worker_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      stop_ = true;
+    }
+    cv_.notify_one();
+    worker_.join();
+  }
+
+private:
+  progress_bar& bar_;
+  double estimate_;
+  std::string extra_;
+  clock_type::time_point t0_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread worker_;
+};
+
+/// The packing's progress (pack_options::progress) as a bar, "packing" with phi against
+/// the fraction the stages grow to and the stage's largest overlap against its tolerance,
+/// then the elapsed time of the bonding that follows (stage_ticker) until end().
+class pack_display {
+public:
+  void operator()(const bd::pack_progress& e) {
+    if (!progress_shown()) return;
+    if (!bar_) {  // the first call, or the next attempt after a packing that jammed
+      ticker_.reset();
+      bar_.emplace("packing");
+    }
+    char extra[128];
+    std::snprintf(extra, sizeof extra, "phi %.3f -> %.3f, stage %d%s, overlap %.1e -> %.0e", e.phi, e.phi_goal,
+                  e.stage, e.final_stage ? " (final)" : "", e.overlap, e.overlap_goal);
+    bar_->update(e.fraction, e.seconds, e.done ? detail_done(e) : std::string(extra));
+    if (e.done) {
+      finish();
+      ticker_.emplace("bonding");
+    }
+  }
+  /// Ends the bar in place (before a note is printed).
+  void finish() {
+    if (bar_) bar_->done();
+    bar_.reset();
+  }
+  void end() {
+    finish();
+    ticker_.reset();
+  }
+
+private:
+  static std::string detail_done(const bd::pack_progress& e) {
+    char s[96];
+    std::snprintf(s, sizeof s, "phi %.4f, %d stages, %ld iterations", e.phi, e.stage, e.iterations);
+    return s;
+  }
+  std::optional<progress_bar> bar_;
+  std::optional<stage_ticker> ticker_;
+};
+
+/// The direct solver's phases (direct_static_options::progress) as bars: "assembly" at the
+/// share of the bonds assembled, "analysis" (the ordering) and "factorisation" redrawn
+/// every second while Eigen works, the factorisation with the backend's estimate of its
+/// time as ETA where it gives one, then "solve" (one per Newton pass) with the residual
+/// against the pass's target.
+class solve_display {
+public:
+  void operator()(const bd::static_progress& e) {
+    if (!progress_shown()) return;
+    const bool blind = e.phase == bd::static_phase::analysis || e.phase == bd::static_phase::factorisation;
+    if (!bar_) {
+      bar_.emplace(bd::name_of(e.phase));
+      extra_.clear();
+      if (blind) {
+        if (e.eta >= 0) extra_ = "estimate " + std::to_string(std::lround(e.eta)) + " s";
+        ticker_.emplace(*bar_, e.eta, extra_);
+        return;
+      }
+    }
+    if (ticker_) ticker_.reset();  // joins its thread before this one draws
+    if (e.phase == bd::static_phase::solve && e.residual > 0) {  // from the first residual on
+      char extra[96];
+      std::snprintf(extra, sizeof extra, "residual %.2e (target %.0e), %d iterations", e.residual, e.target, e.iteration);
+      extra_ = extra;
+    }
+    // the end of a phase whose last report was at 100 % already: a second line only on a
+    // terminal, where it redraws in place
+    if (!(e.done && last_ >= 1 && !isatty(2))) bar_->update(e.fraction, e.seconds, extra_);
+    last_ = e.fraction;
+    if (e.done) {
+      bar_->done();
+      bar_.reset();
+      last_ = 0;
+    }
+  }
+
+private:
+  std::optional<progress_bar> bar_;
+  std::optional<bar_ticker> ticker_;
+  std::string extra_;
+  double last_ = 0;
 };
 
 /// Packs and bonds the test (presets::build) and prints what it built (scene.hpp).

@@ -130,7 +130,7 @@ const char* usage =
     "                   compression.md, \"Sprung platens\"); with --to-failure it needs\n"
     "                   --contacts\n"
     "  --progress       progress on stderr also when it is not a terminal (a line per\n"
-    "                   10 %, or per 10 s of packing); on a terminal it is always drawn\n"
+    "                   10 %, or per 10 s of bonding); on a terminal it is always drawn\n"
     "  --help";
 
 /// The preset of --dim, --lambda and --full with the options that shape the packing, the

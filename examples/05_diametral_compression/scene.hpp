@@ -15,8 +15,17 @@ std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::
               o.lambda, o.E_mu, o.r_mu);
   std::unique_ptr<bd::diametral_compression<Sp>> test;
   {
-    stage_ticker tick("packing and bonding");
-    test = bd::presets::build<Sp>(a.plan, &rep, [](const std::string& n) { std::fprintf(stderr, "%s\n", n.c_str()); });
+    // the bars hold their state in shared objects: the test keeps a copy of its options
+    auto packing = std::make_shared<pack_display>();
+    auto solving = std::make_shared<solve_display>();
+    bd::presets::plan pl = a.plan;
+    pl.p.options.pack_progress = [packing](const bd::pack_progress& e) { (*packing)(e); };
+    pl.p.options.solve_progress = [solving](const bd::static_progress& e) { (*solving)(e); };
+    test = bd::presets::build<Sp>(pl, &rep, [&](const std::string& n) {
+      packing->finish();
+      std::fprintf(stderr, "%s\n", n.c_str());
+    });
+    packing->end();
   }
   const auto& p = test->get_scene().p;
   std::printf("  packing      %d particles (mean diameter %.4g m), %d bonds, Z = %.3f, phi = %.4f, %.1f s\n", p.size(),
@@ -39,7 +48,9 @@ bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, cons
   const auto& o = test.options();
   progress_bar bar("relaxing");
   std::fflush(stdout);
+  const bool direct = o.solver == bd::diametral_compression_options::solver_kind::direct;
   const auto show = [&](const bd::relax_progress& pr) {
+    if (direct) return;  // the direct path's phases have their own bars (solve_display)
     char extra[96];
     std::snprintf(extra, sizeof extra, "residual %.2e (target %.0e), %ld steps", pr.residual, o.tolerance, pr.steps);
     bar.update(pr.fraction, pr.seconds, extra);
@@ -59,7 +70,6 @@ bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, cons
     res = test.solve(show);
   }
   bar.done();
-  const bool direct = o.solver == bd::diametral_compression_options::solver_kind::direct;
   std::printf("  equilibrium  F = %.6g N, |F_left + F_right| / F = %.2e, residual / F = %.2e, %ld %s, %.1f s\n", res.F,
               res.balance, res.residual, res.steps, direct ? "Newton iterations" : "FIRE steps", res.seconds);
   if (direct) {
