@@ -4,6 +4,7 @@
 #pragma once
 
 #include <beamdem/core/error.hpp>
+#include <beamdem/integrate/direct_static_options.hpp>
 #include <beamdem/packing/bond_network.hpp>
 #include <beamdem/packing/pack_options.hpp>
 #include <beamdem/packing/sizes.hpp>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <functional>
 #include <numbers>
 
 namespace beamdem {
@@ -77,6 +79,11 @@ struct diametral_compression_options {
   /// Save the packing (and the bonds of the particles it bonds) to this file, for
   /// packing_file; empty: none.
   std::string save_packing_file;
+  /// Progress of the packing (pack_options::progress: stage, phi against its goal, an
+  /// estimated fraction) and of the direct path's phases (direct_static_options::progress:
+  /// assembly, analysis, factorisation, each Newton pass's solve). Empty: none, at no cost.
+  std::function<void(const beamdem::pack_progress&)> pack_progress;
+  std::function<void(const beamdem::static_progress&)> solve_progress;
 };
 
 /// The state of the solved test.
