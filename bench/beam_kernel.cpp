@@ -82,10 +82,10 @@ void kernel_part(benchmark::State& st, int threads) {
     benchmark::ClobberMemory();
   }
   const double s_ = sizeof(S);
-  const double bytes = Part == 0 ? sizeof(typename tr::state) + 2.0 * sizeof(beamdem::index) + sizeof(bond_load<Sp>) +
+  const double bytes = Part == 0 ? sizeof(typename tr::state) + 2.0 * sizeof(beamdem::index_t) + sizeof(bond_load<Sp>) +
                                        (tr::D + tr::O) * s_ * np / nb
-                                 : sizeof(bond_load<Sp>) + 2.0 * sizeof(beamdem::index) +
-                                       (sizeof(beamdem::index) + 2 * (tr::D + tr::A) * s_) * np / nb;
+                                 : sizeof(bond_load<Sp>) + 2.0 * sizeof(beamdem::index_t) +
+                                       (sizeof(beamdem::index_t) + 2 * (tr::D + tr::A) * s_) * np / nb;
   bb::report(st, nb, np, bytes, threads);
 }
 

@@ -56,8 +56,8 @@ struct lattice {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     const int nz = D == 3 ? n : 1;
-    p.resize(static_cast<index>(n) * n * nz);
-    auto site = [&](int ix, int iy, int iz) { return static_cast<index>((static_cast<std::int64_t>(iz) * n + iy) * n + ix); };
+    p.resize(static_cast<index_t>(n) * n * nz);
+    auto site = [&](int ix, int iy, int iz) { return static_cast<index_t>((static_cast<std::int64_t>(iz) * n + iy) * n + ix); };
     for (int iz = 0; iz < nz; ++iz)
       for (int iy = 0; iy < n; ++iy)
         for (int ix = 0; ix < n; ++ix) {
@@ -95,7 +95,7 @@ struct lattice {
   static void perturb(particles<Sp>& p, double h, double eps, unsigned seed) {
     std::mt19937_64 gen(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (index i = 0; i < p.size(); ++i) {
+    for (index_t i = 0; i < p.size(); ++i) {
       for (int d = 0; d < D; ++d) p.x(d, i) += static_cast<S>(eps * h * u(gen));
       if constexpr (D == 2) {
         p.q(0, i) += static_cast<S>(eps * u(gen));
@@ -158,9 +158,9 @@ struct traffic {
   using state = typename cohesive_beam<Sp>::state;
 
   static constexpr double per_bond_kernel() {
-    return sizeof(state) + 2.0 * sizeof(index) + 2.0 * sizeof(bond_load<Sp>) + 2.0 * sizeof(index);
+    return sizeof(state) + 2.0 * sizeof(index_t) + 2.0 * sizeof(bond_load<Sp>) + 2.0 * sizeof(index_t);
   }
-  static constexpr double per_particle_kernel() { return (D + O) * s + sizeof(index) + 2 * (D + A) * s; }
+  static constexpr double per_particle_kernel() { return (D + O) * s + sizeof(index_t) + 2 * (D + A) * s; }
 
   /// Kernel (bond loop + gather).
   static double kernel(double bonds, double parts) {

@@ -36,13 +36,13 @@ void float_energy(benchmark::State& st) {
           if constexpr (D == 3) x(2) = float(h * k);
           p.add(x, float(0.45 * h), 1500.f);
         }
-    for (beamdem::index a = 0; a < p.size(); ++a)
-      for (beamdem::index b = a + 1; b < p.size(); ++b)
+    for (beamdem::index_t a = 0; a < p.size(); ++a)
+      for (beamdem::index_t b = a + 1; b < p.size(); ++b)
         if ((p.x.col(b) - p.x.col(a)).template cast<double>().norm() < 1.5 * h) pairs.push_back({a, b});
     scene<Sp, bond_forces<law>> s{p, bond_forces<law>(law(2e9f, 0.5f))};
     s.template get<bond_forces<law>>().connect(s.p, pairs);
     const double L = side * h;
-    for (beamdem::index i = 0; i < s.p.size(); ++i) {
+    for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
       const double x = s.p.x(0, i) / L, y = s.p.x(1, i) / L;
       s.p.v(1, i) = float(0.05 * std::sin(std::numbers::pi * x));
       s.p.v(0, i) = float(0.03 * std::cos(std::numbers::pi * y));

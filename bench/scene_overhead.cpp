@@ -89,7 +89,7 @@ void hand_loop(particles<Sp>& p, bonds<Sp, law>& b) {
       load[k] = bond_load<Sp>{};
       return;
     }
-    const beamdem::index i = ends[k][0], j = ends[k][1];
+    const beamdem::index_t i = ends[k][0], j = ends[k][1];
     const auto d = law::deform(st, Eigen::Map<const vector>(x + 3 * i), Eigen::Map<const vector>(x + 3 * j),
                                Eigen::Map<const coeffs>(q + 4 * i), Eigen::Map<const coeffs>(q + 4 * j));
     load[k] = law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
@@ -108,8 +108,8 @@ void hand_loop(particles<Sp>& p, bonds<Sp, law>& b) {
       if (rest >> l & 1u) scalar(c * W + l);
   }
   for (std::int64_t k = batches * W; k < nb; ++k) scalar(k);
-  const beamdem::index* offset = b.offset.data();
-  const beamdem::index* entry = b.entry.data();
+  const beamdem::index_t* offset = b.offset.data();
+  const beamdem::index_t* entry = b.entry.data();
   double* f = p.f.data();
   double* t = p.t.data();
 #if defined(_OPENMP)
@@ -118,8 +118,8 @@ void hand_loop(particles<Sp>& p, bonds<Sp, law>& b) {
   for (std::int64_t i = 0; i < np; ++i) {
     vector fi = vector::Zero();
     angular ti = angular::Zero();
-    for (beamdem::index e = offset[i]; e < offset[i + 1]; ++e) {
-      const beamdem::index code = entry[e];
+    for (beamdem::index_t e = offset[i]; e < offset[i + 1]; ++e) {
+      const beamdem::index_t code = entry[e];
       const bond_load<Sp>& l = load[code >> 1];
       if (code & 1) {
         fi += l.f;

@@ -66,7 +66,7 @@ struct lattice_cluster {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const int nzz = Sp::dim == 3 ? nz : 1;
     p.resize(nx * ny * nzz);
-    beamdem::index k = 0;
+    beamdem::index_t k = 0;
     for (int iz = 0; iz < nzz; ++iz)
       for (int iy = 0; iy < ny; ++iy)
         for (int ix = 0; ix < nx; ++ix, ++k) {
@@ -76,8 +76,8 @@ struct lattice_cluster {
           p.set(k, x, static_cast<typename Sp::scalar>(R), static_cast<typename Sp::scalar>(rho));
         }
     const double cut = cut_over_h * h;
-    for (beamdem::index i = 0; i < p.size(); ++i)
-      for (beamdem::index j = i + 1; j < p.size(); ++j)
+    for (beamdem::index_t i = 0; i < p.size(); ++i)
+      for (beamdem::index_t j = i + 1; j < p.size(); ++j)
         if ((p.x.col(j) - p.x.col(i)).template cast<double>().norm() < cut) pairs.push_back({i, j});
   }
 };

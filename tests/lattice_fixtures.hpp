@@ -17,7 +17,7 @@ namespace beamdem::test {
 /// Strains the lattice affinely, x -> (I + eps) x, no rotations.
 template <class Sp>
 void strain(particles<Sp>& p, const Eigen::Matrix<double, Sp::dim, Sp::dim>& eps) {
-  for (beamdem::index i = 0; i < p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < p.size(); ++i) {
     const Eigen::Matrix<double, Sp::dim, 1> x = p.x.col(i).template cast<double>();
     p.x.col(i) = (x + eps * x).template cast<typename Sp::scalar>();
   }

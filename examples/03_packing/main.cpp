@@ -116,7 +116,7 @@ int run(const args& a, const Domain& body, double t0) {
   const double phi = bd::volume_fraction(p, body);
   const auto prof = bd::wall_profile(p, body, 0.25 * a.mean_diameter, 12);
   bool inside = true;
-  for (bd::index i = 0; i < p.size(); ++i) inside = inside && body.contains(p.x.col(i), p.radius(i));
+  for (bd::index_t i = 0; i < p.size(); ++i) inside = inside && body.contains(p.x.col(i), p.radius(i));
   int threads = 1;
 #ifdef _OPENMP
   threads = omp_get_max_threads();

@@ -33,7 +33,7 @@ std::vector<double> criterion_ratio(const bd::particles<Sp>& p, const BF& bf, co
     if (b.state[k].broken) continue;
     const double limit = double(crit.factor.empty() ? crit.sigma_f : crit.sigma_f * crit.factor[k]);
     if constexpr (BF::local_criterion) {
-      const bd::index i = b.ends[k][0], j = b.ends[k][1];
+      const bd::index_t i = b.ends[k][0], j = b.ends[k][1];
       const auto sb = ((bf.local_stress(i) + bf.local_stress(j)) / 2).eval();
       Eigen::Matrix<double, Sp::dim, 1> u = p.chord(i, j).template cast<double>();
       u /= u.norm();
@@ -207,7 +207,7 @@ void fracture_with(const args& a, const bd::diametral_compression<bd::space<D, d
   const auto& o = test.options();
   const auto p = test.reference_particles();
   double v = 0;
-  for (bd::index i = 0; i < p.size(); ++i) {
+  for (bd::index_t i = 0; i < p.size(); ++i) {
     const double r = p.radius(i);
     v += D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r * o.h;
   }

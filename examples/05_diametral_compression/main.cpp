@@ -23,9 +23,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 #include <exception>
 #include <string>
+
+#include <unistd.h>
 
 namespace {
 
@@ -124,14 +125,10 @@ const char* usage =
     "  --snapshots K    with --to-failure: a fracture.pvd snapshot (fracture_NNNNNN.vtp)\n"
     "                   every K points of the loading curve (2 points per wave transit;\n"
     "                   default 10), the first and the last state always; 0: none\n"
-    "  --checkpoint K   with --to-failure: write OUT/checkpoint.bmds (atomically) every K\n"
-    "                   points of the loading curve, to resume from (not with --contacts)\n"
-    "  --resume FILE    with --to-failure: continue from that checkpoint; the same options\n"
-    "                   (and the same tablet: packed again, or from --packing) are\n"
-    "                   needed, the run ends bit for bit as the run never stopped\n"
-    "  --packing FILE   read the packed tablet and its bonds from FILE (written by\n"
-    "                   --save-packing or examples/03_packing) instead of packing\n"
-    "  --save-packing FILE  write the packed tablet and its bonds to FILE\n"
+    "  --checkpoint K   with --to-failure: OUT/checkpoint.bmds every K points of the curve\n"
+    "  --resume FILE    continue --to-failure from that checkpoint, with the same options:\n"
+    "                   it ends bit for bit as the run never stopped (not with --contacts)\n"
+    "  --packing FILE   the packed tablet and its bonds from FILE (--save-packing FILE)\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
     "  --sprung-platens push the contact zones through springs as a uniform traction (the\n"

@@ -47,7 +47,7 @@ void bond_cells(bd::io::vtp_writer<Sp>& w, const bd::particles<Sp>& p, const bd:
       broken[k] = 1;
       continue;
     }
-    const bd::index i = b.ends[k][0], j = b.ends[k][1];
+    const bd::index_t i = b.ends[k][0], j = b.ends[k][1];
     const auto d = Law::deform_chord(st, p.chord(i, j), p.q.col(i), p.q.col(j));
     const auto l = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
     N[k] = double(st.k_n * d.delta);

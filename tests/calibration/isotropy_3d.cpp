@@ -19,7 +19,7 @@ using namespace beamdem;
 namespace cal = beamdem::calibration;
 
 TEST_CASE("tension along x, y, z gives the same E_M and nu_M", "[calibration][isotropy]") {
-  const beamdem::index n = test::scale() < 1 ? 3000 : 30000;
+  const beamdem::index_t n = test::scale() < 1 ? 3000 : 30000;
   const auto s = cal::make_sample<3>(cal::packing_description::reference(3), n, 2001);
   const double E_mu = 2.469e9, r_mu = 0.5;
   std::vector<double> E, nu;

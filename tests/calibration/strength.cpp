@@ -33,7 +33,7 @@ cal::sample<2> bundle(int k, int m) {
   for (int c = 0; c < k; ++c)
     for (int i = 0; i < m; ++i) {
       s.p.add(space<2, double>::vector(2 * R * i, 4 * R * c), R, 1000);
-      if (i > 0) s.pairs.push_back({beamdem::index(c * m + i - 1), beamdem::index(c * m + i)});
+      if (i > 0) s.pairs.push_back({beamdem::index_t(c * m + i - 1), beamdem::index_t(c * m + i)});
     }
   s.lo = space<2, double>::vector(-R, -2 * R);
   s.hi = space<2, double>::vector(2 * R * (m - 1) + R, 4 * R * (k - 1) + 2 * R);

@@ -50,7 +50,7 @@ namespace {
 void verify_on_independent_samples(const cal::table& t, double tolerance) {
   const cal::fit F = cal::fit_table(t);
   INFO(t.packing.str());
-  const beamdem::index n = test::scale() < 1 ? 2000 : t.particles;
+  const beamdem::index_t n = test::scale() < 1 ? 2000 : t.particles;
   const double tol = test::scale() < 1 ? 0.08 : 0.02;
   const double nu_mid = 0.5 * (F.nu_min + F.nu_max);
   std::vector<cal::sample<2>> samples;

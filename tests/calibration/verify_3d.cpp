@@ -44,7 +44,7 @@ TEST_CASE("calibrated beams reproduce E_M and nu_M on an independent 3D sample",
   const auto& t = cal::reference_table(3);
   REQUIRE(t.points.size() >= 9);
   const cal::fit F = cal::fit_table(t);
-  const beamdem::index n = test::scale() < 1 ? 4000 : t.particles;
+  const beamdem::index_t n = test::scale() < 1 ? 4000 : t.particles;
   const auto s = cal::make_sample<3>(t.packing, n, 1001);
   CHECK(s.phi == Approx(0.64).margin(0.002));
   CHECK(s.Z == Approx(7.5).margin(0.01));

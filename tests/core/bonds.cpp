@@ -1,9 +1,11 @@
 // Bond lists: a pair bonded twice (in either order) is refused with both bonds named,
-// since it would add the beam's stiffness again (core/bonds.hpp).
+// since it would add the beam's stiffness again (core/bonds.hpp); the index type lives beside POSIX index().
 #include "beam_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <strings.h>  // POSIX index(): beamdem's index type must not collide with it
 
 using namespace beamdem;
 
@@ -49,4 +51,12 @@ TEMPLATE_TEST_CASE_SIG("bonds: a repeated or reversed pair is refused, naming bo
     const double kn = 2e9 * sec.S / L0;
     CHECK(std::abs(double(s.p.f.col(0).dot(n)) - kn * delta) < 1e-3 * kn * delta);
   }
+}
+
+TEST_CASE("bonds: the index type does not collide with POSIX index() under using namespace beamdem", "[core][bonds]") {
+  // were the type still beamdem::index, this call would be ambiguous and not compile
+  const char* s = "beamdem";
+  CHECK(index(s, 'm') == s + 3);
+  const index_t i = 2;
+  CHECK(i == 2);
 }

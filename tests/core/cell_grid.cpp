@@ -28,11 +28,11 @@ TEMPLATE_TEST_CASE_SIG("cell_grid finds exactly the brute-force neighbours", "[c
         typename Sp::vector p;
         for (int d = 0; d < D; ++d) p(d) = S(u(g) * 1.4 - 0.2);  // some queries outside the box
         if (q == 0) p = x.col(3);
-        std::vector<beamdem::index> expect;
+        std::vector<beamdem::index_t> expect;
         for (int j = 0; j < n; ++j)
           if ((x.col(j) - p).squaredNorm() <= S(radius) * S(radius)) expect.push_back(j);
-        std::vector<beamdem::index> got = cg.within(p, S(radius));
-        std::vector<beamdem::index> order = got;
+        std::vector<beamdem::index_t> got = cg.within(p, S(radius));
+        std::vector<beamdem::index_t> order = got;
         std::sort(got.begin(), got.end());
         CHECK(got == expect);
         CHECK(cg.within(p, S(radius)) == order);  // same order every time
@@ -48,8 +48,8 @@ TEST_CASE("cell_grid order depends only on positions and cell size", "[cell_grid
       0, 0, 0, 0,   //
       0, 0, 0, 0;
   const cell_grid<Sp> cg(x, 0.5);
-  CHECK(cg.order() == std::vector<beamdem::index>{0, 2, 1, 3});  // cell (0) holds 0 and 2, by beamdem::index
-  CHECK(cg.within(Sp::vector(0.5, 0, 0), 0.6) == std::vector<beamdem::index>{0, 2, 1, 3});
+  CHECK(cg.order() == std::vector<beamdem::index_t>{0, 2, 1, 3});  // cell (0) holds 0 and 2, by beamdem::index
+  CHECK(cg.within(Sp::vector(0.5, 0, 0), 0.6) == std::vector<beamdem::index_t>{0, 2, 1, 3});
   const cell_grid<Sp> empty(cell_grid<Sp>::columns(3, 0), 1.0);
   CHECK(empty.within(Sp::vector::Zero(), 10).empty());
   CHECK_THROWS_AS(cell_grid<Sp>(x, 0.0), error);
@@ -61,5 +61,5 @@ TEST_CASE("cell_grid keeps memory bounded for sparse points", "[cell_grid]") {
   x << 0, 1e6, 0, 1e6, 0, 1e6;
   const cell_grid<Sp> cg(x, 1e-3);
   CHECK(cg.cell_count() <= 8 * 2 + 4096);
-  CHECK(cg.within(Sp::vector(1e6, 1e6, 1e6), 1.0) == std::vector<beamdem::index>{1});
+  CHECK(cg.within(Sp::vector(1e6, 1e6, 1e6), 1.0) == std::vector<beamdem::index_t>{1});
 }

@@ -20,7 +20,7 @@ std::pair<double, double> largest_loads(particles<Sp>& p, BF& bf) {
   scene<Sp, BF> s{p, bf};
   s.compute_forces();
   double f = 0, t = 0;
-  for (beamdem::index i = 0; i < p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < p.size(); ++i) {
     f = std::max(f, double(s.p.f.col(i).norm()));
     t = std::max(t, double(s.p.t.col(i).norm()));
   }
@@ -34,8 +34,8 @@ void move_rigidly(particles<Sp>& p, const particles<Sp>& ref, double angle_2d, c
   using S = typename Sp::scalar;
   constexpr int D = Sp::dim;
   Eigen::Matrix<double, D, 1> c = Eigen::Matrix<double, D, 1>::Zero();
-  for (beamdem::index i = 0; i < ref.size(); ++i) c += ref.x.col(i).template cast<double>() / double(ref.size());
-  for (beamdem::index i = 0; i < ref.size(); ++i) {
+  for (beamdem::index_t i = 0; i < ref.size(); ++i) c += ref.x.col(i).template cast<double>() / double(ref.size());
+  for (beamdem::index_t i = 0; i < ref.size(); ++i) {
     const Eigen::Matrix<double, D, 1> r = ref.x.col(i).template cast<double>() - c;
     if constexpr (D == 2) {
       // the angle as the particle will hold it (rounded to S), and the positions turned by
@@ -81,7 +81,7 @@ TEMPLATE_TEST_CASE_SIG("orientation: a rigid motion of many whole turns, or a sc
   for (auto& set : bonded_sets<Sp>()) {
     if constexpr (D == 3) {
       // reference orientations that are not the identity, so the frames r_i matter
-      for (beamdem::index i = 0; i < set.p.size(); ++i)
+      for (beamdem::index_t i = 0; i < set.p.size(); ++i)
         set.p.set_orientation(i, test::turned<Sp>(0.3 + 0.7 * i, Eigen::Vector3d(1, 2 - i, 0.5)));
     }
     bond_forces<typename Lw::template law<Sp>> bf(Lw::template make<Sp>());
@@ -109,7 +109,7 @@ TEMPLATE_TEST_CASE_SIG("orientation: a rigid motion of many whole turns, or a sc
         particles<Sp> moved = set.p;
         move_rigidly(moved, set.p, angle, Eigen::Quaterniond::Identity(), 1);
         // the stored angle is wrapped into (-pi, pi] and is the same rotation
-        for (beamdem::index i = 0; i < moved.size(); ++i) {
+        for (beamdem::index_t i = 0; i < moved.size(); ++i) {
           const double a = double(moved.q(0, i));
           CHECK(a > -std::numbers::pi - 1e-6);
           CHECK(a <= std::numbers::pi + 1e-6);
@@ -129,7 +129,7 @@ TEMPLATE_TEST_CASE_SIG("orientation: a rigid motion of many whole turns, or a sc
       for (double scale : {1.0, 2.0, 0.5, 1e-3}) {
         particles<Sp> moved = set.p;
         move_rigidly(moved, set.p, 0, R, scale);
-        for (beamdem::index i = 0; i < moved.size(); ++i) CHECK(std::abs(double(moved.q.col(i).norm()) - 1) < 4 * eps);
+        for (beamdem::index_t i = 0; i < moved.size(); ++i) CHECK(std::abs(double(moved.q.col(i).norm()) - 1) < 4 * eps);
         const auto [f, t] = largest_loads(moved, bf);
         INFO("bonds " << set.pairs.size() << ", quaternion scale " << scale << ": |f| " << f << " N (bound " << f_tol
                       << "), |t| " << t << " N m (bound " << t_tol << ")");
@@ -164,7 +164,7 @@ TEMPLATE_TEST_CASE_SIG("orientation: a zero or non-finite orientation is refused
   }
   CHECK_THROWS_WITH(p.set_orientation(4, particles<Sp>::identity()), Catch::Contains("particle index i = 4"));
   // the refused values left the stored orientations untouched
-  for (beamdem::index i = 1; i < p.size(); ++i) CHECK(p.q.col(i) == to_coeffs(particles<Sp>::identity()));
+  for (beamdem::index_t i = 1; i < p.size(); ++i) CHECK(p.q.col(i) == to_coeffs(particles<Sp>::identity()));
 }
 
 TEMPLATE_TEST_CASE("wrap_angle: exact to the argument's precision for any number of turns", "[core][orientation]", float,

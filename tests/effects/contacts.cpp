@@ -123,7 +123,7 @@ particles<Sp> gas(int nside, unsigned seed, double v0) {
   const double h = 2.3 * R0;
   particles<Sp> p;
   p.resize(nside * nside * nz);
-  beamdem::index k = 0;
+  beamdem::index_t k = 0;
   const double c = (nside - 1) * h / 2;
   for (int iz = 0; iz < nz; ++iz)
     for (int iy = 0; iy < nside; ++iy)
@@ -141,10 +141,10 @@ particles<Sp> gas(int nside, unsigned seed, double v0) {
 
 /// Overlapping pairs by brute force, O(N^2).
 template <class Sp>
-beamdem::index brute_force_contacts(const particles<Sp>& p) {
-  beamdem::index n = 0;
-  for (beamdem::index i = 0; i < p.size(); ++i)
-    for (beamdem::index j = i + 1; j < p.size(); ++j) {
+beamdem::index_t brute_force_contacts(const particles<Sp>& p) {
+  beamdem::index_t n = 0;
+  for (beamdem::index_t i = 0; i < p.size(); ++i)
+    for (beamdem::index_t j = i + 1; j < p.size(); ++j) {
       const auto L = (p.x.col(j) - p.x.col(i)).norm();
       n += L < p.radius(i) + p.radius(j);
     }
@@ -388,16 +388,16 @@ TEMPLATE_TEST_CASE_SIG("contacts: granular collisions close the energy balance",
     const double E0 = double(s.total_energy());
     auto momentum = [&] {
       Eigen::VectorXd P = Eigen::VectorXd::Zero(D);
-      for (beamdem::index i = 0; i < s.p.size(); ++i) P += double(s.p.mass(i)) * s.p.v.col(i).template cast<double>();
+      for (beamdem::index_t i = 0; i < s.p.size(); ++i) P += double(s.p.mass(i)) * s.p.v.col(i).template cast<double>();
       return P;
     };
     double pscale = 0;
-    for (beamdem::index i = 0; i < s.p.size(); ++i) pscale += double(s.p.mass(i) * s.p.v.col(i).norm());
+    for (beamdem::index_t i = 0; i < s.p.size(); ++i) pscale += double(s.p.mass(i) * s.p.v.col(i).norm());
     const auto P0 = momentum();
     const std::int64_t steps = 12000;  // not scaled: fewer steps see no collisions (a small cluster, so cheap under sanitizers)
     double worst = 0;
     std::int64_t contact_steps = 0;
-    beamdem::index oracle_mismatch = 0;
+    beamdem::index_t oracle_mismatch = 0;
     for (std::int64_t k = 0; k < steps; ++k) {
       vv.step();
       contact_steps += cont(s).contact_count();
@@ -441,18 +441,18 @@ TEMPLATE_TEST_CASE_SIG("contacts: a rotated configuration gives rotated loads", 
   }
   const auto prm = params<Sp>(k_n0, 0.8, 0.3, 0.2);
   contact_scene<Sp> a{p, contacts<Sp>(prm)}, b{p, contacts<Sp>(prm)};
-  for (beamdem::index i = 0; i < p.size(); ++i) b.p.x.col(i) = Q * p.x.col(i);
+  for (beamdem::index_t i = 0; i < p.size(); ++i) b.p.x.col(i) = Q * p.x.col(i);
   // random displacement and rotation rates per particle, applied for many evaluations
   std::vector<vector> dx(p.size());
   std::vector<angular> w(p.size());
-  for (beamdem::index i = 0; i < p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < p.size(); ++i) {
     for (int d = 0; d < D; ++d) dx[i](d) = S(4e-8 * u(gen));
     for (int d = 0; d < Sp::angular_dim; ++d) w[i](d) = S(4e-5 * u(gen));
   }
   double worst_f = 0, worst_t = 0, worst_E = 0;
   bool slid = false;
   for (int step = 0; step < 400; ++step) {
-    for (beamdem::index i = 0; i < p.size(); ++i) {
+    for (beamdem::index_t i = 0; i < p.size(); ++i) {
       a.p.x.col(i) += dx[i];
       a.p.v.col(i) = S(1e7) * dx[i];  // 0.4 m/s: dashpot forces ~ 10% of the spring's
       a.p.set_orientation(i, advance(a.p.orientation_of(i), w[i], S(1)));
@@ -468,7 +468,7 @@ TEMPLATE_TEST_CASE_SIG("contacts: a rotated configuration gives rotated loads", 
     a.compute_forces();
     b.compute_forces();
     const double fs = double(a.p.f.cwiseAbs().maxCoeff()), ts = double(a.p.t.cwiseAbs().maxCoeff()) + 1e-30;
-    for (beamdem::index i = 0; i < p.size(); ++i) {
+    for (beamdem::index_t i = 0; i < p.size(); ++i) {
       worst_f = std::max(worst_f, double((b.p.f.col(i) - Q * a.p.f.col(i)).norm()) / fs);
       if constexpr (D == 2)
         worst_t = std::max(worst_t, double((b.p.t.col(i) - a.p.t.col(i)).norm()) / ts);
@@ -513,7 +513,7 @@ TEMPLATE_TEST_CASE_SIG("contacts: a loaded contact turned rigidly carries its ta
       const auto Qk = rotation<Sp>(angle * k / steps, axis);
       s.p.x.col(0) = mid + Qk * (x0 - mid);
       s.p.x.col(1) = mid + Qk * (x1 - mid);
-      for (beamdem::index i = 0; i < 2; ++i) s.p.set_orientation(i, test::turned<Sp>(angle * k / steps, axis));
+      for (beamdem::index_t i = 0; i < 2; ++i) s.p.set_orientation(i, test::turned<Sp>(angle * k / steps, axis));
       s.compute_forces();
     }
     const vector expected = rotation<Sp>(angle, axis) * F0;

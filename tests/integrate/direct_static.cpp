@@ -88,7 +88,7 @@ TEMPLATE_TEST_CASE_SIG("direct_static: a cantilever turned by a large rigid rota
   const auto Q = test::turned<Sp>(2.5, Eigen::Vector3d(1, -2, 3));
   const Eigen::Matrix<double, D, D> Rm = Q.toRotationMatrix();
   const auto x0 = c.s.p.x;
-  for (beamdem::index k = 0; k < c.s.p.size(); ++k) {
+  for (beamdem::index_t k = 0; k < c.s.p.size(); ++k) {
     c.s.p.x.col(k) = Rm * x0.col(k);
     if constexpr (D == 2) c.s.p.q(0, k) = 2.5;
     else c.s.p.set_orientation(k, Q * c.s.p.orientation_of(k));

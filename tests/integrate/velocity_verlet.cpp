@@ -28,7 +28,7 @@ beam_scene<Sp> ringing_cluster(int n, unsigned seed, double cut_over_h = 1.5) {
   beam_scene<Sp> s{c.p, bond_forces<cohesive_beam<Sp>>(cohesive_beam<Sp>(S(2e9), S(0.5)))};
   s.template get<bond_forces<cohesive_beam<Sp>>>().connect(s.p, c.pairs);
   const double Lx = n * h;
-  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
     const double x = s.p.x(0, i) / Lx, y = s.p.x(1, i) / Lx;
     s.p.v(1, i) = S(0.05 * std::sin(std::numbers::pi * x));
     s.p.v(0, i) = S(0.03 * std::cos(std::numbers::pi * y));
@@ -83,7 +83,7 @@ TEMPLATE_TEST_CASE_SIG("velocity_verlet: an undamped bonded pair and a small clu
   test::lattice_cluster<Sp> c(D == 2 ? 12 : 6, D == 2 ? 12 : 6, 6, 2e-3, 1500, 5, 0.1);
   scene<Sp, bond_forces<law>> cluster{c.p, bond_forces<law>(Lw::template make<Sp>())};
   cluster.template get<bond_forces<law>>().connect(cluster.p, c.pairs);
-  for (beamdem::index i = 0; i < cluster.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < cluster.p.size(); ++i) {
     cluster.p.v(1, i) = 0.05 * std::sin(std::numbers::pi * cluster.p.x(0, i) / 0.024);
     cluster.p.w(0, i) = 10 * std::cos(std::numbers::pi * cluster.p.x(1, i) / 0.024);
   }
@@ -150,11 +150,11 @@ TEMPLATE_TEST_CASE_SIG("velocity_verlet: a rigidly spinning cluster keeps its sh
   beam_scene<Sp> s{c.p, bond_forces<cohesive_beam<Sp>>(cohesive_beam<Sp>(S(2e9), S(0.5)))};
   s.template get<bond_forces<cohesive_beam<Sp>>>().connect(s.p, c.pairs);
   V centre = V::Zero();
-  for (beamdem::index i = 0; i < s.p.size(); ++i) centre += s.p.x.col(i) / S(s.p.size());
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) centre += s.p.x.col(i) / S(s.p.size());
   typename Sp::angular w;
   if constexpr (D == 2) w(0) = S(200);
   else w = typename Sp::angular(S(60), S(-120), S(150));
-  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
     s.p.w.col(i) = w;
     s.p.v.col(i) = cross(w, V(s.p.x.col(i) - centre));
   }
@@ -320,7 +320,7 @@ TEMPLATE_TEST_CASE_SIG("velocity_verlet: the energy-growth monitor never stops a
     const double h = 2e-3;
     const int n = D == 2 ? 12 : 6;
     test::lattice_cluster<Sp> c(n, n, n, h, 1500, 9, 0.1, 1.5);
-    for (beamdem::index i = 0; i < c.p.size(); ++i)
+    for (beamdem::index_t i = 0; i < c.p.size(); ++i)
       if (c.p.x(0, i) < S(0.5 * h)) c.p.group[std::size_t(i)] = 1;
     driven_groups<Sp> dg;
     V v = V::Zero();

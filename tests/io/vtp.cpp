@@ -57,7 +57,7 @@ struct cluster {
   io::vtp_writer<Sp> writer(double t, int step) const {
     io::vtp_writer<Sp> w;
     std::vector<Eigen::Matrix<double, D, D>> s;
-    for (beamdem::index i = 0; i < p.size(); ++i) s.push_back(sigma(p.x.col(i)));
+    for (beamdem::index_t i = 0; i < p.size(); ++i) s.push_back(sigma(p.x.col(i)));
     std::vector<double> fn, ratio, t_break;
     std::vector<bool> broken;
     for (const auto& b : pairs) {
@@ -148,7 +148,7 @@ fs::path scratch(const std::string& name) {
 
 TEMPLATE_TEST_CASE_SIG("vtp_writer: sizes, offsets and values read back byte by byte", "[io][vtp]", ((int D), D), 2, 3) {
   const cluster<D> c;
-  const beamdem::index n = c.p.size();
+  const beamdem::index_t n = c.p.size();
   const std::size_t m = c.pairs.size();
   REQUIRE(m == 12);
   const parsed f(c.writer(0.25, 7).str());
@@ -174,7 +174,7 @@ TEMPLATE_TEST_CASE_SIG("vtp_writer: sizes, offsets and values read back byte by 
 
   const auto x = f.values("Points"), s = f.values("zhou_stress"), pr = f.values("zhou_stress_principal");
   const auto u = f.values("displacement"), conn = f.values("connectivity"), off = f.values("offsets");
-  for (beamdem::index i = 0; i < n; ++i) {
+  for (beamdem::index_t i = 0; i < n; ++i) {
     const auto xi = c.p.x.col(i);
     for (int d = 0; d < 3; ++d) {
       CHECK(x[3 * i + d] == (d < D ? xi(d) : 0.0));

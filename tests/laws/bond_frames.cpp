@@ -28,7 +28,7 @@ law_scene<Sp, Lw> loaded_cluster(unsigned seed, bool preload = true) {
   std::mt19937_64 gen(seed + 1);
   std::normal_distribution<double> g(0.0, 1.0);
   if (preload)
-    for (beamdem::index i = 0; i < s.p.size(); ++i) {
+    for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
       for (int d = 0; d < Sp::dim; ++d) s.p.x(d, i) += S(2e-6 * g(gen));
       const Eigen::Vector3d axis(g(gen), g(gen), g(gen));
       s.p.set_orientation(i, test::turned<Sp>(1e-2 * g(gen), axis));
@@ -63,7 +63,7 @@ TEMPLATE_TEST_CASE_SIG("bond laws: objectivity under large rigid rotations and t
     const auto Q = random_rotation<Sp>(gen, angle);
     const typename Sp::vector T = test::vec<Sp>(0.37, -1.2, 0.8);
     auto r = s;
-    for (beamdem::index i = 0; i < r.p.size(); ++i) {
+    for (beamdem::index_t i = 0; i < r.p.size(); ++i) {
       r.p.x.col(i) = rotate(Q, typename Sp::vector(s.p.x.col(i))) + T;
       r.p.set_orientation(i, Q * s.p.orientation_of(i));
     }
@@ -101,7 +101,7 @@ TEMPLATE_TEST_CASE_SIG("bond laws: an unloaded cluster rotated rigidly carries n
   for (double angle : {0.5, 2.5, std::numbers::pi}) {
     const auto Q = random_rotation<Sp>(gen, angle);
     auto r = s;
-    for (beamdem::index i = 0; i < r.p.size(); ++i) {
+    for (beamdem::index_t i = 0; i < r.p.size(); ++i) {
       r.p.x.col(i) = rotate(Q, typename Sp::vector(s.p.x.col(i))) + test::vec<Sp>(1, 2, 3);
       r.p.set_orientation(i, Q * s.p.orientation_of(i));
     }
@@ -119,7 +119,7 @@ TEMPLATE_TEST_CASE_SIG("bond laws: every bond has zero net force and zero net mo
   const double scale = max_load(s);
   const auto P = test::vec<Sp>(0.3, -0.7, 0.2);  // any point
   double worst = 0;
-  for (beamdem::index k = 0; k < bf.b.size(); ++k) {
+  for (beamdem::index_t k = 0; k < bf.b.size(); ++k) {
     const auto [i, j] = bf.b.ends[static_cast<std::size_t>(k)];
     const auto& l = bf.b.load[static_cast<std::size_t>(k)];
     using V = typename Sp::vector;
@@ -132,7 +132,7 @@ TEMPLATE_TEST_CASE_SIG("bond laws: every bond has zero net force and zero net mo
   // and the particle sums: total force and moment about the origin of the whole cluster vanish
   typename Sp::vector F = Sp::vector::Zero();
   typename Sp::angular M = Sp::angular::Zero();
-  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
     F += s.p.f.col(i);
     M += s.p.t.col(i) + cross(typename Sp::vector(s.p.x.col(i)), typename Sp::vector(s.p.f.col(i)));
   }
@@ -151,14 +151,14 @@ TEMPLATE_TEST_CASE("bond laws: the 3D law confined to the xy plane is the 2D law
   law_scene<S2, Lw> a{c.p, bond_forces<law_of<S2, Lw>>(Lw::template make<S2>())};
   particles<S3> p3;
   p3.resize(c.p.size());
-  for (beamdem::index i = 0; i < c.p.size(); ++i)
+  for (beamdem::index_t i = 0; i < c.p.size(); ++i)
     p3.set(i, typename S3::vector(c.p.x(0, i), c.p.x(1, i), S(0)), c.p.radius(i), S(1500));
   law_scene<S3, Lw> b{p3, bond_forces<law_of<S3, Lw>>(Lw::template make<S3>())};
   a.template get<bond_forces<law_of<S2, Lw>>>().connect(a.p, c.pairs);
   b.template get<bond_forces<law_of<S3, Lw>>>().connect(b.p, c.pairs);
   std::mt19937_64 gen(1);
   std::normal_distribution<double> g(0.0, 1.0);
-  for (beamdem::index i = 0; i < a.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < a.p.size(); ++i) {
     const S dx = S(2e-6 * g(gen)), dy = S(2e-6 * g(gen)), th = S(1e-2 * g(gen));
     a.p.x(0, i) += dx;
     a.p.x(1, i) += dy;
@@ -172,7 +172,7 @@ TEMPLATE_TEST_CASE("bond laws: the 3D law confined to the xy plane is the 2D law
   const double fs = a.p.f.template cast<double>().cwiseAbs().maxCoeff();
   const double ts = a.p.t.template cast<double>().cwiseAbs().maxCoeff();
   const double tol = sizeof(S) == 4 ? 1e-3 : 1e-9;
-  for (beamdem::index i = 0; i < a.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < a.p.size(); ++i) {
     CHECK(std::abs(double(a.p.f(0, i) - b.p.f(0, i))) < tol * fs);
     CHECK(std::abs(double(a.p.f(1, i) - b.p.f(1, i))) < tol * fs);
     CHECK(std::abs(double(b.p.f(2, i))) < tol * fs);

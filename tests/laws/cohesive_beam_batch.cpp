@@ -26,7 +26,7 @@ particles<space<3, S>> perturbed(const test::lattice_cluster<space<3, S>>& c, un
   particles<Sp> p = c.p;
   std::mt19937_64 gen(seed);
   std::normal_distribution<double> g(0.0, 1.0);
-  for (beamdem::index i = 0; i < p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < p.size(); ++i) {
     for (int d = 0; d < 3; ++d) p.x(d, i) += S(2e-3 * strain * g(gen));
     const Eigen::Vector3d axis(g(gen), g(gen), g(gen));
     p.set_orientation(i, (p.orientation_of(i) * test::turned<Sp>(angle * g(gen), axis)).normalized());
@@ -39,7 +39,7 @@ particles<space<3, S>> perturbed(const test::lattice_cluster<space<3, S>>& c, un
 template <class S>
 double max_difference(const bond_forces<law3<S>>& bf, const particles<space<3, S>>& p) {
   double diff = 0, scale = 0;
-  for (beamdem::index k = 0; k < bf.b.size(); ++k) {
+  for (beamdem::index_t k = 0; k < bf.b.size(); ++k) {
     const auto& st = bf.b.state[std::size_t(k)];
     const auto& got = bf.b.load[std::size_t(k)];
     bond_load<space<3, S>> want{};
@@ -111,12 +111,12 @@ TEMPLATE_TEST_CASE("cohesive_beam batch: SIMD batches equal the scalar law bond 
     auto p = perturbed(c, 9, 1e-3, 1e-2);
     std::mt19937_64 gen(13);
     std::normal_distribution<double> g(0.0, 1.0);
-    for (beamdem::index i = 0; i < p.size(); ++i)
+    for (beamdem::index_t i = 0; i < p.size(); ++i)
       for (int d = 0; d < 3; ++d) p.v(d, i) = S(1e-2 * g(gen)), p.w(d, i) = S(5 * g(gen));
     const S beta = S(1e-7);
     bf.template compute_bond_loads<true>(p, beta);
     double diff = 0, scale = 0;
-    for (beamdem::index k = 0; k < bf.b.size(); ++k) {
+    for (beamdem::index_t k = 0; k < bf.b.size(); ++k) {
       const auto& st = bf.b.state[std::size_t(k)];
       const auto [i, j] = bf.b.ends[std::size_t(k)];
       const auto d = law3<S>::deform(st, p.x.col(i), p.x.col(j), p.q.col(i), p.q.col(j));

@@ -145,16 +145,16 @@ void check_cascade(Crit crit, double dt_fraction) {
   bf.connect(s.p, c.pairs);
   // an explosive radial velocity field: strain rate 2000/s breaks the beams within a few steps
   typename Sp::vector centre = Sp::vector::Zero();
-  for (beamdem::index i = 0; i < s.p.size(); ++i) centre += s.p.x.col(i) / double(s.p.size());
-  for (beamdem::index i = 0; i < s.p.size(); ++i) s.p.v.col(i) = 2000.0 * (s.p.x.col(i) - centre);
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) centre += s.p.x.col(i) / double(s.p.size());
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) s.p.v.col(i) = 2000.0 * (s.p.x.col(i) - centre);
   auto momentum = [&] {
     typename Sp::vector P = Sp::vector::Zero();
-    for (beamdem::index i = 0; i < s.p.size(); ++i) P += s.p.mass(i) * s.p.v.col(i);
+    for (beamdem::index_t i = 0; i < s.p.size(); ++i) P += s.p.mass(i) * s.p.v.col(i);
     return P;
   };
   const auto P0 = momentum();
   double pscale = 0;
-  for (beamdem::index i = 0; i < s.p.size(); ++i) pscale += s.p.mass(i) * s.p.v.col(i).norm();
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) pscale += s.p.mass(i) * s.p.v.col(i).norm();
   velocity_verlet vv(s, dt_fraction * s.critical_dt());
   vv.run(std::max<std::int64_t>(50, std::int64_t(400 * test::scale())));
   INFO("broken " << bf.broken_count() << " of " << bf.b.size());

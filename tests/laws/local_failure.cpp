@@ -37,8 +37,8 @@ struct lattice_block {
           p.add(test::vec<Sp>(i * s, j * s, k * s), S(0.45 * s), S(1500));
           site.push_back({i, j, k});
         }
-    for (beamdem::index a = 0; a < p.size(); ++a)
-      for (beamdem::index b = a + 1; b < p.size(); ++b)
+    for (beamdem::index_t a = 0; a < p.size(); ++a)
+      for (beamdem::index_t b = a + 1; b < p.size(); ++b)
         if ((p.x.col(b) - p.x.col(a)).norm() < S(1.5 * s)) pairs.push_back({a, b});
   }
   /// solid fraction at which v_i / phi is the lattice cell s^D (2D: times h)
@@ -47,12 +47,12 @@ struct lattice_block {
     return D == 2 ? std::numbers::pi * r * r / (s * s) : 4.0 / 3.0 * std::numbers::pi * r * r * r / (s * s * s);
   }
   /// the site nearest the centre
-  beamdem::index centre() const {
+  beamdem::index_t centre() const {
     const int c = n / 2;
-    return static_cast<beamdem::index>((D == 3 ? c * n * n : 0) + c * n + c);
+    return static_cast<beamdem::index_t>((D == 3 ? c * n * n : 0) + c * n + c);
   }
   /// depth of a site below the block's faces, in spacings
-  int depth(beamdem::index a) const {
+  int depth(beamdem::index_t a) const {
     const auto& c = site[static_cast<std::size_t>(a)];
     int d = std::min({c[0], n - 1 - c[0], c[1], n - 1 - c[1]});
     if (D == 3) d = std::min({d, c[2], n - 1 - c[2]});
@@ -94,7 +94,7 @@ TEMPLATE_TEST_CASE_SIG("local_tensile_stress: inside a strained lattice, a beam 
     for (const int smoothing : {0, 1, 3}) {
       const auto bf = t.evaluate(local_tensile_stress<S>(S(sigma_f), block::phi(), block::h, smoothing), eps);
       int interior = 0, wrong = 0, broken = 0;
-      for (beamdem::index k = 0; k < bf.b.size(); ++k) {
+      for (beamdem::index_t k = 0; k < bf.b.size(); ++k) {
         const auto& e = bf.b.ends[static_cast<std::size_t>(k)];
         if (std::min(t.depth(e[0]), t.depth(e[1])) < smoothing + 2) continue;  // the halo reaches a face
         ++interior;
@@ -111,7 +111,7 @@ TEMPLATE_TEST_CASE_SIG("local_tensile_stress: inside a strained lattice, a beam 
       CHECK(broken > 0);
       CHECK(wrong == 0);
       // the local stress of a deep particle is the lattice's
-      const beamdem::index mid = t.centre();
+      const beamdem::index_t mid = t.centre();
       REQUIRE(t.depth(mid) >= smoothing + 1);
       CHECK((bf.local_stress(mid) - sigma).norm() / sigma.norm() < 20 * test::tight<S>());
     }

@@ -167,7 +167,7 @@ TEMPLATE_TEST_CASE_SIG("parallel_bond: the rest tangent from linear_deformation 
   using Sp = space<D, double>;
   test::lattice_cluster<Sp> c(4, 3, 3, 2e-3, 1500, 21, 0.15);
   if constexpr (D == 3)  // reference orientations that are not the identity: the frames r_i matter
-    for (beamdem::index i = 0; i < c.p.size(); ++i)
+    for (beamdem::index_t i = 0; i < c.p.size(); ++i)
       c.p.set_orientation(i, test::turned<Sp>(0.4 + 0.3 * i, Eigen::Vector3d(1, -0.5 * i, 2)));
   bond_forces<parallel_bond<Sp>> bf(parallel_bond<Sp>(2e9, 0.8, 2.5));
   bf.connect(c.p, c.pairs);

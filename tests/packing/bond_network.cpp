@@ -17,19 +17,19 @@ void check_network(const particles<Sp>& p, const Dom& body, const bond_network_r
   CHECK(double(2 * net.pairs.size()) / p.size() == Approx(net.Z));
   CHECK(std::is_sorted(net.pairs.begin(), net.pairs.end()));
   CHECK(std::adjacent_find(net.pairs.begin(), net.pairs.end()) == net.pairs.end());
-  beamdem::index crossing = 0, bad = 0;
+  beamdem::index_t crossing = 0, bad = 0;
   for (const auto& [i, j] : net.pairs) {
     bad += !(i < j && j < p.size());
     crossing += !body.segment_inside(p.x.col(i), p.x.col(j));
   }
   CHECK(bad == 0);
   CHECK(crossing == 0);
-  const beamdem::index total = std::accumulate(net.histogram.begin(), net.histogram.end(), beamdem::index(0));
+  const beamdem::index_t total = std::accumulate(net.histogram.begin(), net.histogram.end(), beamdem::index_t(0));
   CHECK(total == p.size());
   double sum = 0;
   for (std::size_t k = 0; k < net.histogram.size(); ++k) sum += double(k) * net.histogram[k];
   CHECK(sum / p.size() == Approx(net.Z));
-  beamdem::index below = net.histogram.size() > 0 ? net.histogram[0] : 0;
+  beamdem::index_t below = net.histogram.size() > 0 ? net.histogram[0] : 0;
   for (std::size_t k = 1; k < std::min<std::size_t>(3, net.histogram.size()); ++k) below += net.histogram[k];
   CHECK(net.fraction_below_3 == Approx(double(below) / p.size()));
 }
@@ -81,14 +81,14 @@ TEST_CASE("bond network densified with min_bonds: same Z, few particles below 3 
   CHECK(dense.pairs.size() == by_gap.pairs.size());  // the same number of bonds
   // every particle with 3 candidates within the reach has 3 bonds: count those that could
   std::vector<int> cand(std::size_t(p.size()), 0);
-  for (beamdem::index i = 0; i < p.size(); ++i)
-    for (beamdem::index j = i + 1; j < p.size(); ++j) {
+  for (beamdem::index_t i = 0; i < p.size(); ++i)
+    for (beamdem::index_t j = i + 1; j < p.size(); ++j) {
       const double g = (p.x.col(j) - p.x.col(i)).norm() / (p.radius(i) + p.radius(j)) - 1;
       if (g <= bo.reach && body.segment_inside(p.x.col(i), p.x.col(j))) ++cand[std::size_t(i)], ++cand[std::size_t(j)];
     }
   std::vector<int> deg(std::size_t(p.size()), 0);
   for (const auto& [i, j] : dense.pairs) ++deg[std::size_t(i)], ++deg[std::size_t(j)];
-  beamdem::index short_of = 0;
+  beamdem::index_t short_of = 0;
   for (std::size_t i = 0; i < deg.size(); ++i) short_of += deg[i] < std::min(3, cand[i]);
   CHECK(short_of == 0);
   CHECK(dense.fraction_below_3 < by_gap.fraction_below_3);

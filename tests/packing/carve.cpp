@@ -23,13 +23,13 @@ TEST_CASE("carve keeps the particles whose centres lie in the body", "[pack][car
   const disc<double> holed(R, lambda);
   const particles<S2> p = carve(bulk, holed);
 
-  beamdem::index expected = 0;
-  for (beamdem::index i = 0; i < bulk.size(); ++i) expected += bulk.x.col(i).norm() >= a;
+  beamdem::index_t expected = 0;
+  for (beamdem::index_t i = 0; i < bulk.size(); ++i) expected += bulk.x.col(i).norm() >= a;
   REQUIRE(p.size() == expected);
   REQUIRE(p.size() < bulk.size());
   // Every survivor is a bulk particle with the same radius, mass and inertia, in order.
-  beamdem::index j = 0, straddling = 0;
-  for (beamdem::index i = 0; i < bulk.size(); ++i) {
+  beamdem::index_t j = 0, straddling = 0;
+  for (beamdem::index_t i = 0; i < bulk.size(); ++i) {
     if (bulk.x.col(i).norm() < a) continue;
     REQUIRE(p.x.col(j) == bulk.x.col(i));
     CHECK(p.radius(j) == bulk.radius(i));
@@ -57,7 +57,7 @@ TEST_CASE("carve in 3D and of an empty result", "[pack][carve]") {
   o.target_phi = 0.55;
   const particles<S3> bulk = pack(cylinder<S3>(12.0, 8.0), sizes, o);
   const particles<S3> p = carve(bulk, cylinder<S3>(12.0, 8.0, 0.4));
-  for (beamdem::index i = 0; i < p.size(); ++i) CHECK(std::hypot(p.x(0, i), p.x(1, i)) >= 0.4 * 12.0);
+  for (beamdem::index_t i = 0; i < p.size(); ++i) CHECK(std::hypot(p.x(0, i), p.x(1, i)) >= 0.4 * 12.0);
   CHECK(p.size() < bulk.size());
   // A body that misses every centre leaves nothing, without error.
   const particles<S3> none = carve(bulk, box<S3>(S3::vector(100, 100, 100), S3::vector(101, 101, 101)));

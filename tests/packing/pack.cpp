@@ -31,8 +31,8 @@ void check_packing(const particles<typename Dom::space_type>& p, const Dom& body
   const auto ov = overlap_statistics(p);
   CHECK(ov.mean <= 1e-3);
   CHECK(ov.max <= 5e-3);
-  beamdem::index outside = 0;
-  for (beamdem::index i = 0; i < p.size(); ++i) outside += !body.contains(p.x.col(i), p.radius(i));
+  beamdem::index_t outside = 0;
+  for (beamdem::index_t i = 0; i < p.size(); ++i) outside += !body.contains(p.x.col(i), p.radius(i));
   CHECK(outside == 0);
 }
 
@@ -88,7 +88,7 @@ TEST_CASE("packing in float and in a polygon prism", "[pack]") {
   const radius_distribution<float> sizes(1.0f, 0.3f);
   const disc<float> body(25.0f);
   const auto p = pack(body, sizes);
-  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(body.contains(p.x.col(i), p.radius(i)));
+  for (beamdem::index_t i = 0; i < p.size(); ++i) REQUIRE(body.contains(p.x.col(i), p.radius(i)));
   // a square tablet with a square hole (2D polygon)
   polygon<double> sq;
   for (auto [x, y] : {std::pair{0., 0.}, {0., 40.}, {40., 40.}, {40., 0.}, {0., 0.}}) sq.outer().push_back({x, y});
@@ -161,12 +161,12 @@ struct cavities {
 };
 cavities cavity_statistics(const particles<S2>& p, double r_max, double step, double fits) {
   double rmax = 0;
-  for (beamdem::index i = 0; i < p.size(); ++i) rmax = std::max(rmax, double(p.radius(i)));
+  for (beamdem::index_t i = 0; i < p.size(); ++i) rmax = std::max(rmax, double(p.radius(i)));
   const double cell = 4 * rmax, lo = -r_max - cell;
   const int nc = int(std::ceil(2 * (r_max + cell) / cell)) + 1;
-  std::vector<std::vector<beamdem::index>> bucket(static_cast<std::size_t>(nc * nc));
+  std::vector<std::vector<beamdem::index_t>> bucket(static_cast<std::size_t>(nc * nc));
   auto at = [&](double v) { return std::clamp(int((v - lo) / cell), 0, nc - 1); };
-  for (beamdem::index i = 0; i < p.size(); ++i)
+  for (beamdem::index_t i = 0; i < p.size(); ++i)
     bucket[static_cast<std::size_t>(at(p.x(1, i)) * nc + at(p.x(0, i)))].push_back(i);
   double worst = 0;
   long points = 0, open = 0;
@@ -176,7 +176,7 @@ cavities cavity_statistics(const particles<S2>& p, double r_max, double step, do
       double d = 1e300;
       for (int cy = std::max(0, at(y) - 1); cy <= std::min(nc - 1, at(y) + 1); ++cy)
         for (int cx = std::max(0, at(x) - 1); cx <= std::min(nc - 1, at(x) + 1); ++cx)
-          for (const beamdem::index i : bucket[static_cast<std::size_t>(cy * nc + cx)])
+          for (const beamdem::index_t i : bucket[static_cast<std::size_t>(cy * nc + cx)])
             d = std::min(d, std::hypot(x - p.x(0, i), y - p.x(1, i)) - double(p.radius(i)));
       worst = std::max(worst, std::min(d, cell));
       ++points;

@@ -41,7 +41,7 @@ std::pair<typename cohesive_beam<Sp>::state, surface_correction_report> cut_chai
   using law = cohesive_beam<Sp>;
   const particles<Sp> full = chain<Sp>(third);
   const std::vector<bond_pair> full_pairs{{0, 1}, {1, 2}};
-  const std::vector<beamdem::index> kept{0, 1};
+  const std::vector<beamdem::index_t> kept{0, 1};
   const particles<Sp> cut = subset(full, kept);
   const law l(1e9, 0.5);
   bonds<Sp, law> b;
@@ -85,7 +85,7 @@ TEST_CASE("surface correction: bad input names the mismatch", "[pack][surface_co
   using law = cohesive_beam<Sp>;
   const particles<Sp> full = chain<Sp>(vec<Sp>(2, 0));
   const law l(1e9, 0.5);
-  const particles<Sp> cut = subset(full, std::vector<beamdem::index>{0, 1});
+  const particles<Sp> cut = subset(full, std::vector<beamdem::index_t>{0, 1});
   bonds<Sp, law> b;
   b.add_all(l, cut, std::vector<bond_pair>{bond_pair{0, 1}});
   CHECK_THROWS_WITH(restore_cut_stiffness(l, full, {{0, 1}, {1, 2}}, {0}, cut, b),
@@ -129,8 +129,8 @@ TEST_CASE("surface correction in the scene: only beams at the cut change, none s
   // within a bond reach (about 2 mean diameters) of the cut
   const double a = 0.4 * corr.options().R, d = corr.mean_diameter();
   const auto& x = corr.get_scene().p.x;
-  beamdem::index scaled = 0, far = 0, softer = 0;
-  for (beamdem::index k = 0; k < bc.size(); ++k) {
+  beamdem::index_t scaled = 0, far = 0, softer = 0;
+  for (beamdem::index_t k = 0; k < bc.size(); ++k) {
     REQUIRE(bc.ends[k] == bp.ends[k]);
     const double f = bc.state[k].k_n / bp.state[k].k_n;
     softer += f < 1;
@@ -211,7 +211,7 @@ TEST_CASE("surface correction: the stiffer skin is inside the critical step, and
   std::mt19937_64 gen(7);
   std::uniform_real_distribution<double> u(-1, 1);
   const double d = corr.mean_diameter();
-  for (beamdem::index i = 0; i < s.p.size(); ++i)
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i)
     if (s.p.group[std::size_t(i)] == 0)
       for (int k = 0; k < 2; ++k) s.p.x(k, i) += 1e-3 * d * u(gen);
   velocity_verlet vv(s, 0.95 * dt_c);

@@ -26,7 +26,7 @@ TEMPLATE_TEST_CASE_SIG("scene: 1 and 2 threads give bit-identical states", "[sce
     g(1) = S(-9.81);
     sc s{c.p, bond_forces<law>(law(S(2e9), S(0.5))), rayleigh_damping<Sp>(S(50), S(1e-8)), gravity<Sp>(g)};
     s.template get<bond_forces<law>>().connect(s.p, c.pairs);
-    for (beamdem::index i = 0; i < s.p.size(); ++i) s.p.v(0, i) = S(0.01 * std::sin(double(i)));
+    for (beamdem::index_t i = 0; i < s.p.size(); ++i) s.p.v(0, i) = S(0.01 * std::sin(double(i)));
     velocity_verlet vv(s, S(0.5) * s.critical_dt());
     vv.run(200);
     return std::pair{s.p, s.total_energy()};

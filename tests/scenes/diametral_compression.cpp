@@ -56,7 +56,7 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
   const auto& q = t.get_scene().p;
   double sxx = 0, virial = 0;
   for (const auto& m : M) sxx += m(0, 0);
-  for (beamdem::index i = 0; i < q.size(); ++i) virial -= q.x(0, i) * q.f(0, i);
+  for (beamdem::index_t i = 0; i < q.size(); ++i) virial -= q.x(0, i) * q.f(0, i);
   CHECK(sxx == Approx(virial).epsilon(1e-3));
   // and with point forces -+F on the rim at x = -+R the mean would be sigma_xx* = -2
   // exactly; the driven centres sit about one mean radius inside the rim, which lowers
@@ -118,7 +118,7 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   const halo_estimator<Sp> explicit_ref(t.body(), {Rh, 0}, ref, t.zhou(), t.options().h);
   CHECK(all.size() == std::size_t(ref.size()));
   bool same = true, finite = true;
-  for (beamdem::index i = 0; i < ref.size(); i += 97) {
+  for (beamdem::index_t i = 0; i < ref.size(); i += 97) {
     const auto e = explicit_ref.at(ref.x.col(i));
     same = same && e.count == all[std::size_t(i)].count && (e.stress - all[std::size_t(i)].stress).norm() <= 1e-12 * (1 + e.stress.norm());
     finite = finite && all[std::size_t(i)].stress.allFinite();
@@ -134,8 +134,8 @@ TEST_CASE("diametral_compression: a drilled hole cuts through particles, a packe
     diametral_compression<Sp> t(o);
     const auto& q = t.get_scene().p;
     const double a = 0.3 * o.R;
-    beamdem::index inside = 0, reaching = 0;
-    for (beamdem::index i = 0; i < q.size(); ++i) {
+    beamdem::index_t inside = 0, reaching = 0;
+    for (beamdem::index_t i = 0; i < q.size(); ++i) {
       const double r = q.x.col(i).norm();
       inside += r < a;
       reaching += r - q.radius(i) < a - 1e-3 * t.mean_diameter();

@@ -105,7 +105,7 @@ TEST_CASE("diametral_compression: sprung platens reach one equilibrium on both p
   const auto& s = direct.get_scene();
   const auto p0 = direct.reference_particles();
   double moved = 0;
-  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
     if (s.p.group[static_cast<std::size_t>(i)] != direct.right_group) continue;
     CHECK_FALSE(s.p.is_prescribed(i));
     moved += double(p0.x(0, i) - s.p.x(0, i)) / double(direct.driven(direct.right_group));

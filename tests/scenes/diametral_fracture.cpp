@@ -50,7 +50,7 @@ TEST_CASE("diametral_fracture: energy balance at every output point of a run to 
   CHECK(r.sigma_t == Approx(r.F_max / (std::numbers::pi * t.options().R * t.options().h)));
   const auto& p = f.get_scene().p;
   CHECK(p.size() == t.reference_particles().size());
-  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
+  for (beamdem::index_t i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
   // the platens pushed: their work is positive and the elastic energy peaked before failure
   CHECK(r.curve.back().W > 0);
 }
@@ -80,7 +80,7 @@ TEST_CASE("diametral_fracture: the energy balance closes with post-failure conta
     CHECK(std::isfinite(q.F));
   }
   const auto& p = f.get_scene().p;
-  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
+  for (beamdem::index_t i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
 }
 
 TEST_CASE("diametral_fracture: sprung platens load the zones as a uniform traction, and the balance closes",
@@ -122,7 +122,7 @@ TEST_CASE("diametral_fracture: sprung platens load the zones as a uniform tracti
     CHECK(hi - lo > 1e-3 * std::abs(g.displacement(0)));  // not a rigid punch
   }
   const auto& p = s.p;
-  for (beamdem::index i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
+  for (beamdem::index_t i = 0; i < p.size(); ++i) REQUIRE(std::isfinite(p.x.col(i).squaredNorm() + p.v.col(i).squaredNorm()));
 }
 
 TEST_CASE("diametral_fracture: the first-failure load is proportional to the beam strength", "[scenes][fracture][heavy]") {
@@ -166,7 +166,7 @@ TEST_CASE("diametral_fracture: with the local tensile stress criterion the crack
     const diametral_compression<Sp> t(o);
     const auto& p0 = t.reference_particles();
     double area = 0;
-    for (beamdem::index i = 0; i < p0.size(); ++i) area += std::numbers::pi * p0.radius(i) * p0.radius(i);
+    for (beamdem::index_t i = 0; i < p0.size(); ++i) area += std::numbers::pi * p0.radius(i) * p0.radius(i);
     const double R = o.R, phi = area / (std::numbers::pi * R * R);
     fracture_options fo;
     fo.stop_after_broken = 30;

@@ -32,12 +32,12 @@ const double S_area = std::numbers::pi * (r_mu * r0) * (r_mu * r0);  // beam sec
 struct lattice {
   particles<Sp> p;
   bond_forces<law> bf{law(E_mu, r_mu)};
-  lattice(const std::vector<Sp::vector>& sites, const std::vector<bond_pair>& pairs, const std::vector<beamdem::index>& a,
-          const std::vector<beamdem::index>& b) {
-    p.resize(static_cast<beamdem::index>(sites.size()));
-    for (std::size_t i = 0; i < sites.size(); ++i) p.set(static_cast<beamdem::index>(i), sites[i], r0, 1000.0);
-    for (const beamdem::index i : a) p.group[static_cast<std::size_t>(i)] = group_a, p.prescribe(i);
-    for (const beamdem::index i : b) p.group[static_cast<std::size_t>(i)] = group_b, p.prescribe(i);
+  lattice(const std::vector<Sp::vector>& sites, const std::vector<bond_pair>& pairs, const std::vector<beamdem::index_t>& a,
+          const std::vector<beamdem::index_t>& b) {
+    p.resize(static_cast<beamdem::index_t>(sites.size()));
+    for (std::size_t i = 0; i < sites.size(); ++i) p.set(static_cast<beamdem::index_t>(i), sites[i], r0, 1000.0);
+    for (const beamdem::index_t i : a) p.group[static_cast<std::size_t>(i)] = group_a, p.prescribe(i);
+    for (const beamdem::index_t i : b) p.group[static_cast<std::size_t>(i)] = group_b, p.prescribe(i);
     bf.connect(p, pairs);
     bf.b.build_adjacency(p.size());
   }
@@ -111,10 +111,10 @@ TEST_CASE("quasi_static_fracture: parallel chains of graded strengths give the c
   const int k = static_cast<int>(c.size());
   std::vector<Sp::vector> sites;
   std::vector<bond_pair> pairs;
-  std::vector<beamdem::index> a, b;
+  std::vector<beamdem::index_t> a, b;
   quasi_static_fracture_options o;
   for (int m = 0; m < k; ++m) {
-    const beamdem::index i = 3 * m;
+    const beamdem::index_t i = 3 * m;
     for (int s = 0; s < 3; ++s) sites.push_back(at(s, 3 * m));
     pairs.push_back({i, i + 1});
     pairs.push_back({i + 1, i + 2});
@@ -202,7 +202,7 @@ TEST_CASE("quasi_static_fracture: 3D, the linearised beams are bond_tangent's at
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return 0.2 * (double(state >> 11) * 0x1.0p-53 - 0.5);
   };
-  const auto id = [&](int x, int y, int z) { return beamdem::index((z * ny + y) * nx + x); };
+  const auto id = [&](int x, int y, int z) { return beamdem::index_t((z * ny + y) * nx + x); };
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {

@@ -37,7 +37,7 @@ struct held_lattice {
     const double h = 1e-3;
     test::lattice_cluster<Sp> c(m, m, m, h, 1500, 11);
     scene<Sp, bond_forces<law>> s{std::move(c.p), bond_forces<law>(law(2e9, 0.5, 0.3))};
-    for (beamdem::index i = 0; i < s.p.size(); ++i)
+    for (beamdem::index_t i = 0; i < s.p.size(); ++i)
       if (s.p.x(0, i) < 0.5 * h) s.p.prescribe(i);
     s.template get<bond_forces<law>>().connect(s.p, c.pairs);
     s.prepare();

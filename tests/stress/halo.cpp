@@ -90,11 +90,11 @@ struct lattice_tablet {
           if (D == 3 && std::abs(z) > h / 2) continue;
           xs.push_back(test::vec<Sp>(x, y, z));
         }
-    p.resize(static_cast<beamdem::index>(xs.size()));
-    for (beamdem::index q = 0; q < p.size(); ++q) p.set(q, xs[static_cast<std::size_t>(q)], typename Sp::scalar(0.45 * s), 1500);
+    p.resize(static_cast<beamdem::index_t>(xs.size()));
+    for (beamdem::index_t q = 0; q < p.size(); ++q) p.set(q, xs[static_cast<std::size_t>(q)], typename Sp::scalar(0.45 * s), 1500);
     cell_grid<Sp> grid(p.x, typename Sp::scalar(1.5 * s));
-    for (beamdem::index q = 0; q < p.size(); ++q)
-      grid.for_each_within(p.x.col(q), typename Sp::scalar(1.5 * s), [&](beamdem::index o, auto) {
+    for (beamdem::index_t q = 0; q < p.size(); ++q)
+      grid.for_each_within(p.x.col(q), typename Sp::scalar(1.5 * s), [&](beamdem::index_t o, auto) {
         if (o > q) pairs.push_back({q, o});
       });
   }
@@ -125,7 +125,7 @@ void check_homogeneous(double R, double h, double a, double s, double Rh, double
   double worst_in = 0, worst_edge = 0;
   int n_in = 0, n_edge = 0;
   std::vector<double> edge_errors;
-  for (beamdem::index i = 0; i < t.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < t.p.size(); ++i) {
     const double r = std::hypot(double(t.p.x(0, i)), double(t.p.x(1, i)));
     double clear = std::min(R - r, a > 0 ? r - a : 1e300);
     double zclear = D == 3 ? h / 2 - std::abs(double(t.p.x(D - 1, i))) : 1e300;
@@ -172,9 +172,9 @@ TEST_CASE("halo: the column sums equal a brute-force scan", "[stress][halo]") {
     const double r = std::hypot(x(0), x(1));
     if (r < R && r > a) xs.push_back(x);
   }
-  p.resize(static_cast<beamdem::index>(xs.size()));
+  p.resize(static_cast<beamdem::index_t>(xs.size()));
   std::vector<stress_tensor<3>> M(xs.size());
-  for (beamdem::index i = 0; i < p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < p.size(); ++i) {
     p.set(i, xs[static_cast<std::size_t>(i)], 0.01, 1000);
     Eigen::Matrix3d m = Eigen::Matrix3d::Random();
     M[static_cast<std::size_t>(i)] = (m + m.transpose()) / 2;
@@ -184,8 +184,8 @@ TEST_CASE("halo: the column sums equal a brute-force scan", "[stress][halo]") {
   const halo_estimator<Sp> est(body, {Rh, hh}, p, M);
   for (const auto& c : std::vector<Sp::vector>{{0.5, 0.1, 0.0}, {0.9, -0.3, 0.28}, {0.0, 0.2, -0.3}, {-0.61, 0.55, 0.1}}) {
     stress_tensor<3> sum = stress_tensor<3>::Zero();
-    beamdem::index n = 0;
-    for (beamdem::index i = 0; i < p.size(); ++i)
+    beamdem::index_t n = 0;
+    for (beamdem::index_t i = 0; i < p.size(); ++i)
       if (std::hypot(p.x(0, i) - c(0), p.x(1, i) - c(1)) <= Rh && std::abs(p.x(2, i) - c(2)) <= hh / 2)
         sum += M[static_cast<std::size_t>(i)], ++n;
     const auto v = est.at(c);

@@ -130,8 +130,8 @@ struct linear_field_body {
           vs.push_back(D == 3 ? area * s : area * t);
         }
       }
-    p.resize(static_cast<beamdem::index>(xs.size()));
-    for (beamdem::index q = 0; q < p.size(); ++q) {
+    p.resize(static_cast<beamdem::index_t>(xs.size()));
+    for (beamdem::index_t q = 0; q < p.size(); ++q) {
       p.set(q, xs[static_cast<std::size_t>(q)], 0.45 * s, 1500);
       M.push_back(vs[static_cast<std::size_t>(q)] * at(xs[static_cast<std::size_t>(q)]));
     }

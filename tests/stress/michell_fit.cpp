@@ -55,9 +55,9 @@ void lattice(double a, double r_max, double d, double zmax, const std::function<
       }
   // resize once, then set (add() re-allocates every column per call: O(N^2))
   const auto first = p.size();
-  p.resize(first + static_cast<beamdem::index>(pos.size()));
+  p.resize(first + static_cast<beamdem::index_t>(pos.size()));
   for (std::size_t k = 0; k < pos.size(); ++k) {
-    p.set(first + static_cast<beamdem::index>(k), pos[k], 0.4 * d, 1000);
+    p.set(first + static_cast<beamdem::index_t>(k), pos[k], 0.4 * d, 1000);
     const auto s = f(pos[k](0), pos[k](1));
     stress_tensor<D> m = stress_tensor<D>::Zero();
     m(0, 0) = s.xx, m(1, 1) = s.yy, m(0, 1) = m(1, 0) = s.xy;
@@ -189,7 +189,7 @@ TEST_CASE("michell_fit: particles on a lattice, 2D and a 3D slab", "[stress][mic
     lattice<3>(a, 0.6, d * 2, 0.5 * h, field, p, M);
     // the slab |z| <= 0.016 holds the layers z = +-0.004, +-0.012; poison the rest with NaN
     o.height = 0.032;
-    for (beamdem::index i = 0; i < p.size(); ++i)
+    for (beamdem::index_t i = 0; i < p.size(); ++i)
       if (std::abs(p.x(2, i)) > 0.016) M[static_cast<std::size_t>(i)](0, 0) = std::numeric_limits<double>::quiet_NaN();
     const auto f = fit_michell_field(body, p, M, o);
     // 4 layers of d^3 cells over a 0.032 slab: the volume matches

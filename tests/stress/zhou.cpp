@@ -45,7 +45,7 @@ TEST_CASE("zhou: the sum over a cluster in equilibrium is sum F_ext (x) x (avera
   s.get<bond_forces<law>>().connect(s.p, c.pairs);
   // pull the right column along +x, hold the left column: a tension test
   double F = 0;
-  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
     if (i % 8 == 0) s.p.prescribe(i);
     if (i % 8 == 7) s.get<external_loads<Sp>>().add(i, Sp::vector(1e-3, 0)), F += 1e-3;
   }
@@ -56,7 +56,7 @@ TEST_CASE("zhou: the sum over a cluster in equilibrium is sum F_ext (x) x (avera
   s.compute_forces();
   const auto M = zhou_tensors(s.p, s.get<bond_forces<law>>().b);
   Eigen::Matrix2d sum = Eigen::Matrix2d::Zero(), ext = Eigen::Matrix2d::Zero();
-  for (beamdem::index i = 0; i < s.p.size(); ++i) {
+  for (beamdem::index_t i = 0; i < s.p.size(); ++i) {
     sum += M[static_cast<std::size_t>(i)];
     // the force on i from outside the bonds balances the bond force: F_ext = -f_bonds
     Eigen::Vector2d fe = s.p.is_prescribed(i) ? Eigen::Vector2d(-s.p.f.col(i)) : Eigen::Vector2d::Zero();

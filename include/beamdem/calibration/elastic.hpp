@@ -105,7 +105,7 @@ template <int D>
 std::vector<char> core_mask(const particles<space<D, double>>& p, const typename space<D, double>::vector& lo,
                             const typename space<D, double>::vector& hi, double margin) {
   std::vector<char> in(static_cast<std::size_t>(p.size()), 1);
-  for (index i = 0; i < p.size(); ++i)
+  for (index_t i = 0; i < p.size(); ++i)
     for (int d = 0; d < D; ++d)
       if (p.x(d, i) - lo(d) < margin || hi(d) - p.x(d, i) < margin) in[i] = 0;
   return in;
@@ -117,7 +117,7 @@ double core_phi(const particles<space<D, double>>& p, const typename space<D, do
                 const typename space<D, double>::vector& hi, double margin) {
   const auto in = core_mask<D>(p, lo, hi, margin);
   double v = 0, V = 1;
-  for (index i = 0; i < p.size(); ++i)
+  for (index_t i = 0; i < p.size(); ++i)
     if (in[i]) v += particle_volume<space<D, double>>(p.radius(i));
   for (int d = 0; d < D; ++d) V *= hi(d) - lo(d) - 2 * margin;
   return v / V;
@@ -139,7 +139,7 @@ double core_phi(const particles<space<D, double>>& p, const typename space<D, do
 /// So a small sample and the bulk of a large tablet are the same material, and the
 /// calibration converges with sample size from its interior (docs/calibration.md).
 template <int D>
-sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed, double core_margin = 2.0) {
+sample<D> make_sample(const packing_description& pd, index_t n, std::uint64_t seed, double core_margin = 2.0) {
   using Sp = space<D, double>;
   if (pd.dim != D) beamdem::detail::fail("calibration::make_sample: description dim = ", pd.dim, " but the sample has D = ", D);
   if (n < 100) beamdem::detail::fail("calibration::make_sample: n = ", n, " particles must be >= 100");
@@ -194,7 +194,7 @@ sample<D> make_sample(const packing_description& pd, index n, std::uint64_t seed
   bo.min_bonds = pd.min_bonds;
   const auto net = bond_network(s.p, body, bo);
   const auto in = detail::core_mask<D>(s.p, s.lo, s.hi, margin);
-  index n_core = 0;
+  index_t n_core = 0;
   for (char c : in) n_core += c;
   struct cand {
     double g;
@@ -269,8 +269,8 @@ struct elastic_result {
   double energy_balance = 0;     ///< U / W - 1
   double kinetic_ratio = 0;      ///< K / U at convergence, before relax() zeroes the velocities (relaxation masses)
   std::int64_t steps = 0;
-  index interior = 0;            ///< particles in the fit
-  index platen = 0;              ///< particles in the two platens
+  index_t interior = 0;            ///< particles in the fit
+  index_t platen = 0;              ///< particles in the two platens
   double seconds = 0;
   bool converged = false;
 };
@@ -304,7 +304,7 @@ elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const el
   detail::check_options(o, D);
   const auto t0 = std::chrono::steady_clock::now();
   const int a = o.axis;
-  const index n = smp.p.size();
+  const index_t n = smp.p.size();
   const double Rm = smp.mean_radius;
   const vector c = (smp.lo + smp.hi) / 2;
   const vector edge = smp.hi - smp.lo;
@@ -316,13 +316,13 @@ elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const el
   detail::set_up_tension(s.p, pl, smp, a, o.end_layer);
   // affine start: eps along a, -0.25 eps laterally
   const double eps = o.strain;
-  for (index i = 0; i < n; ++i)
+  for (index_t i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) {
       const double X = smp.p.x(d, i) - c(d);
       if constexpr (std::is_same_v<S, double>) s.p.x(d, i) = smp.p.x(d, i) + (d == a ? eps : -0.25 * eps) * X;
     }
   if constexpr (!std::is_same_v<S, double>)
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       vector x = smp.p.x.col(i);
       for (int d = 0; d < D; ++d) x(d) += (d == a ? eps : -0.25 * eps) * (smp.p.x(d, i) - c(d));
       detail::set_position(s.p, i, x);
@@ -346,7 +346,7 @@ elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const el
   r.reaction = std::abs(F);
   r.reaction_balance = std::abs(pl.F_lo + pl.F_hi) / r.reaction;
   r.residual = double(residual_force(s)) / r.reaction;
-  r.platen = index(pl.lo.size() + pl.hi.size());
+  r.platen = index_t(pl.lo.size() + pl.hi.size());
   // the bonds pull the hi platen towards -a in tension: the applied (external) force is -f
   double W = 0;
   for (std::size_t k = 0; k < pl.lo.size(); ++k)
@@ -360,7 +360,7 @@ elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const el
   // least-squares affine fit of the interior displacements
   Eigen::Matrix<double, D + 1, D + 1> AtA = Eigen::Matrix<double, D + 1, D + 1>::Zero();
   Eigen::Matrix<double, D + 1, D> AtU = Eigen::Matrix<double, D + 1, D>::Zero();
-  for (index i = 0; i < n; ++i) {
+  for (index_t i = 0; i < n; ++i) {
     bool inside = true;
     for (int d = 0; d < D; ++d) {
       const double m = o.interior_margin * 2 * Rm;
@@ -401,7 +401,7 @@ elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const el
     double sum = 0, V = 1;
     for (int d = 0; d < D; ++d) V *= edge(d) - 4 * o.interior_margin * Rm;
     if constexpr (D == 2) V *= o.thickness_2d > 0 ? o.thickness_2d : 2 * Rm;
-    for (index k = 0; k < bf.b.size(); ++k) {
+    for (index_t k = 0; k < bf.b.size(); ++k) {
       const auto [i, j] = bf.b.ends[k];
       const vector mid = (detail::position(s.p, i) + detail::position(s.p, j)) / 2;
       bool inside = true;

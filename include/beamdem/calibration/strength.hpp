@@ -48,7 +48,7 @@ struct strength_options {
 
 /// One event: the beam that breaks next, and the load at which it does.
 struct strength_event {
-  index bond;
+  index_t bond;
   double strain;        ///< axial strain at the event (per unit sigma_f / E_mu: see strength_result)
   double stress_ratio;  ///< macroscopic stress / sigma_f
 };
@@ -87,7 +87,7 @@ strength_result tension_strength(const sample<D>& smp, double E_mu, double r_mu,
   for (const double c : factor) require_positive("tension_strength: beam strength factor", c);
 
   const int a = o.axis;
-  const index n = smp.p.size();
+  const index_t n = smp.p.size();
   const double Rm = smp.mean_radius;
   sc s{smp.p, bond_forces<law>(law(E_mu, r_mu, o.nu_mu)), platens{}};
   auto& bf = s.template get<bond_forces<law>>();
@@ -95,7 +95,7 @@ strength_result tension_strength(const sample<D>& smp, double E_mu, double r_mu,
   auto& pl = s.template get<platens>();
   detail::set_up_tension(s.p, pl, smp, a, o.end_layer);
   const typename Sp::vector c = (smp.lo + smp.hi) / 2;
-  for (index i = 0; i < n; ++i)
+  for (index_t i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) s.p.x(d, i) = smp.p.x(d, i) + (d == a ? o.strain : -0.25 * o.strain) * (smp.p.x(d, i) - c(d));
   double A = 1;
   for (int b = 0; b < D; ++b)
@@ -130,8 +130,8 @@ strength_result tension_strength(const sample<D>& smp, double E_mu, double r_mu,
     const double sigma0 = F / A;
     // the beam closest to its strength
     double worst = 0;
-    index k_worst = -1;
-    for (index k = 0; k < bf.b.size(); ++k) {
+    index_t k_worst = -1;
+    for (index_t k = 0; k < bf.b.size(); ++k) {
       const auto& st = bf.b.state[static_cast<std::size_t>(k)];
       if (st.broken) continue;
       const auto [i, j] = bf.b.ends[static_cast<std::size_t>(k)];

@@ -72,7 +72,7 @@ struct table_point {
 /// A calibration table of one packing description, with its provenance.
 struct table {
   packing_description packing;
-  index particles = 0;               ///< particles per sample
+  index_t particles = 0;               ///< particles per sample
   std::vector<std::uint64_t> seeds;  ///< one sample per seed
   double strain = 1e-4, nu_mu = 0.3, interior_margin = 2.0, end_layer = 1.0, tolerance = 1e-5;
   std::string command;               ///< the command that regenerates it

@@ -23,13 +23,13 @@ template <class Sp>
 struct smooth_platens {
   using space_type = Sp;
   int axis = 0;
-  std::vector<index> lo, hi;
+  std::vector<index_t> lo, hi;
   std::vector<double> f_lo, f_hi;  ///< recorded axial bond force per member (N)
   double F_lo = 0, F_hi = 0;
 
   template <class Scene>
   void accumulate(Scene& s) {
-    auto take = [&](const std::vector<index>& m, std::vector<double>& f, double& F) {
+    auto take = [&](const std::vector<index_t>& m, std::vector<double>& f, double& F) {
       f.resize(m.size());
       F = 0;
       for (std::size_t k = 0; k < m.size(); ++k) {
@@ -51,7 +51,7 @@ void set_up_tension(particles<Sp>& p, smooth_platens<Sp>& pl, const Sample& smp,
   using S = typename Sp::scalar;
   const double Rm = smp.mean_radius, layer = end_layer * 2 * Rm;
   pl.axis = axis;
-  for (index i = 0; i < p.size(); ++i) {
+  for (index_t i = 0; i < p.size(); ++i) {
     const double R = double(p.radius(i)), m = 1500.0 * 4.0 / 3.0 * std::numbers::pi * Rm * Rm * R;
     p.set_mass(i, S(m), S(0.4 * m * R * R));
     if (smp.p.x(axis, i) - smp.lo(axis) < layer) pl.lo.push_back(i);
@@ -62,7 +62,7 @@ void set_up_tension(particles<Sp>& p, smooth_platens<Sp>& pl, const Sample& smp,
 
 /// Sets particle i's position from double coordinates (with the low parts in float).
 template <class Sp, class V>
-void set_position(particles<Sp>& p, index i, const V& x) {
+void set_position(particles<Sp>& p, index_t i, const V& x) {
   using S = typename Sp::scalar;
   p.x.col(i) = x.template cast<S>();
   if constexpr (particles<Sp>::compensated)
@@ -71,7 +71,7 @@ void set_position(particles<Sp>& p, index i, const V& x) {
 
 /// Particle i's position in double (with the low parts in float).
 template <class Sp>
-Eigen::Matrix<double, Sp::dim, 1> position(const particles<Sp>& p, index i) {
+Eigen::Matrix<double, Sp::dim, 1> position(const particles<Sp>& p, index_t i) {
   Eigen::Matrix<double, Sp::dim, 1> x = p.x.col(i).template cast<double>();
   if constexpr (particles<Sp>::compensated) x += p.x_lo.col(i).template cast<double>();
   return x;
@@ -87,7 +87,7 @@ particles<Sp> particles_in(const Sample& smp) {
     using S = typename Sp::scalar;
     particles<Sp> p;
     p.resize(smp.p.size());
-    for (index i = 0; i < p.size(); ++i) {
+    for (index_t i = 0; i < p.size(); ++i) {
       p.set(i, smp.p.x.col(i).template cast<S>(), S(smp.p.radius(i)), S(1500));
       set_position(p, i, smp.p.x.col(i));
     }

@@ -32,7 +32,7 @@ struct bond_load {
 };
 
 /// A pair of particle indices (i, j), i != j.
-using bond_pair = std::array<index, 2>;
+using bond_pair = std::array<index_t, 2>;
 
 namespace detail {
 /// The first pair that repeats an earlier one, in either order: {earlier, later} bond
@@ -55,22 +55,22 @@ inline std::array<std::int64_t, 2> find_duplicate_pair(const std::vector<bond_pa
 /// particle sums its own entries in order: no atomics, the same sums for any thread
 /// count. Shared by bond_forces and contacts.
 template <Space Sp>
-void gather_pair_loads(particles<Sp>& p, const std::vector<index>& offset, const std::vector<index>& entry,
+void gather_pair_loads(particles<Sp>& p, const std::vector<index_t>& offset, const std::vector<index_t>& entry,
                        const std::vector<bond_load<Sp>>& load) {
   using vector = typename Sp::vector;
   using angular = typename Sp::angular;
   constexpr int D = Sp::dim, A = Sp::angular_dim;
   // raw pointers taken once, as a hand-written loop would (bench/scene_overhead.cpp)
-  const index* off = offset.data();
-  const index* ent = entry.data();
+  const index_t* off = offset.data();
+  const index_t* ent = entry.data();
   const bond_load<Sp>* ld = load.data();
   typename Sp::scalar* f = p.f.data();
   typename Sp::scalar* t = p.t.data();
   detail::parallel_for(p.size(), [=](std::int64_t pi) {
     vector fi = vector::Zero();
     angular ti = angular::Zero();
-    for (index e = off[pi]; e < off[pi + 1]; ++e) {
-      const index code = ent[e];
+    for (index_t e = off[pi]; e < off[pi + 1]; ++e) {
+      const index_t code = ent[e];
       const bond_load<Sp>& l = ld[code >> 1];
       if (code & 1) {
         fi += l.f;
@@ -94,14 +94,14 @@ struct bonds {
   std::vector<bond_pair> ends;        ///< (i, j) of each bond
   std::vector<state_type> state;      ///< per-bond law state (rest length, frames, broken flag)
   std::vector<bond_load<Sp>> load;    ///< loads of the last evaluation
-  std::vector<index> offset;          ///< CSR: entries of particle p are [offset[p], offset[p+1])
-  std::vector<index> entry;           ///< CSR entry = 2 * bond + side (side 0: particle is i, 1: j)
+  std::vector<index_t> offset;          ///< CSR: entries of particle p are [offset[p], offset[p+1])
+  std::vector<index_t> entry;           ///< CSR entry = 2 * bond + side (side 0: particle is i, 1: j)
 
-  index size() const { return static_cast<index>(ends.size()); }
+  index_t size() const { return static_cast<index_t>(ends.size()); }
 
   /// Creates the bond (i, j) in the particles' current configuration, which becomes its
   /// stress-free reference state. Call build_adjacency() after the last add().
-  index add(const Law& law, const particles<Sp>& p, index i, index j) {
+  index_t add(const Law& law, const particles<Sp>& p, index_t i, index_t j) {
     require_index("bond end i", i, p.size());
     require_index("bond end j", j, p.size());
     if (i == j) detail::fail("bond of particle ", i, " to itself: i = j = ", i, " (ends must differ)");
@@ -122,38 +122,38 @@ struct bonds {
   }
 
   /// Builds the CSR adjacency; entries of a particle are in increasing bond order.
-  void build_adjacency(index n_particles) {
+  void build_adjacency(index_t n_particles) {
     offset.assign(static_cast<std::size_t>(n_particles) + 1, 0);
     for (const auto& e : ends)
-      for (index s = 0; s < 2; ++s) {
+      for (index_t s = 0; s < 2; ++s) {
         require_index("bond end", e[s], n_particles);
         ++offset[static_cast<std::size_t>(e[s]) + 1];
       }
     for (std::size_t k = 1; k < offset.size(); ++k) offset[k] += offset[k - 1];
     entry.resize(2 * ends.size());
-    std::vector<index> fill(offset.begin(), offset.end() - 1);
-    for (index b = 0; b < size(); ++b)
-      for (index s = 0; s < 2; ++s)
+    std::vector<index_t> fill(offset.begin(), offset.end() - 1);
+    for (index_t b = 0; b < size(); ++b)
+      for (index_t s = 0; s < 2; ++s)
         entry[static_cast<std::size_t>(fill[static_cast<std::size_t>(ends[b][s])]++)] = 2 * b + s;
     require_distinct_pairs(n_particles);
     adjacency_valid_ = true;
     n_particles_ = n_particles;
   }
 
-  bool adjacency_valid(index n_particles) const { return adjacency_valid_ && n_particles_ == n_particles; }
+  bool adjacency_valid(index_t n_particles) const { return adjacency_valid_ && n_particles_ == n_particles; }
 
   /// Number of bonds of particle p (cardinal number), broken ones included.
-  index degree(index p) const { return offset[p + 1] - offset[p]; }
+  index_t degree(index_t p) const { return offset[p + 1] - offset[p]; }
 
 private:
   /// Two bonds between the same particles, (i, j) twice or (i, j) and (j, i), would add
   /// their stiffnesses (a beam twice or three times as stiff as its material says):
   /// refused, naming both bonds. O(bonds) with one mark per particle, on the CSR just built.
-  void require_distinct_pairs(index n_particles) const {
-    std::vector<index> seen_by(static_cast<std::size_t>(n_particles), -1), seen_bond(static_cast<std::size_t>(n_particles), -1);
-    for (index p = 0; p < n_particles; ++p)
-      for (index e = offset[static_cast<std::size_t>(p)]; e < offset[static_cast<std::size_t>(p) + 1]; ++e) {
-        const index code = entry[static_cast<std::size_t>(e)], b = code >> 1;
+  void require_distinct_pairs(index_t n_particles) const {
+    std::vector<index_t> seen_by(static_cast<std::size_t>(n_particles), -1), seen_bond(static_cast<std::size_t>(n_particles), -1);
+    for (index_t p = 0; p < n_particles; ++p)
+      for (index_t e = offset[static_cast<std::size_t>(p)]; e < offset[static_cast<std::size_t>(p) + 1]; ++e) {
+        const index_t code = entry[static_cast<std::size_t>(e)], b = code >> 1;
         const std::size_t other = static_cast<std::size_t>(ends[static_cast<std::size_t>(b)][1 - (code & 1)]);
         if (seen_by[other] == p) {
           const auto& a = ends[static_cast<std::size_t>(seen_bond[other])];
@@ -168,7 +168,7 @@ private:
   }
 
   bool adjacency_valid_ = false;
-  index n_particles_ = -1;
+  index_t n_particles_ = -1;
 };
 
 }  // namespace beamdem

@@ -49,8 +49,8 @@ public:
   /// in a huge box), which keeps memory O(N) and every query exact.
   void build(const columns& x, S cell_size) {
     require_positive("cell_grid cell size h", cell_size);
-    const index n = static_cast<index>(x.cols());
-    for (index i = 0; i < n; ++i)
+    const index_t n = static_cast<index_t>(x.cols());
+    for (index_t i = 0; i < n; ++i)
       for (int d = 0; d < D; ++d) require_finite("cell_grid point coordinate", x(d, i));
     vector lo = vector::Zero(), hi = vector::Zero();
     if (n > 0) {
@@ -75,34 +75,34 @@ public:
     }
     start_.assign(static_cast<std::size_t>(total) + 1, 0);
     std::vector<std::int64_t> cell(static_cast<std::size_t>(n));
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       cell[i] = cell_of(x.col(i));
       ++start_[static_cast<std::size_t>(cell[i]) + 1];
     }
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     sorted_.resize(static_cast<std::size_t>(n));
     xs_.resize(D, n);
-    std::vector<index> fill(start_.begin(), start_.end() - 1);
-    for (index i = 0; i < n; ++i) {  // increasing i: stable inside each cell
-      const index k = fill[static_cast<std::size_t>(cell[i])]++;
+    std::vector<index_t> fill(start_.begin(), start_.end() - 1);
+    for (index_t i = 0; i < n; ++i) {  // increasing i: stable inside each cell
+      const index_t k = fill[static_cast<std::size_t>(cell[i])]++;
       sorted_[static_cast<std::size_t>(k)] = i;
       xs_.col(k) = x.col(i);
     }
   }
 
-  index size() const { return static_cast<index>(sorted_.size()); }
+  index_t size() const { return static_cast<index_t>(sorted_.size()); }
   S cell_size() const { return h_; }
   std::int64_t cell_count() const { return static_cast<std::int64_t>(start_.size()) - 1; }
   /// Point indices in cell order: the order in which a whole-grid sweep meets them.
-  const std::vector<index>& order() const { return sorted_; }
+  const std::vector<index_t>& order() const { return sorted_; }
 
   /// Calls f(j, r2) for every point j with |x_j - p|^2 <= radius^2, in the grid's
   /// deterministic order (see the file comment); r2 is the squared distance.
   template <class F>
   void for_each_within(const vector& p, S radius, F&& f) const {
     const S r2max = radius * radius;
-    for_each_run(p, radius, [&](index k0, index k1) {
-      for (index k = k0; k < k1; ++k) {
+    for_each_run(p, radius, [&](index_t k0, index_t k1) {
+      for (index_t k = k0; k < k1; ++k) {
         const S r2 = (xs_.col(k) - p).squaredNorm();
         if (r2 <= r2max) f(sorted_[static_cast<std::size_t>(k)], r2);
       }
@@ -130,13 +130,13 @@ public:
         f(start_[static_cast<std::size_t>(row + a[0])], start_[static_cast<std::size_t>(row + b[0] + 1)]);
       }
   }
-  index slot_point(index k) const { return sorted_[static_cast<std::size_t>(k)]; }
-  auto slot_position(index k) const { return xs_.col(k); }
+  index_t slot_point(index_t k) const { return sorted_[static_cast<std::size_t>(k)]; }
+  auto slot_position(index_t k) const { return xs_.col(k); }
 
   /// The indices of the points within `radius` of p, in the deterministic order.
-  std::vector<index> within(const vector& p, S radius) const {
-    std::vector<index> out;
-    for_each_within(p, radius, [&](index j, S) { out.push_back(j); });
+  std::vector<index_t> within(const vector& p, S radius) const {
+    std::vector<index_t> out;
+    for_each_within(p, radius, [&](index_t j, S) { out.push_back(j); });
     return out;
   }
 
@@ -160,8 +160,8 @@ private:
   S h_ = S(1), inv_h_ = S(1);
   std::array<std::int64_t, D> n_{};
   std::array<std::int64_t, D> stride_{};
-  std::vector<index> start_;   ///< CSR over cells: points of cell c are [start_[c], start_[c+1])
-  std::vector<index> sorted_;  ///< original index of the k-th point in cell order
+  std::vector<index_t> start_;   ///< CSR over cells: points of cell c are [start_[c], start_[c+1])
+  std::vector<index_t> sorted_;  ///< original index of the k-th point in cell order
   columns xs_;                 ///< positions in cell order
 };
 

@@ -54,13 +54,13 @@ struct particles {
   values inv_inertia;  ///< 1/I, or 0 for a particle whose rotation is prescribed
   std::vector<std::int32_t> group;  ///< group id (0 = free bulk); driven groups use ids > 0
 
-  index size() const { return static_cast<index>(radius.size()); }
+  index_t size() const { return static_cast<index_t>(radius.size()); }
 
   /// Sets the count to n; new particles must then be defined with set(). Use this to
   /// build large packings (add() re-allocates every column each call).
-  void resize(index n) {
+  void resize(index_t n) {
     if (n < 0) detail::fail("particle count n = ", n, " must be >= 0");
-    const index before = size();
+    const index_t before = size();
     x.conservativeResize(Eigen::NoChange, n);
     if constexpr (compensated) {
       x_lo.conservativeResize(Eigen::NoChange, n);
@@ -80,7 +80,7 @@ struct particles {
   }
 
   /// Defines particle i as a sphere at `pos`, at rest, unrotated.
-  void set(index i, const vector& pos, S R, S rho, std::int32_t group_id = 0) {
+  void set(index_t i, const vector& pos, S R, S rho, std::int32_t group_id = 0) {
     require_index("particle index i", i, size());
     for (int d = 0; d < D; ++d) require_finite("particle position coordinate", pos(d));
     require_positive("particle radius R", R);
@@ -102,7 +102,7 @@ struct particles {
   }
 
   /// Overrides mass m (kg) and inertia I (kg m^2) of particle i (a lumped or scaled mass).
-  void set_mass(index i, S m, S I) {
+  void set_mass(index_t i, S m, S I) {
     require_index("particle index i", i, size());
     require_positive("particle mass m (kg)", m);
     require_positive("particle inertia I (kg m^2)", I);
@@ -114,8 +114,8 @@ struct particles {
   }
 
   /// Appends a sphere (see set()); returns its index. O(N) per call: for small systems.
-  index add(const vector& pos, S R, S rho, std::int32_t group_id = 0) {
-    const index i = size();
+  index_t add(const vector& pos, S R, S rho, std::int32_t group_id = 0) {
+    const index_t i = size();
     resize(i + 1);
     try {
       set(i, pos, R, rho, group_id);
@@ -128,19 +128,19 @@ struct particles {
 
   /// Chord x_j - x_i (m), with the low parts in float: the difference of neighbours'
   /// coordinates is exact (Sterbenz), so the chord carries the precision of its length.
-  vector chord(index i, index j) const {
+  vector chord(index_t i, index_t j) const {
     if constexpr (compensated)
       return (x.col(j) - x.col(i)) + (x_lo.col(j) - x_lo.col(i));
     else
       return x.col(j) - x.col(i);
   }
 
-  orientation orientation_of(index i) const { return from_coeffs<Sp>(q.col(i)); }
+  orientation orientation_of(index_t i) const { return from_coeffs<Sp>(q.col(i)); }
   /// Sets the orientation of particle i. 2D: the angle is wrapped into (-pi, pi] (the beam
   /// law folds sums of wrapped angles only); 3D: the quaternion is normalised, so any
   /// non-zero multiple of a rotation's quaternion means that rotation. A non-finite angle,
   /// or a zero or non-finite quaternion, is refused with the particle and the value.
-  void set_orientation(index i, const orientation& o) {
+  void set_orientation(index_t i, const orientation& o) {
     require_index("set_orientation: particle index i", i, size());
     if constexpr (D == 2) {
       if (!std::isfinite(static_cast<double>(o.angle())))
@@ -153,26 +153,26 @@ struct particles {
 
   /// Prescribed motion: the integrator moves the particle at its velocity but forces
   /// and torques no longer change that velocity.
-  void prescribe(index i) {
+  void prescribe(index_t i) {
     inv_mass(i) = S(0);
     inv_inertia(i) = S(0);
   }
-  bool is_prescribed(index i) const { return inv_mass(i) == S(0); }
+  bool is_prescribed(index_t i) const { return inv_mass(i) == S(0); }
   /// Undoes prescribe(): forces and torques move particle i again.
-  void release(index i) {
+  void release(index_t i) {
     inv_mass(i) = S(1) / mass(i);
     inv_inertia(i) = S(1) / inertia(i);
   }
 
   /// Kick: v += dt f/m, w += dt t/I for particle i (prescribed particles keep theirs).
-  void kick(index i, S dt) {
+  void kick(index_t i, S dt) {
     v.col(i) += (dt * inv_mass(i)) * f.col(i);
     w.col(i) += (dt * inv_inertia(i)) * t.col(i);
   }
 
   /// Drift: x += dt v, and the orientation turned at w for dt, exactly (2D: angle
   /// wrapped; 3D: exponential map, renormalised; core/space.hpp advance()).
-  void drift(index i, S dt) {
+  void drift(index_t i, S dt) {
     if constexpr (compensated) {
       // compensated (Kahan-Babuska) sum: the increment's digits that x cannot hold stay in
       // x_lo instead of being lost every step (float dynamics heat up without it)
@@ -200,7 +200,7 @@ struct particles {
   /// particle and the value. Scaled by the largest component first, so that 1e-30 c
   /// normalises as well as c does (no underflow of the squared norm).
   template <class Coeffs>
-  static Eigen::Matrix<S, 4, 1> unit_orientation_coeffs(const Coeffs& c, index i, const char* where)
+  static Eigen::Matrix<S, 4, 1> unit_orientation_coeffs(const Coeffs& c, index_t i, const char* where)
     requires(D == 3)
   {
     const Eigen::Matrix<S, 4, 1> v = c;
@@ -227,8 +227,8 @@ struct particles {
 /// The particles listed in `keep`, in that order, with every column (state, mass, group)
 /// copied: the subset of a packing that a cut keeps (packing/carve.hpp).
 template <Space Sp>
-particles<Sp> subset(const particles<Sp>& p, const std::vector<index>& keep) {
-  for (const index i : keep) require_index("subset: particle index", i, p.size());
+particles<Sp> subset(const particles<Sp>& p, const std::vector<index_t>& keep) {
+  for (const index_t i : keep) require_index("subset: particle index", i, p.size());
   particles<Sp> out;
   out.x = p.x(Eigen::all, keep);
   if constexpr (particles<Sp>::compensated) out.x_lo = p.x_lo(Eigen::all, keep);
@@ -243,7 +243,7 @@ particles<Sp> subset(const particles<Sp>& p, const std::vector<index>& keep) {
   out.inertia = p.inertia(keep);
   out.inv_inertia = p.inv_inertia(keep);
   out.group.reserve(keep.size());
-  for (const index i : keep) out.group.push_back(p.group[static_cast<std::size_t>(i)]);
+  for (const index_t i : keep) out.group.push_back(p.group[static_cast<std::size_t>(i)]);
   return out;
 }
 

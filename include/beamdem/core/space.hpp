@@ -20,7 +20,7 @@
 
 namespace beamdem {
 
-using index = std::int32_t;  ///< particle and bond indices: 2^31 is ample and halves CSR memory
+using index_t = std::int32_t;  ///< particle and bond indices: 2^31 is ample and halves CSR memory
 
 template <int D, std::floating_point S>
 struct space {

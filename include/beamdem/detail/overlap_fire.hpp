@@ -35,7 +35,7 @@ public:
   using vector = typename Sp::vector;
   using columns = Eigen::Matrix<S, Sp::dim, Eigen::Dynamic>;
   static constexpr int D = Sp::dim;
-  static constexpr index block = 1024;  // reduction blocks: fixed, so sums do not depend on threads
+  static constexpr index_t block = 1024;  // reduction blocks: fixed, so sums do not depend on threads
 
   overlap_fire(const Dom& dom, const pack_options<S>& opt) : dom_(dom), opt_(opt) {}
 
@@ -45,55 +45,55 @@ protected:
     std::int64_t n_ov = 0;
   };
 
-  index blocks() const { return (n_ + block - 1) / block; }
+  index_t blocks() const { return (n_ + block - 1) / block; }
 
   void build_list() {
     ++builds_;
     skin_ = S(0.4) * s_ * rmean_;
     sr_.resize(r_.size());
-    for (index i = 0; i < n_; ++i) sr_[i] = s_ * r_[i];
+    for (index_t i = 0; i < n_; ++i) sr_[i] = s_ * r_[i];
     // cells of the largest cutoff: half-size cells visit less volume but in more, shorter
     // runs, and made the build slower
     grid_.build(x_, S(2) * s_ * rmax_ + skin_);
-    const index nb = blocks();
+    const index_t nb = blocks();
     local_.resize(static_cast<std::size_t>(nb));
     count_.resize(static_cast<std::size_t>(n_));
     near_.resize(static_cast<std::size_t>(n_));
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
 #endif
-    for (index b = 0; b < nb; ++b) {
+    for (index_t b = 0; b < nb; ++b) {
       auto& out = local_[static_cast<std::size_t>(b)];
       out.clear();
-      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
+      for (index_t i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
         const std::size_t before = out.size();
         const vector xi = x_.col(i);
         const S ri = sr_[i];
-        grid_.for_each_run(xi, ri + s_ * rmax_ + skin_, [&](index k0, index k1) {
+        grid_.for_each_run(xi, ri + s_ * rmax_ + skin_, [&](index_t k0, index_t k1) {
           // Every candidate is written and kept only if in reach: no branch per candidate
           // (a few in ten are kept, unpredictably).
           std::size_t m = out.size();
           out.resize(m + static_cast<std::size_t>(k1 - k0));
-          for (index k = k0; k < k1; ++k) {
-            const index j = grid_.slot_point(k);
+          for (index_t k = k0; k < k1; ++k) {
+            const index_t j = grid_.slot_point(k);
             const S c = ri + sr_[j] + skin_;
             out[m] = j;
             m += (j != i) & ((grid_.slot_position(k) - xi).squaredNorm() < c * c);
           }
           out.resize(m);
         });
-        count_[i] = static_cast<index>(out.size() - before);
+        count_[i] = static_cast<index_t>(out.size() - before);
         near_[i] = dom_.distance(xi) < ri + skin_;
       }
     }
     start_.resize(static_cast<std::size_t>(n_) + 1);
     start_[0] = 0;
-    for (index i = 0; i < n_; ++i) start_[i + 1] = start_[i] + count_[i];
+    for (index_t i = 0; i < n_; ++i) start_[i + 1] = start_[i] + count_[i];
     nb_.resize(static_cast<std::size_t>(start_[n_]));
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
 #endif
-    for (index b = 0; b < nb; ++b) {
+    for (index_t b = 0; b < nb; ++b) {
       const auto& in = local_[static_cast<std::size_t>(b)];
       std::copy(in.begin(), in.end(), nb_.begin() + start_[b * block]);
     }
@@ -107,13 +107,13 @@ protected:
   // test per entry would cost a mispredicted branch every other entry, more than the sqrt
   // and the division done for every entry (an entry with ov = 0 adds exactly zero).
   // ov = (t + |t|) / 2 is max(t, 0) exactly, without a branch.
-  vector pair_force(index i, double& e, double& so, double& mo, std::int64_t& no) const {
+  vector pair_force(index_t i, double& e, double& so, double& mo, std::int64_t& no) const {
     const vector xi = x_.col(i);
     const S ri = sr_[i], dmin = S(1e-9) * rmean_;  // ov / dist stays finite; d = 0 at dist = 0
     vector fi = vector::Zero();
     bool coincident = false;
     for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
-      const index j = nb_[static_cast<std::size_t>(k)];
+      const index_t j = nb_[static_cast<std::size_t>(k)];
       const vector d = xi - x_.col(j);
       const S dist = std::sqrt(d.squaredNorm());
       const S t = ri + sr_[j] - dist;
@@ -127,7 +127,7 @@ protected:
     }
     if (coincident) [[unlikely]]  // coincident centres: pushed apart along x
       for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
-        const index j = nb_[static_cast<std::size_t>(k)];
+        const index_t j = nb_[static_cast<std::size_t>(k)];
         if ((xi - x_.col(j)).squaredNorm() == S(0)) fi(0) += (i < j ? -1 : 1) * (ri + sr_[j]);
       }
     return fi;
@@ -136,16 +136,16 @@ protected:
   // Forces and the block sums of one FIRE iteration. The list is symmetric and
   // ov(i, j) == ov(j, i) bit for bit, so the pair sums are the sums over entries halved.
   void forces() {
-    const index nb = blocks();
+    const index_t nb = blocks();
     parts_.assign(static_cast<std::size_t>(nb), partial{});
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
 #endif
-    for (index b = 0; b < nb; ++b) {
+    for (index_t b = 0; b < nb; ++b) {
       partial q;
       double e = 0, so = 0, mo = 0;
       std::int64_t no = 0;
-      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
+      for (index_t i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
         vector fi = pair_force(i, e, so, mo, no);
         const vector xi = x_.col(i);
         const S ri = sr_[i];
@@ -182,13 +182,13 @@ protected:
     const S cv = S(1 - alpha_);
     const S cf = (!uphill && tot_.FF > 0) ? S(alpha_ * std::sqrt(tot_.VV / tot_.FF)) : S(0);
     const S dt = S(dt_);
-    const index nb = blocks();
+    const index_t nb = blocks();
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static) if (n_ >= 50000)  // small runs: threads cost more than they save
 #endif
-    for (index b = 0; b < nb; ++b) {
+    for (index_t b = 0; b < nb; ++b) {
       double m2 = 0;
-      for (index i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
+      for (index_t i = b * block; i < std::min(n_, (b + 1) * block); ++i) {
         vector vi = v_.col(i);
         if (uphill) {
           x_.col(i) -= S(0.5) * dt_prev_ * vi;  // FIRE 2.0: step back half a step, stop
@@ -257,13 +257,13 @@ protected:
   }
   const Dom& dom_;
   const pack_options<S>& opt_;
-  index n_ = 0;
+  index_t n_ = 0;
   std::vector<S> r_, minv_, sr_;  // sr_ = s r: radii of the current stage
   columns x_, v_, f_, xref_;
   S s_ = 1, skin_ = 0, rmean_ = 0, rmax_ = 0;
   cell_grid<Sp> grid_;
-  std::vector<std::vector<index>> local_;
-  std::vector<index> count_, nb_;
+  std::vector<std::vector<index_t>> local_;
+  std::vector<index_t> count_, nb_;
   std::vector<std::int64_t> start_;
   std::vector<std::uint8_t> near_;
   std::vector<partial> parts_;

@@ -42,7 +42,7 @@ struct bond_forces {
 
   /// A beam that broke (recorded only when the law's failure criterion is enabled).
   struct breakage {
-    index bond;
+    index_t bond;
     S time;                ///< s
     vector position;       ///< bond midpoint at failure (m)
     failure_mode mode;
@@ -82,7 +82,7 @@ struct bond_forces {
     gather(s.p);
   }
 
-  index broken_count() const { return static_cast<index>(broken_log.size()); }
+  index_t broken_count() const { return static_cast<index_t>(broken_log.size()); }
 
   /// Checkpoints (io/checkpoint.hpp): every bond's law state (the broken flags among it),
   /// the last loads, the breakage log and the released energy. The bond ends are the
@@ -116,7 +116,7 @@ struct bond_forces {
         out = bond_load<Sp>{};
         return 0;
       }
-      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const index_t i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       const auto d = Law::deform_chord(st, p.chord(i, j), q.col(i), q.col(j));
       out = Law::loads(st, d);
       if constexpr (Law::can_break && !local_criterion) {
@@ -156,7 +156,7 @@ struct bond_forces {
               if (rest >> l & 1u) {
                 one(k);
               } else if constexpr (Damped) {
-                const index i = b.ends[k0 + l][0], j = b.ends[k0 + l][1];
+                const index_t i = b.ends[k0 + l][0], j = b.ends[k0 + l][1];
                 const end_rates<Sp> r{p.v.col(i), p.v.col(j), p.w.col(i), p.w.col(j)};
                 const bond_load<Sp> dl = Law::damping(b.state[k0 + l], vector(nL[l][0], nL[l][1], nL[l][2]), nL[l][3], r, beta);
                 auto& out = b.load[k0 + l];
@@ -198,8 +198,8 @@ struct bond_forces {
     local_V_.resize(n);
     detail::parallel_for(p.size(), [&](std::int64_t pi) {
       tensor m = tensor::Zero();
-      for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
-        const index k = b.entry[static_cast<std::size_t>(e)] >> 1;
+      for (index_t e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+        const index_t k = b.entry[static_cast<std::size_t>(e)] >> 1;
         const auto& ends = b.ends[static_cast<std::size_t>(k)];
         const vector d = p.x.col(ends[1]) - p.x.col(ends[0]);
         const vector f_on_0 = -b.load[static_cast<std::size_t>(k)].f;
@@ -217,11 +217,11 @@ struct bond_forces {
       detail::parallel_for(p.size(), [&](std::int64_t pi) {
         tensor m = local_M_[static_cast<std::size_t>(pi)];
         double v = local_V_[static_cast<std::size_t>(pi)];
-        for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
-          const index code = b.entry[static_cast<std::size_t>(e)];
+        for (index_t e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+          const index_t code = b.entry[static_cast<std::size_t>(e)];
           const auto& st = b.state[static_cast<std::size_t>(code >> 1)];
           if (st.broken) continue;
-          const index o = b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1];
+          const index_t o = b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1];
           m += local_M_[static_cast<std::size_t>(o)];
           v += local_V_[static_cast<std::size_t>(o)];
         }
@@ -234,7 +234,7 @@ struct bond_forces {
     return detail::ordered_sum<std::int64_t>(b.size(), 0, [&](std::int64_t k) -> std::int64_t {
       auto& st = b.state[static_cast<std::size_t>(k)];
       if (st.broken) return 0;
-      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const index_t i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       const tensor sb = (local_M_[static_cast<std::size_t>(i)] / local_V_[static_cast<std::size_t>(i)] +
                          local_M_[static_cast<std::size_t>(j)] / local_V_[static_cast<std::size_t>(j)]) / 2;
       Eigen::Matrix<double, D, 1> u = (p.x.col(j) - p.x.col(i)).template cast<double>();
@@ -248,17 +248,17 @@ struct bond_forces {
   }
 
   /// Local stress of every particle from the last check_local_stress() (Pa), for output.
-  stress_tensor<Sp::dim> local_stress(index i) const {
+  stress_tensor<Sp::dim> local_stress(index_t i) const {
     return local_M_[static_cast<std::size_t>(i)] / local_V_[static_cast<std::size_t>(i)];
   }
 
   /// Records the beams flagged in the last evaluation (state.broken in 2..3), in bond
   /// order, with the strain energy they held; marks them recorded (bit 7).
   void record_breakages(const particles<Sp>& p, S time) {
-    for (index k = 0; k < b.size(); ++k) {
+    for (index_t k = 0; k < b.size(); ++k) {
       auto& st = b.state[static_cast<std::size_t>(k)];
       if (st.broken == 0 || (st.broken & 0x80)) continue;
-      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const index_t i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       const S U = Law::energy_chord(st, p.chord(i, j), p.q.col(i), p.q.col(j));
       broken_log.push_back({k, time, vector((p.x.col(i) + p.x.col(j)) / S(2)),
                             static_cast<failure_mode>(st.broken - 1), U});
@@ -277,7 +277,7 @@ struct bond_forces {
     return detail::ordered_sum<S>(b.size(), S(0), [&](std::int64_t k) {
       const auto& st = b.state[static_cast<std::size_t>(k)];
       if (st.broken) return S(0);
-      const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+      const index_t i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
       return Law::energy_chord(st, p.chord(i, j), p.q.col(i), p.q.col(j));
     });
   }
@@ -304,12 +304,12 @@ struct bond_forces {
       block T = block::Zero(), R = block::Zero();
       S C = S(0);
       const S mp = p.mass(pi), Ip = p.inertia(pi);
-      for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
-        const index code = b.entry[static_cast<std::size_t>(e)];
+      for (index_t e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e) {
+        const index_t code = b.entry[static_cast<std::size_t>(e)];
         const auto& st = b.state[static_cast<std::size_t>(code >> 1)];
         if (st.broken) continue;
         const auto& ends = b.ends[static_cast<std::size_t>(code >> 1)];
-        const index o = ends[(code & 1) ? 0 : 1];
+        const index_t o = ends[(code & 1) ? 0 : 1];
         const S mo = p.mass(o), Io = p.inertia(o);
         const bond_stiffness<S> k = Law::stiffness(st);
         vector n = p.x.col(ends[1]) - p.x.col(ends[0]);

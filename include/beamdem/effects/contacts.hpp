@@ -52,8 +52,8 @@ namespace detail {
 /// (bond_forces<Law>). Its unbroken bonds switch contacts off between their ends.
 template <class E>
 concept bond_list_effect = requires(const E& e, std::size_t k) {
-  { e.b.ends[k][0] } -> std::convertible_to<index>;
-  { e.b.ends[k][1] } -> std::convertible_to<index>;
+  { e.b.ends[k][0] } -> std::convertible_to<index_t>;
+  { e.b.ends[k][1] } -> std::convertible_to<index_t>;
   { e.b.state[k].broken } -> std::convertible_to<bool>;
   { e.b.ends.size() } -> std::convertible_to<std::size_t>;
 };
@@ -127,7 +127,7 @@ struct contacts {
   template <class Scene>
   void accumulate(Scene& s) {
     auto& p = s.p;
-    const index n = p.size();
+    const index_t n = p.size();
     if (n != n_) reset(p);
     if (n == 0) return;
     if (stale_ || bonds_changed(s) || moved_beyond_skin(p)) build(s);
@@ -181,7 +181,7 @@ struct contacts {
 
   /// One touching pair at the last evaluation.
   struct contact_info {
-    index i, j;        ///< i < j
+    index_t i, j;        ///< i < j
     S overlap;         ///< delta (m), from min(R_i + R_j, L0) for a formerly bonded pair
     vector force;      ///< F on j (N); -F on i
     vector point;      ///< contact point, the overlap centre (m)
@@ -193,7 +193,7 @@ struct contacts {
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
       const history& h = hist_[k];
       if (!h.touching) continue;
-      const index i = pairs_[k][0], j = pairs_[k][1];
+      const index_t i = pairs_[k][0], j = pairs_[k][1];
       vector d = s.p.x.col(j) - s.p.x.col(i);
       const S L = d.norm();
       d /= L;
@@ -203,12 +203,12 @@ struct contacts {
     }
   }
   /// Number of touching (force-carrying) pairs at the last evaluation.
-  index contact_count() const {
-    return detail::ordered_sum<index>(static_cast<std::int64_t>(pairs_.size()), index(0),
-                                      [&](std::int64_t k) { return index(hist_[static_cast<std::size_t>(k)].touching); });
+  index_t contact_count() const {
+    return detail::ordered_sum<index_t>(static_cast<std::int64_t>(pairs_.size()), index_t(0),
+                                      [&](std::int64_t k) { return index_t(hist_[static_cast<std::size_t>(k)].touching); });
   }
   /// Candidate pairs in the Verlet list.
-  index pair_count() const { return static_cast<index>(pairs_.size()); }
+  index_t pair_count() const { return static_cast<index_t>(pairs_.size()); }
   /// Verlet list builds so far.
   std::int64_t builds() const { return builds_; }
   /// Skin in use (m); 0 before the first build when chosen automatically.
@@ -217,8 +217,8 @@ struct contacts {
 private:
   using history = contact_history<Sp>;
   struct bond_link {
-    index pair;
-    index bond;
+    index_t pair;
+    index_t bond;
     int effect;  ///< ordinal among the scene's bond-list effects
   };
 
@@ -258,32 +258,32 @@ private:
   template <class Scene>
   void build(Scene& s) {
     const auto& p = s.p;
-    const index n = p.size();
+    const index_t n = p.size();
     if (!(skin_ > S(0))) {
-      for (index i = 0; i < n; ++i) require_positive("contacts: particle radius R (m)", p.radius(i));
+      for (index_t i = 0; i < n; ++i) require_positive("contacts: particle radius R (m)", p.radius(i));
       skin_ = prm_.skin > S(0) ? prm_.skin : S(0.1) * S(p.radius.mean());
     }
     const S R_max = p.radius.maxCoeff();
     grid_.build(p.x, S(2) * R_max + skin_);
-    std::vector<index> count(static_cast<std::size_t>(n) + 1, 0);
-    auto visit = [&](index i, auto&& out) {
+    std::vector<index_t> count(static_cast<std::size_t>(n) + 1, 0);
+    auto visit = [&](index_t i, auto&& out) {
       const S Ri = p.radius(i);
-      grid_.for_each_within(p.x.col(i), Ri + R_max + skin_, [&](index j, S r2) {
+      grid_.for_each_within(p.x.col(i), Ri + R_max + skin_, [&](index_t j, S r2) {
         if (j <= i) return;
         const S reach = Ri + p.radius(j) + skin_;
         if (r2 <= reach * reach) out(j);
       });
     };
     detail::parallel_for(n, [&](std::int64_t i) {
-      index c = 0;
-      visit(index(i), [&](index) { ++c; });
+      index_t c = 0;
+      visit(index_t(i), [&](index_t) { ++c; });
       count[static_cast<std::size_t>(i) + 1] = c;
     });
     for (std::size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
     std::vector<bond_pair> pairs(static_cast<std::size_t>(count.back()));
     detail::parallel_for(n, [&](std::int64_t i) {
-      index at = count[static_cast<std::size_t>(i)];
-      visit(index(i), [&](index j) { pairs[static_cast<std::size_t>(at++)] = {index(i), j}; });
+      index_t at = count[static_cast<std::size_t>(i)];
+      visit(index_t(i), [&](index_t j) { pairs[static_cast<std::size_t>(at++)] = {index_t(i), j}; });
       std::sort(pairs.begin() + count[static_cast<std::size_t>(i)], pairs.begin() + at);
     });
 
@@ -314,13 +314,13 @@ private:
       if constexpr (detail::bond_list_effect<std::decay_t<decltype(e)>>) {
         const auto& ends = e.b.ends;
         for (std::size_t k = 0; k < ends.size(); ++k) {
-          const index a = std::min<index>(ends[k][0], ends[k][1]), b = std::max<index>(ends[k][0], ends[k][1]);
+          const index_t a = std::min<index_t>(ends[k][0], ends[k][1]), b = std::max<index_t>(ends[k][0], ends[k][1]);
           if (a < 0 || b >= n) continue;
           const auto first = pairs_.begin() + pair_start_[static_cast<std::size_t>(a)];
           const auto last = pairs_.begin() + pair_start_[static_cast<std::size_t>(a) + 1];
           const auto it = std::lower_bound(first, last, bond_pair{a, b});
           if (it != last && (*it)[1] == b)
-            links_.push_back({static_cast<index>(it - pairs_.begin()), static_cast<index>(k), ordinal});
+            links_.push_back({static_cast<index_t>(it - pairs_.begin()), static_cast<index_t>(k), ordinal});
         }
         bond_sizes_.push_back(ends.size());
         ++ordinal;
@@ -359,11 +359,11 @@ private:
     }
     for (std::size_t k = 1; k < offset_.size(); ++k) offset_[k] += offset_[k - 1];
     entry_.resize(2 * pairs_.size());
-    std::vector<index> fill(offset_.begin(), offset_.end() - 1);
+    std::vector<index_t> fill(offset_.begin(), offset_.end() - 1);
     for (std::size_t k = 0; k < pairs_.size(); ++k)
       for (int side = 0; side < 2; ++side)
         entry_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_[k][side])]++)] =
-            static_cast<index>(2 * k + side);
+            static_cast<index_t>(2 * k + side);
 
     x_build_ = p.x;
     stale_ = false;
@@ -386,7 +386,7 @@ private:
     });
     detail::parallel_for(static_cast<std::int64_t>(pairs_.size()), [&](std::int64_t k) {
       std::uint8_t any = 0;
-      for (index l = link_start_[static_cast<std::size_t>(k)]; l < link_start_[static_cast<std::size_t>(k) + 1]; ++l)
+      for (index_t l = link_start_[static_cast<std::size_t>(k)]; l < link_start_[static_cast<std::size_t>(k) + 1]; ++l)
         any |= intact_[static_cast<std::size_t>(l)];
       bonded_[static_cast<std::size_t>(k)] = any;
     });
@@ -436,7 +436,7 @@ private:
       bond_load<Sp>& out = load_[k];
       S& diss = diss_[k];
       diss = S(0);
-      const index i = pairs_[k][0], j = pairs_[k][1];
+      const index_t i = pairs_[k][0], j = pairs_[k][1];
       const vector d = p.x.col(j) - p.x.col(i);
       const S Rsum = p.radius(i) + p.radius(j);
       const S Rc = touch_.empty() ? Rsum : std::min(Rsum, touch_[k]);  // touch distance
@@ -462,20 +462,20 @@ private:
   contact_parameters<S> prm_;
   S k_t_ = S(0);
   S skin_ = S(0);
-  index n_ = -1;
+  index_t n_ = -1;
   bool stale_ = true;
   std::int64_t builds_ = 0;
 
   cell_grid<Sp> grid_;
   std::vector<bond_pair> pairs_;      ///< (i, j), i < j, sorted
-  std::vector<index> pair_start_;     ///< pairs of first end i: [pair_start_[i], pair_start_[i+1])
+  std::vector<index_t> pair_start_;     ///< pairs of first end i: [pair_start_[i], pair_start_[i+1])
   std::vector<history> hist_;
   std::vector<bond_load<Sp>> load_;   ///< loads of the last evaluation (force on j, moments)
   std::vector<S> diss_;               ///< work dissipated per pair in the last evaluation (J)
-  std::vector<index> offset_, entry_; ///< CSR particle -> 2 * pair + side
+  std::vector<index_t> offset_, entry_; ///< CSR particle -> 2 * pair + side
 
   std::vector<bond_link> links_;      ///< bonds joining listed pairs, sorted by pair
-  std::vector<index> link_start_;
+  std::vector<index_t> link_start_;
   std::vector<std::uint8_t> intact_;  ///< per link: the bond is unbroken
   std::vector<std::uint8_t> bonded_;  ///< per pair: some unbroken bond joins it
   std::vector<S> touch_;              ///< per pair: smallest rest length of its bonds (inf: none); empty without links

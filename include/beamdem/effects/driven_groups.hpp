@@ -47,7 +47,7 @@ struct driven_groups {
   struct group {
     std::int32_t id = 0;
     vector velocity = vector::Zero();                       ///< prescribed velocity (m/s)
-    std::vector<index> members;             ///< filled by prepare()
+    std::vector<index_t> members;             ///< filled by prepare()
     vector reaction = vector::Zero();       ///< force on the group (N)
     angular moment = angular::Zero();       ///< moment on the group about the origin (N m)
     vector displacement = vector::Zero();   ///< accumulated platen displacement (m)
@@ -91,13 +91,13 @@ struct driven_groups {
   void prepare(Scene& s) {
     auto& p = s.p;
     for (auto& g : groups) {
-      const std::vector<index> before = std::move(g.members);
+      const std::vector<index_t> before = std::move(g.members);
       g.members.clear();
-      for (index i = 0; i < p.size(); ++i)
+      for (index_t i = 0; i < p.size(); ++i)
         if (p.group[static_cast<std::size_t>(i)] == g.id) g.members.push_back(i);
       if (g.members.empty()) detail::fail("driven_groups: group id ", g.id, " has no particles");
       if (g.spring > S(0) && g.rest_taken && g.members == before) {
-        for (index i : g.members) p.release(i);
+        for (index_t i : g.members) p.release(i);
         continue;  // keep the rest position of the first prepare()
       }
       if (g.spring > S(0)) {
@@ -113,12 +113,12 @@ struct driven_groups {
           g.weight[k] /= sum;
           g.u0 += g.weight[k] * p.x.col(g.members[k]);
         }
-        for (index i : g.members) p.release(i);  // copied from a test that held them rigid
+        for (index_t i : g.members) p.release(i);  // copied from a test that held them rigid
         g.stretch = g.displacement;
         g.rest_taken = true;
         continue;
       }
-      for (index i : g.members) {
+      for (index_t i : g.members) {
         p.prescribe(i);
         p.v.col(i) = g.velocity;
         p.w.col(i).setZero();
@@ -146,7 +146,7 @@ struct driven_groups {
   void mark_held(const Scene&, std::vector<char>& held) const {
     for (const auto& g : groups)
       if (g.spring > S(0))
-        for (index i : g.members) held[static_cast<std::size_t>(i)] = 1;
+        for (index_t i : g.members) held[static_cast<std::size_t>(i)] = 1;
   }
 
   /// Stiffness of the sprung platens for a tangent: the force w_a k s on member a depends
@@ -193,7 +193,7 @@ struct driven_groups {
         g.displacement += dt * g.velocity;  // the platen is at t + dt when the forces are
         continue;
       }
-      for (index i : g.members) {
+      for (index_t i : g.members) {
         s.p.v.col(i) = g.velocity;
         s.p.w.col(i).setZero();
       }
@@ -237,7 +237,7 @@ private:
     if (g.spring > S(0)) return;  // the spring force, set in accumulate()
     vector f = vector::Zero();
     angular m = angular::Zero();
-    for (index i : g.members) {
+    for (index_t i : g.members) {
       f += s.p.f.col(i);
       m += s.p.t.col(i) + cross(vector(s.p.x.col(i)), vector(s.p.f.col(i)));
     }

@@ -17,14 +17,14 @@ struct external_loads {
   using angular = typename Sp::angular;
 
   struct load {
-    index particle;
+    index_t particle;
     vector force;
     angular torque;
   };
   std::vector<load> loads;
   static constexpr bool stateless = true;  ///< the loads are the caller's configuration (io/checkpoint.hpp)
 
-  void add(index particle, const vector& force, const angular& torque = angular::Zero()) {
+  void add(index_t particle, const vector& force, const angular& torque = angular::Zero()) {
     for (int d = 0; d < Sp::dim; ++d) require_finite("external_loads: force component", force(d));
     loads.push_back({particle, force, torque});
   }

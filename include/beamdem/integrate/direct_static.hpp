@@ -83,7 +83,7 @@ std::vector<std::int64_t> free_dofs(const particles<Sp>& p, std::int64_t& count)
   constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
   std::vector<std::int64_t> dof(static_cast<std::size_t>(p.size()) * B, -1);
   count = 0;
-  for (index i = 0; i < p.size(); ++i) {
+  for (index_t i = 0; i < p.size(); ++i) {
     const bool tr = p.inv_mass(i) != 0, rot = tr && p.inv_inertia(i) != 0;
     for (int c = 0; c < B; ++c)
       if (c < D ? tr : rot) dof[static_cast<std::size_t>(i) * B + c] = count++;
@@ -113,13 +113,13 @@ sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
   Eigen::Matrix<double, E, 1> gp, gm;
   double diagonal[2] = {0, 0};  // rotation, translation dofs (their units differ)
   std::int64_t count[2] = {0, 0};
-  constexpr index chunk = 16384;  // bonds between two calls of done
-  for (index k0 = 0; k0 < b.size(); k0 += chunk) {
-    const index k1 = std::min<index>(b.size(), k0 + chunk);
-    for (index k = k0; k < k1; ++k) {
+  constexpr index_t chunk = 16384;  // bonds between two calls of done
+  for (index_t k0 = 0; k0 < b.size(); k0 += chunk) {
+    const index_t k1 = std::min<index_t>(b.size(), k0 + chunk);
+    for (index_t k = k0; k < k1; ++k) {
       const auto& st = b.state[static_cast<std::size_t>(k)];
       if (st.broken) continue;
-      const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
+      const index_t ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
       const vector x0[2] = {p.x.col(ends[0]), p.x.col(ends[1])};
       const coeffs q0[2] = {p.q.col(ends[0]), p.q.col(ends[1])};
       const S hx = step * (x0[1] - x0[0]).norm(), hr = step;
@@ -168,7 +168,7 @@ sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
   if (!tied.empty()) {
     const double spring[2] = {tie * diagonal[0] / double(std::max<std::int64_t>(count[0], 1)),
                               tie * diagonal[1] / double(std::max<std::int64_t>(count[1], 1))};
-    for (index i = 0; i < p.size(); ++i)
+    for (index_t i = 0; i < p.size(); ++i)
       if (tied[static_cast<std::size_t>(i)])
         for (int c = 0; c < B; ++c) {
           const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
@@ -187,24 +187,24 @@ sparse_matrix bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& b,
 template <Space Sp, class Law>
 std::vector<char> floating_particles(const particles<Sp>& p, const bonds<Sp, Law>& b,
                                      const std::vector<char>& held = {}) {
-  const index n = p.size();
+  const index_t n = p.size();
   if (!b.adjacency_valid(n)) detail::fail("floating_particles: the bonds' adjacency is not built for ", n, " particles");
   if (!held.empty() && held.size() != static_cast<std::size_t>(n))
     detail::fail("floating_particles: held has ", held.size(), " flags for ", n, " particles");
   std::vector<char> seen(static_cast<std::size_t>(n), 0);
-  std::vector<index> stack;
-  for (index i = 0; i < n; ++i)
+  std::vector<index_t> stack;
+  for (index_t i = 0; i < n; ++i)
     if (p.inv_mass(i) == 0 || (!held.empty() && held[static_cast<std::size_t>(i)])) {
       seen[static_cast<std::size_t>(i)] = 1;
       stack.push_back(i);
     }
   while (!stack.empty()) {
-    const index i = stack.back();
+    const index_t i = stack.back();
     stack.pop_back();
-    for (index e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
-      const index entry = b.entry[static_cast<std::size_t>(e)], k = entry / 2;
+    for (index_t e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
+      const index_t entry = b.entry[static_cast<std::size_t>(e)], k = entry / 2;
       if (b.state[static_cast<std::size_t>(k)].broken) continue;
-      const index j = b.ends[static_cast<std::size_t>(k)][1 - entry % 2];
+      const index_t j = b.ends[static_cast<std::size_t>(k)][1 - entry % 2];
       if (!seen[static_cast<std::size_t>(j)]) {
         seen[static_cast<std::size_t>(j)] = 1;
         stack.push_back(j);
@@ -224,10 +224,10 @@ Eigen::MatrixXd rigid_body_modes(const particles<Sp>& p, const std::vector<std::
   Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(n_free, B);
   Eigen::Matrix<double, D, 1> c = Eigen::Matrix<double, D, 1>::Zero();
   double n = 0;
-  for (index i = 0; i < p.size(); ++i)
+  for (index_t i = 0; i < p.size(); ++i)
     if (p.inv_mass(i) != 0) c += p.x.col(i).template cast<double>(), n += 1;
   if (n > 0) c /= n;
-  for (index i = 0; i < p.size(); ++i) {
+  for (index_t i = 0; i < p.size(); ++i) {
     const Eigen::Matrix<double, D, 1> r = p.x.col(i).template cast<double>() - c;
     const auto d = [&](int comp) { return dof[static_cast<std::size_t>(i) * B + comp]; };
     for (int k = 0; k < D; ++k)
@@ -344,7 +344,7 @@ direct_static_result factorize_tangent(Scene& s, const bonds<typename Scene::spa
   sparse_matrix K = bond_tangent(s.p, b, dof, d.count, d.floating, o.floating_stiffness, bonds_done);
   {  // the effects' own stiffness (lower triangle over the free dofs)
     std::vector<Eigen::Triplet<double, std::int64_t>> trip;
-    const auto add = [&](index i, int ci, index j, int cj, double k) {
+    const auto add = [&](index_t i, int ci, index_t j, int cj, double k) {
       const std::int64_t r = dof[static_cast<std::size_t>(i) * B + ci], c = dof[static_cast<std::size_t>(j) * B + cj];
       if (r >= 0 && c >= 0 && r >= c) trip.emplace_back(r, c, k);
     };
@@ -449,13 +449,13 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
     }
     if (out.iterations >= o.max_iterations) break;
     t = now();
-    for (index i = 0; i < p.size(); ++i)
+    for (index_t i = 0; i < p.size(); ++i)
       for (int c = 0; c < B; ++c) {
         const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
         if (d >= 0) g(d) = c < D ? double(p.f(c, i)) : double(p.t(c - D, i));
       }
     du = solver.solve(g);
-    for (index i = 0; i < p.size(); ++i) {
+    for (index_t i = 0; i < p.size(); ++i) {
       typename Sp::angular th = Sp::angular::Zero();
       bool turn = false;
       for (int c = 0; c < B; ++c) {

@@ -86,10 +86,10 @@ sparse_matrix linear_bond_tangent(const particles<Sp>& p, const bonds<Sp, Law>& 
   constexpr int B = lb::B, E = lb::E;
   std::vector<Eigen::Triplet<double, std::int64_t>> trip;
   trip.reserve(static_cast<std::size_t>(b.size()) * (E * (E + 1) / 2));
-  for (index k = 0; k < b.size(); ++k) {
+  for (index_t k = 0; k < b.size(); ++k) {
     const auto& st = b.state[static_cast<std::size_t>(k)];
     if (st.broken) continue;
-    const index ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
+    const index_t ends[2] = {b.ends[static_cast<std::size_t>(k)][0], b.ends[static_cast<std::size_t>(k)][1]};
     const typename Sp::vector dx = p.x.col(ends[1]) - p.x.col(ends[0]);
     const auto L = dx.norm();
     const auto Ke = lb::stiffness(st, typename Sp::vector(dx / L), L);

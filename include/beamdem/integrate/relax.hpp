@@ -134,8 +134,8 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
     }
     // semi-implicit Euler step (the MD part of FIRE)
     detail::parallel_for(p.size(), [&](std::int64_t i) {
-      p.kick(static_cast<index>(i), dt);
-      p.drift(static_cast<index>(i), dt);
+      p.kick(static_cast<index_t>(i), dt);
+      p.drift(static_cast<index_t>(i), dt);
     });
     s.compute_forces();
   }

@@ -31,7 +31,7 @@ measured_frequency<typename Scene::S> measure_highest_frequency(Scene& s, int it
   static_assert(std::is_same_v<S, double>, "beamdem::measure_highest_frequency: needs a double-precision scene");
   constexpr int D = Scene::D, A = Scene::space_type::angular_dim;
   auto& p = s.p;
-  const index n = p.size();
+  const index_t n = p.size();
   s.prepare();
   const auto x0 = p.x;
   const auto q0 = p.q;
@@ -46,7 +46,7 @@ measured_frequency<typename Scene::S> measure_highest_frequency(Scene& s, int it
   Eigen::Matrix<S, A, Eigen::Dynamic> zr(A, n);
   std::mt19937_64 gen(seed);
   std::normal_distribution<S> g(0, 1);
-  for (index i = 0; i < n; ++i) {
+  for (index_t i = 0; i < n; ++i) {
     const S free = p.inv_mass(i) > 0 ? 1 : 0;
     for (int d = 0; d < D; ++d) zx(d, i) = free * g(gen);
     for (int d = 0; d < A; ++d) zr(d, i) = free * g(gen);
@@ -60,16 +60,16 @@ measured_frequency<typename Scene::S> measure_highest_frequency(Scene& s, int it
     zr /= norm;
     // perturb x by eps M^-1/2 z
     S eps = 0;
-    for (index i = 0; i < n; ++i) eps = std::max(eps, std::sqrt(p.inv_mass(i)));
+    for (index_t i = 0; i < n; ++i) eps = std::max(eps, std::sqrt(p.inv_mass(i)));
     eps = S(1e-7) * Rm / (eps > 0 ? eps : S(1)) * std::sqrt(S(n));
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       p.x.col(i) = x0.col(i) + eps * std::sqrt(p.inv_mass(i)) * zx.col(i);
       const typename Scene::space_type::angular dr = eps * std::sqrt(p.inv_inertia(i)) * zr.col(i);
       p.set_orientation(i, advance(from_coeffs<typename Scene::space_type>(q0.col(i)), dr, S(1)));
     }
     s.compute_forces();
     S rq = 0;
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       const auto kx = (-(p.f.col(i) - f0.col(i)) / eps * std::sqrt(p.inv_mass(i))).eval();
       const auto kr = (-(p.t.col(i) - t0.col(i)) / eps * std::sqrt(p.inv_inertia(i))).eval();
       rq += kx.dot(zx.col(i)) + kr.dot(zr.col(i));

@@ -122,12 +122,12 @@ public:
     const S h = dt_ / S(2);
     s_.before_step(dt_);
     detail::parallel_for(p.size(), [&](std::int64_t i) {
-      p.kick(static_cast<index>(i), h);
-      p.drift(static_cast<index>(i), dt_);
+      p.kick(static_cast<index_t>(i), h);
+      p.drift(static_cast<index_t>(i), dt_);
     });
     s_.compute_forces();
     const bool bad = detail::parallel_any(p.size(), [&](std::int64_t i) {
-      p.kick(static_cast<index>(i), h);
+      p.kick(static_cast<index_t>(i), h);
       return !std::isfinite(p.v.col(i).squaredNorm() + p.w.col(i).squaredNorm() + p.x.col(i).squaredNorm());
     });
     s_.time += dt_;
@@ -193,11 +193,11 @@ private:
     const auto& p = s_.p;
     // positions first: a non-finite value reaches the neighbours' velocities within the
     // step, their positions only in the next, so the first bad position names the source
-    index first = 0;
+    index_t first = 0;
     const char* what = nullptr;
     const char* kinds[] = {"position", "velocity", "angular velocity"};
     for (int k = 0; k < 3 && !what; ++k)
-      for (index i = 0; i < p.size() && !what; ++i) {
+      for (index_t i = 0; i < p.size() && !what; ++i) {
         const double n = k == 0 ? double(p.x.col(i).squaredNorm())
                                 : k == 1 ? double(p.v.col(i).squaredNorm()) : double(p.w.col(i).squaredNorm());
         if (!std::isfinite(n)) what = kinds[k], first = i;

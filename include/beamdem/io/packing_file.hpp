@@ -93,7 +93,7 @@ struct byte_reader {
 /// Checks one particle's stored fields; `where` starts the message ("load_packing: <path>
 /// is corrupt:" or "save_packing:").
 template <class S, class X>
-void check_packing_particle(const std::string& where, index i, const X& x, S R, S m, S I) {
+void check_packing_particle(const std::string& where, index_t i, const X& x, S R, S m, S I) {
   static const char* const axis[3] = {"x", "y", "z"};
   // isfinite before the ordered comparisons: a NaN in one raises FE_INVALID, which the
   // sanitizer preset traps (BEAMDEM_FPE_TRAPS)
@@ -130,8 +130,8 @@ template <Space Sp>
 void save_packing(const std::string& path, const particles<Sp>& p, const std::vector<bond_pair>& bonds) {
   using S = typename Sp::scalar;
   constexpr int D = Sp::dim;
-  const index n = p.size();
-  for (index i = 0; i < n; ++i) detail::check_packing_particle<S>("save_packing:", i, p.x.col(i), p.radius(i), p.mass(i), p.inertia(i));
+  const index_t n = p.size();
+  for (index_t i = 0; i < n; ++i) detail::check_packing_particle<S>("save_packing:", i, p.x.col(i), p.radius(i), p.mass(i), p.inertia(i));
   detail::check_packing_bonds("save_packing:", bonds, n);
   detail::byte_writer w;
   w.put_bytes("BMDMPACK", 8);
@@ -141,14 +141,14 @@ void save_packing(const std::string& path, const particles<Sp>& p, const std::ve
   w.put(std::uint32_t(0));
   w.put(std::uint64_t(n));
   w.put(std::uint64_t(bonds.size()));
-  for (index i = 0; i < n; ++i)
+  for (index_t i = 0; i < n; ++i)
     for (int d = 0; d < D; ++d) w.put(S(p.x(d, i)));
-  for (index i = 0; i < n; ++i) w.put(S(p.radius(i)));
-  for (index i = 0; i < n; ++i) w.put(S(p.mass(i)));
-  for (index i = 0; i < n; ++i) w.put(S(p.inertia(i)));
-  for (index i = 0; i < n; ++i)
+  for (index_t i = 0; i < n; ++i) w.put(S(p.radius(i)));
+  for (index_t i = 0; i < n; ++i) w.put(S(p.mass(i)));
+  for (index_t i = 0; i < n; ++i) w.put(S(p.inertia(i)));
+  for (index_t i = 0; i < n; ++i)
     w.put(std::uint8_t((p.inv_mass(i) == S(0) ? 1 : 0) | (p.inv_inertia(i) == S(0) ? 2 : 0)));
-  for (index i = 0; i < n; ++i) w.put(std::int32_t(p.group[static_cast<std::size_t>(i)]));
+  for (index_t i = 0; i < n; ++i) w.put(std::int32_t(p.group[static_cast<std::size_t>(i)]));
   for (const auto& b : bonds) w.put(std::int32_t(b[0])), w.put(std::int32_t(b[1]));
   w.put(detail::fnv1a(w.buf.data(), w.buf.size()));
   const std::string tmp = path + ".tmp";
@@ -185,7 +185,7 @@ packing_data<Sp> load_packing(const std::string& path) {
   if (bytes != sizeof(S))
     detail::fail("load_packing: ", path, " stores ", bytes, "-byte scalars; this space<D, S> has ", sizeof(S), "-byte scalars");
   const auto n = r.get<std::uint64_t>(), m = r.get<std::uint64_t>();
-  constexpr std::uint64_t imax = std::uint64_t(std::numeric_limits<index>::max());
+  constexpr std::uint64_t imax = std::uint64_t(std::numeric_limits<index_t>::max());
   if (n > imax || m > imax) detail::fail("load_packing: ", path, " is corrupt (counts ", n, " particles, ", m, " bonds)");
   const std::uint64_t expect = r.at + n * (D * sizeof(S) + 3 * sizeof(S) + 1 + 4) + m * 8 + 8;
   if (buf.size() != expect)
@@ -198,15 +198,15 @@ packing_data<Sp> load_packing(const std::string& path) {
 
   packing_data<Sp> out;  // temporaries: the caller sees it only if everything checks out
   auto& p = out.particles;
-  const index N = static_cast<index>(n);
+  const index_t N = static_cast<index_t>(n);
   p.resize(N);
-  for (index i = 0; i < N; ++i)
+  for (index_t i = 0; i < N; ++i)
     for (int d = 0; d < D; ++d) p.x(d, i) = r.get<S>();
-  for (index i = 0; i < N; ++i) p.radius(i) = r.get<S>();
-  for (index i = 0; i < N; ++i) p.mass(i) = r.get<S>();
-  for (index i = 0; i < N; ++i) p.inertia(i) = r.get<S>();
+  for (index_t i = 0; i < N; ++i) p.radius(i) = r.get<S>();
+  for (index_t i = 0; i < N; ++i) p.mass(i) = r.get<S>();
+  for (index_t i = 0; i < N; ++i) p.inertia(i) = r.get<S>();
   const std::string corrupt = "load_packing: " + path + " is corrupt:";
-  for (index i = 0; i < N; ++i) {
+  for (index_t i = 0; i < N; ++i) {
     const auto fl = r.get<std::uint8_t>();
     detail::check_packing_particle<S>(corrupt, i, p.x.col(i), p.radius(i), p.mass(i), p.inertia(i));
     if (fl & ~std::uint8_t(3))
@@ -215,12 +215,12 @@ packing_data<Sp> load_packing(const std::string& path) {
     p.inv_mass(i) = (fl & 1) ? S(0) : S(1) / p.mass(i);
     p.inv_inertia(i) = (fl & 2) ? S(0) : S(1) / p.inertia(i);
   }
-  for (index i = 0; i < N; ++i) p.group[static_cast<std::size_t>(i)] = r.get<std::int32_t>();
+  for (index_t i = 0; i < N; ++i) p.group[static_cast<std::size_t>(i)] = r.get<std::int32_t>();
   p.v.setZero();
   p.f.setZero();
   p.w.setZero();
   p.t.setZero();
-  for (index i = 0; i < N; ++i) p.set_orientation(i, particles<Sp>::identity());
+  for (index_t i = 0; i < N; ++i) p.set_orientation(i, particles<Sp>::identity());
   out.bonds.resize(static_cast<std::size_t>(m));
   for (auto& b : out.bonds) {
     b[0] = r.get<std::int32_t>();
@@ -240,7 +240,7 @@ void write_packing_text(const std::string& path, const particles<Sp>& p, const s
   f.precision(std::numeric_limits<S>::max_digits10);
   f << "# beamdem packing text export, format 1\n# dim " << D << " particles " << p.size() << " bonds " << bonds.size()
     << "\n# particles: " << (D == 3 ? "x y z" : "x y") << " radius mass group (SI units)\n";
-  for (index i = 0; i < p.size(); ++i) {
+  for (index_t i = 0; i < p.size(); ++i) {
     for (int d = 0; d < D; ++d) f << p.x(d, i) << ' ';
     f << p.radius(i) << ' ' << p.mass(i) << ' ' << p.group[static_cast<std::size_t>(i)] << '\n';
   }

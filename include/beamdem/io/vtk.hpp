@@ -46,7 +46,7 @@ template <Space Sp>
 void write_vtk(const std::string& path, const particles<Sp>& p, const std::vector<bond_pair>& bonds = {},
                const vtk_options& opt = {}) {
   constexpr int D = Sp::dim;
-  const index n = p.size();
+  const index_t n = p.size();
   const bool bin = opt.binary;
   std::ofstream f(path, std::ios::binary);
   if (!f) detail::fail("write_vtk: cannot open ", path, " for writing");
@@ -59,10 +59,10 @@ void write_vtk(const std::string& path, const particles<Sp>& p, const std::vecto
   }
   f << "# vtk DataFile Version 3.0\nbeamdem packing: " << n << " particles, " << bonds.size() << " bonds\n"
     << (bin ? "BINARY" : "ASCII") << "\nDATASET POLYDATA\nPOINTS " << n << " double\n";
-  for (index i = 0; i < n; ++i)
+  for (index_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) detail::vtk_put<double>(f, d < D ? double(p.x(d, i)) : 0.0, bin);
   f << "\nVERTICES " << n << ' ' << 2 * std::int64_t(n) << '\n';
-  for (index i = 0; i < n; ++i) detail::vtk_put<std::int32_t>(f, 1, bin), detail::vtk_put<std::int32_t>(f, i, bin);
+  for (index_t i = 0; i < n; ++i) detail::vtk_put<std::int32_t>(f, 1, bin), detail::vtk_put<std::int32_t>(f, i, bin);
   if (!bonds.empty()) {
     f << "\nLINES " << bonds.size() << ' ' << 3 * bonds.size() << '\n';
     for (const auto& b : bonds)
@@ -70,11 +70,11 @@ void write_vtk(const std::string& path, const particles<Sp>& p, const std::vecto
           detail::vtk_put<std::int32_t>(f, b[1], bin);
   }
   f << "\nPOINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
-  for (index i = 0; i < n; ++i) detail::vtk_put<double>(f, double(p.radius(i)), bin);
+  for (index_t i = 0; i < n; ++i) detail::vtk_put<double>(f, double(p.radius(i)), bin);
   f << "\nSCALARS Z int 1\nLOOKUP_TABLE default\n";
-  for (index i = 0; i < n; ++i) detail::vtk_put<std::int32_t>(f, Z[i], bin);
+  for (index_t i = 0; i < n; ++i) detail::vtk_put<std::int32_t>(f, Z[i], bin);
   f << "\nSCALARS group int 1\nLOOKUP_TABLE default\n";
-  for (index i = 0; i < n; ++i) detail::vtk_put<std::int32_t>(f, p.group[static_cast<std::size_t>(i)], bin);
+  for (index_t i = 0; i < n; ++i) detail::vtk_put<std::int32_t>(f, p.group[static_cast<std::size_t>(i)], bin);
   f << '\n';
   if (!f) detail::fail("write_vtk: writing ", path, " failed");
 }

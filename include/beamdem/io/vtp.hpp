@@ -208,7 +208,7 @@ public:
     n_points_ = p.size();
     positions_ = detail::vector_array<D>("vtp_writer", "Points", p.x);
     std::vector<std::int32_t> id(static_cast<std::size_t>(n_points_));
-    for (index i = 0; i < n_points_; ++i) id[static_cast<std::size_t>(i)] = i;
+    for (index_t i = 0; i < n_points_; ++i) id[static_cast<std::size_t>(i)] = i;
     set(point_, detail::make_array("id", 1, id));
     set(point_, detail::scalar_array("vtp_writer", "radius", p.radius));
     set(point_, detail::scalar_array("vtp_writer", "group", p.group));
@@ -297,8 +297,8 @@ public:
       return set(field_, detail::make_array(std::move(name), 1, std::vector<double>{static_cast<double>(value)}));
   }
 
-  index point_count() const { return n_points_; }
-  index bond_count() const { return static_cast<index>(offsets_.size()); }
+  index_t point_count() const { return n_points_; }
+  index_t bond_count() const { return static_cast<index_t>(offsets_.size()); }
 
   /// The file's bytes; `path` only names the file in error messages.
   std::string str(const vtp_options& opt = {}, const std::string& path = "(vtp)") const {
@@ -377,7 +377,7 @@ private:
                               " bonds (writing ", path, ")");
   }
 
-  index n_points_ = 0;
+  index_t n_points_ = 0;
   detail::vtp_array positions_;
   std::vector<std::int64_t> connectivity_;
   std::vector<std::int64_t> offsets_;

@@ -62,7 +62,7 @@ inline void frame_axes(const Eigen::Quaternion<S>& q, Eigen::Matrix<S, 3, 1>& ex
 /// Stores the end frames of a new bond of chord dx (|dx| > 0) between particles i and j
 /// in the state s (alpha_i, alpha_j in 2D; r_i, r_j in 3D).
 template <Space Sp, class State>
-void make_end_frames(State& s, const particles<Sp>& p, index i, index j, const typename Sp::vector& dx) {
+void make_end_frames(State& s, const particles<Sp>& p, index_t i, index_t j, const typename Sp::vector& dx) {
   using S = typename Sp::scalar;
   if constexpr (Sp::dim == 2) {
     const S beta0 = std::atan2(dx.y(), dx.x());

@@ -91,7 +91,7 @@ concept BondLaw =
     } && Space<typename L::space_type> &&
     FailureCriterion<typename L::failure_type, typename L::space_type::scalar> &&
     requires(const L& law, const typename L::state& st, typename L::state& mst, const typename L::deformation& d,
-             const particles<typename L::space_type>& p, index i, const typename L::space_type::vector& x,
+             const particles<typename L::space_type>& p, index_t i, const typename L::space_type::vector& x,
              const typename L::space_type::angular& th,
              const Eigen::Matrix<typename L::space_type::scalar, L::space_type::orientation_dim, 1>& q,
              const end_rates<typename L::space_type>& r, typename L::space_type::scalar s,

@@ -129,7 +129,7 @@ public:
   S G_mu() const { return E_mu_ / (S(2) * (S(1) + nu_mu_)); }
 
   /// Reference state of the bond (i, j) in the particles' current configuration.
-  state make_state(const particles<Sp>& p, index i, index j) const {
+  state make_state(const particles<Sp>& p, index_t i, index_t j) const {
     const vector dx = p.chord(i, j);
     const S L0 = dx.norm();
     if (!(L0 > S(0)) || !std::isfinite(L0))
@@ -245,7 +245,7 @@ public:
   /// (for stiffness-proportional damping).
   template <int W>
     requires(D == 3)
-  [[gnu::always_inline]] static unsigned batch_loads(const state* st, const std::array<index, 2>* ends, const S* x,
+  [[gnu::always_inline]] static unsigned batch_loads(const state* st, const std::array<index_t, 2>* ends, const S* x,
                                                      const S* q, bond_load<Sp>* out, S (*nL)[4], const S* x_lo = nullptr) {
     using V = typename detail::lanes<S, W>::type;
     V xi[3], xj[3], dlo[3], qi[4], qj[4], ri[4], rj[4], L0, kn, kb, kt;

@@ -97,7 +97,7 @@ public:
   S kn_over_ks() const { return ratio_; }
 
   /// Reference state of the bond (i, j) in the particles' current configuration.
-  state make_state(const particles<Sp>& p, index i, index j) const {
+  state make_state(const particles<Sp>& p, index_t i, index_t j) const {
     const vector dx = p.chord(i, j);
     const S L0 = dx.norm();
     if (!(L0 > S(0)) || !std::isfinite(L0))

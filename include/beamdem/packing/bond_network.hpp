@@ -50,20 +50,20 @@ struct bond_network_result {
   std::vector<bond_pair> pairs;   ///< (i, j), i < j, sorted by i then j
   S gap = 0;                      ///< interaction distance factor g
   S Z = 0;                        ///< realised 2 bonds / particles
-  std::vector<index> histogram;   ///< histogram[k]: particles with k bonds
+  std::vector<index_t> histogram;   ///< histogram[k]: particles with k bonds
   S fraction_below_3 = 0;         ///< particles with fewer than 3 bonds / particles
-  index excluded = 0;             ///< candidate pairs rejected because they leave the body
+  index_t excluded = 0;             ///< candidate pairs rejected because they leave the body
 };
 
 /// Z histogram and mean of a bond list over n particles.
 template <std::floating_point S = double>
-void coordination(const std::vector<bond_pair>& pairs, index n, std::vector<index>& histogram, S& Z, S& below3) {
-  std::vector<index> deg(static_cast<std::size_t>(n), 0);
+void coordination(const std::vector<bond_pair>& pairs, index_t n, std::vector<index_t>& histogram, S& Z, S& below3) {
+  std::vector<index_t> deg(static_cast<std::size_t>(n), 0);
   for (const auto& b : pairs) ++deg[b[0]], ++deg[b[1]];
-  index mx = 0;
+  index_t mx = 0;
   for (auto k : deg) mx = std::max(mx, k);
   histogram.assign(static_cast<std::size_t>(mx) + 1, 0);
-  index low = 0;
+  index_t low = 0;
   for (auto k : deg) ++histogram[k], low += k < 3;
   Z = n ? S(2.0 * double(pairs.size()) / double(n)) : S(0);
   below3 = n ? S(double(low) / double(n)) : S(0);
@@ -73,7 +73,7 @@ namespace detail {
 template <class S>
 struct bond_candidate {
   S g;
-  index i, j;
+  index_t i, j;
   bool operator<(const bond_candidate& o) const { return g != o.g ? g < o.g : i != o.i ? i < o.i : j < o.j; }
 };
 template <Space Sp>
@@ -97,7 +97,7 @@ bond_network_result<typename Sp::scalar> bond_network(const particles<Sp>& p, co
                                                        const bond_network_options<typename Sp::scalar>& opt = {}) {
   using S = typename Sp::scalar;
   constexpr int D = Sp::dim;
-  const index n = p.size();
+  const index_t n = p.size();
   if (!(opt.target_Z >= S(0)))  // 0 asks for the default; a negative or NaN Z is not silently replaced by it
     detail::fail("bond_network: target Z = ", opt.target_Z, " must be > 0 (0: the default ", default_target_Z<D>, ")");
   const double Zt = opt.target_Z > S(0) ? double(opt.target_Z) : default_target_Z<D>;
@@ -107,15 +107,15 @@ bond_network_result<typename Sp::scalar> bond_network(const particles<Sp>& p, co
   if (n < 2) detail::fail("bond_network: ", n, " particles; it needs at least 2");
   const std::size_t M = static_cast<std::size_t>(std::llround(Zt * double(n) / 2));
   S rmax = 0;
-  for (index i = 0; i < n; ++i) rmax = std::max(rmax, p.radius(i));
+  for (index_t i = 0; i < n; ++i) rmax = std::max(rmax, p.radius(i));
   std::vector<S> clearance(static_cast<std::size_t>(n));
   BEAMDEM_DETAIL_OMP_FOR
-  for (index i = 0; i < n; ++i) clearance[i] = domain.distance(p.x.col(i));
+  for (index_t i = 0; i < n; ++i) clearance[i] = domain.distance(p.x.col(i));
 
-  constexpr index block = 4096;
-  const index nb = (n + block - 1) / block;
+  constexpr index_t block = 4096;
+  const index_t nb = (n + block - 1) / block;
   std::vector<detail::bond_candidate<S>> cand;
-  std::vector<index> excluded_in(static_cast<std::size_t>(nb));
+  std::vector<index_t> excluded_in(static_cast<std::size_t>(nb));
   if (opt.min_bonds < 0) detail::fail("bond_network: min_bonds = ", opt.min_bonds, " must be >= 0");
   if (opt.min_bonds > 0) require_positive("bond_network reach", opt.reach);
   S gmax = std::min(opt.min_bonds > 0 ? std::max(S(0.1), opt.reach) : S(0.1), opt.max_gap);
@@ -123,13 +123,13 @@ bond_network_result<typename Sp::scalar> bond_network(const particles<Sp>& p, co
     cell_grid<Sp> grid(p.x, S(2) * rmax * (S(1) + gmax));
     std::vector<std::vector<detail::bond_candidate<S>>> local(static_cast<std::size_t>(nb));
     BEAMDEM_DETAIL_OMP_FOR
-    for (index b = 0; b < nb; ++b) {
+    for (index_t b = 0; b < nb; ++b) {
       auto& out = local[static_cast<std::size_t>(b)];
-      index ex = 0;
-      for (index i = b * block; i < std::min(n, (b + 1) * block); ++i) {
+      index_t ex = 0;
+      for (index_t i = b * block; i < std::min(n, (b + 1) * block); ++i) {
         const auto xi = p.x.col(i);
         const S ri = p.radius(i);
-        grid.for_each_within(xi, (ri + rmax) * (S(1) + gmax), [&](index j, S r2) {
+        grid.for_each_within(xi, (ri + rmax) * (S(1) + gmax), [&](index_t j, S r2) {
           if (j <= i) return;
           const S sum = ri + p.radius(j);
           const S g = std::sqrt(r2) / sum - S(1);

@@ -20,10 +20,10 @@ namespace beamdem {
 /// Indices of the particles of p whose centres lie in `body` (Domain: body.distance(x)
 /// >= 0), increasing. O(N).
 template <Space Sp, class Dom>
-std::vector<index> carve_indices(const particles<Sp>& p, const Dom& body) {
-  std::vector<index> keep;
+std::vector<index_t> carve_indices(const particles<Sp>& p, const Dom& body) {
+  std::vector<index_t> keep;
   keep.reserve(static_cast<std::size_t>(p.size()));
-  for (index i = 0; i < p.size(); ++i)
+  for (index_t i = 0; i < p.size(); ++i)
     if (body.distance(typename Sp::vector(p.x.col(i))) >= 0) keep.push_back(i);
   return keep;
 }

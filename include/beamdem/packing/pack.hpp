@@ -57,7 +57,7 @@ namespace beamdem {
 namespace detail {
 
 template <class T>
-std::vector<T> permuted(const std::vector<T>& a, const std::vector<index>& order) {
+std::vector<T> permuted(const std::vector<T>& a, const std::vector<index_t>& order) {
   std::vector<T> b(a.size());
   for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[static_cast<std::size_t>(order[k])];
   return b;
@@ -100,10 +100,10 @@ public:
     project_inside();
     particles<Sp> p;
     p.resize(n_);
-    for (index i = 0; i < n_; ++i) p.set(i, x_.col(i), r_[i], opt_.density, opt_.group);
+    for (index_t i = 0; i < n_; ++i) p.set(i, x_.col(i), r_[i], opt_.density, opt_.group);
     double vol = 0;
     if (report || opt_.progress)
-      for (index i = 0; i < n_; ++i) vol += volume_of(r_[i]);
+      for (index_t i = 0; i < n_; ++i) vol += volume_of(r_[i]);
     if (opt_.progress) {  // the last call: what the report will say
       pack_progress pp = progress_;
       pp.final_stage = true;
@@ -151,7 +151,7 @@ private:
     }
     const double c = std::pow(target / sum, 1.0 / D);  // exact phi
     for (auto& R : r_) R = S(R * c);
-    n_ = static_cast<index>(r_.size());
+    n_ = static_cast<index_t>(r_.size());
     double m = 0, mx = 0;
     for (auto R : r_) m += R, mx = std::max<double>(mx, R);
     rmean_ = S(m / n_);
@@ -173,7 +173,7 @@ private:
     const auto bb = dom_.bounds();
     std::mt19937_64 g(opt_.seed ^ 0x9E3779B97F4A7C15ull);
     x_.resize(D, n_);
-    for (index i = 0; i < n_; ++i) {
+    for (index_t i = 0; i < n_; ++i) {
       long tries = 0;
       for (;;) {
         vector p;
@@ -191,11 +191,11 @@ private:
     cell_grid<Sp> g2(x_, S(4) * rmean_);
     const auto& order = g2.order();
     columns y(D, n_);
-    for (index k = 0; k < n_; ++k) y.col(k) = x_.col(order[k]);
+    for (index_t k = 0; k < n_; ++k) y.col(k) = x_.col(order[k]);
     x_.swap(y);
     r_ = permuted(r_, order);
     minv_.resize(r_.size());
-    for (index i = 0; i < n_; ++i) minv_[i] = S(1) / std::max(S(1), S(std::pow(r_[i] / rmean_, S(D - 1))));
+    for (index_t i = 0; i < n_; ++i) minv_[i] = S(1) / std::max(S(1), S(std::pow(r_[i] / rmean_, S(D - 1))));
     v_ = columns::Zero(D, n_);
     f_ = columns::Zero(D, n_);
   }
@@ -299,7 +299,7 @@ private:
     const S ulp = S(16) * std::numeric_limits<S>::epsilon() * size;
     for (int round = 0; round < 50; ++round) {
       bool all_in = true;
-      for (index i = 0; i < n_; ++i) {
+      for (index_t i = 0; i < n_; ++i) {
         const S R = r_[i] + S(1e-6) * r_[i] + ulp;  // accepted clearance
         dom_.walls(x_.col(i), R, [&](const wall_point<Sp>& w) {
           x_.col(i) += (R + S(1e-6) * r_[i] + ulp - w.distance) * w.normal;  // aim above it
@@ -315,12 +315,12 @@ private:
     build_list();
     forces();
     const double d_mean = 2 * double(rmean_);
-    rep.contacts = static_cast<index>(tot_.n_ov);
+    rep.contacts = static_cast<index_t>(tot_.n_ov);
     rep.mean_overlap = tot_.n_ov ? S(tot_.sum_ov / double(tot_.n_ov) / d_mean) : S(0);
     double mx = 0;  // pairs only (wall overlaps are removed by project_inside)
-    for (index i = 0; i < n_; ++i)
+    for (index_t i = 0; i < n_; ++i)
       for (std::int64_t k = start_[i]; k < start_[i + 1]; ++k) {
-        const index j = nb_[static_cast<std::size_t>(k)];
+        const index_t j = nb_[static_cast<std::size_t>(k)];
         const double c = double(r_[i]) + double(r_[j]);
         mx = std::max(mx, c - double((x_.col(i) - x_.col(j)).norm()));
       }

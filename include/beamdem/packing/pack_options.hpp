@@ -72,7 +72,7 @@ struct pack_options {
   std::int32_t group = 0;          ///< group id of every particle
   S overlap_tolerance = S(1e-3);   ///< final max overlap (pair or wall) / mean diameter
   long max_iterations = 200000;    ///< FIRE iteration budget of the whole run
-  index max_particles = 40'000'000;
+  index_t max_particles = 40'000'000;
   bool verbose = false;            ///< one line per stage on stderr
   /// Called while packing (pack_progress): at most once per progress_seconds during the
   /// FIRE stages (the clock is read every 16 iterations), and once at the end with done
@@ -83,11 +83,11 @@ struct pack_options {
 
 template <std::floating_point S>
 struct pack_report {
-  index particles = 0;
+  index_t particles = 0;
   S phi = 0;            ///< sum of particle volumes / body volume
   S mean_overlap = 0;   ///< mean overlap of overlapping pairs / mean diameter
   S max_overlap = 0;    ///< largest pair overlap / mean diameter
-  index contacts = 0;   ///< overlapping pairs
+  index_t contacts = 0;   ///< overlapping pairs
   long iterations = 0;  ///< FIRE iterations
   int stages = 0;
   int neighbour_builds = 0;

@@ -35,7 +35,7 @@ double particle_volume(typename Sp::scalar R) {
 template <Space Sp, Domain Dom>
 double volume_fraction(const particles<Sp>& p, const Dom& domain) {
   double v = 0;
-  for (index i = 0; i < p.size(); ++i) v += particle_volume<Sp>(p.radius(i));
+  for (index_t i = 0; i < p.size(); ++i) v += particle_volume<Sp>(p.radius(i));
   return v / double(domain.volume());
 }
 
@@ -46,18 +46,18 @@ struct size_stats {
 template <Space Sp>
 size_stats size_statistics(const particles<Sp>& p) {
   size_stats s;
-  const index n = p.size();
+  const index_t n = p.size();
   if (n == 0) return s;
   double m = 0;
   s.min = s.max = double(p.radius(0));
-  for (index i = 0; i < n; ++i) {
+  for (index_t i = 0; i < n; ++i) {
     m += double(p.radius(i));
     s.min = std::min(s.min, double(p.radius(i)));
     s.max = std::max(s.max, double(p.radius(i)));
   }
   m /= n;
   double v = 0;
-  for (index i = 0; i < n; ++i) v += (double(p.radius(i)) - m) * (double(p.radius(i)) - m);
+  for (index_t i = 0; i < n; ++i) v += (double(p.radius(i)) - m) * (double(p.radius(i)) - m);
   s.mean = m;
   s.cv = std::sqrt(v / n) / m;
   return s;
@@ -65,20 +65,20 @@ size_stats size_statistics(const particles<Sp>& p) {
 
 struct overlap_stats {
   double mean = 0, max = 0;  ///< over overlapping pairs, / mean diameter
-  index contacts = 0;        ///< overlapping pairs
+  index_t contacts = 0;        ///< overlapping pairs
 };
 
 template <Space Sp>
 overlap_stats overlap_statistics(const particles<Sp>& p) {
   using S = typename Sp::scalar;
   overlap_stats o;
-  const index n = p.size();
+  const index_t n = p.size();
   if (n < 2) return o;
   const auto sz = size_statistics(p);
   cell_grid<Sp> grid(p.x, S(2 * sz.max));
   double sum = 0;
-  for (index i = 0; i < n; ++i)
-    grid.for_each_within(p.x.col(i), S(double(p.radius(i)) + sz.max), [&](index j, S r2) {
+  for (index_t i = 0; i < n; ++i)
+    grid.for_each_within(p.x.col(i), S(double(p.radius(i)) + sz.max), [&](index_t j, S r2) {
       if (j <= i) return;
       const double ov = double(p.radius(i)) + double(p.radius(j)) - std::sqrt(double(r2));
       if (ov > 0) sum += ov, o.max = std::max(o.max, ov), ++o.contacts;
@@ -131,7 +131,7 @@ wall_profile_result wall_profile(const particles<Sp>& p, const Dom& domain, doub
     if (bin >= bins) continue;
     ++r.probes[bin];
     bool covered = false;
-    grid.for_each_within(q, S(sz.max), [&](index j, S r2) {
+    grid.for_each_within(q, S(sz.max), [&](index_t j, S r2) {
       covered = covered || r2 <= p.radius(j) * p.radius(j);
     });
     solid[bin] += covered;

@@ -30,9 +30,9 @@ namespace beamdem {
 
 /// What restore_cut_stiffness changed.
 struct surface_correction_report {
-  index lost_bonds = 0;         ///< bonds of the uncut network with one end cut away
-  index skin_particles = 0;     ///< survivors that lost at least one bond
-  index beams_scaled = 0;       ///< survivor beams with a factor != 1
+  index_t lost_bonds = 0;         ///< bonds of the uncut network with one end cut away
+  index_t skin_particles = 0;     ///< survivors that lost at least one bond
+  index_t beams_scaled = 0;       ///< survivor beams with a factor != 1
   double mean_factor = 1;       ///< mean factor over the scaled beams
   double max_factor = 1;        ///< largest factor
 };
@@ -46,23 +46,23 @@ struct surface_correction_report {
 template <class Law, Space Sp>
 surface_correction_report restore_cut_stiffness(const Law& law, const particles<Sp>& full,
                                                 const std::vector<bond_pair>& full_pairs,
-                                                const std::vector<index>& kept, const particles<Sp>& cut,
+                                                const std::vector<index_t>& kept, const particles<Sp>& cut,
                                                 bonds<Sp, Law>& b) {
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
-  if (static_cast<index>(kept.size()) != cut.size())
+  if (static_cast<index_t>(kept.size()) != cut.size())
     detail::fail("restore_cut_stiffness: kept lists ", kept.size(), " particles, the cut body has ", cut.size());
-  std::vector<index> to_cut(static_cast<std::size_t>(full.size()), -1);
+  std::vector<index_t> to_cut(static_cast<std::size_t>(full.size()), -1);
   for (std::size_t k = 0; k < kept.size(); ++k)
     if (kept[k] < 0 || kept[k] >= full.size() || (k > 0 && kept[k] <= kept[k - 1]))
       detail::fail("restore_cut_stiffness: kept[", k, "] = ", kept[k], " must be increasing and in [0, ", full.size(), ")");
   for (std::size_t k = 0; k < kept.size(); ++k) {
-    const index i = kept[k];
+    const index_t i = kept[k];
     const S tol = S(1e-9) * std::max(S(1), full.x.col(i).cwiseAbs().maxCoeff());
-    if ((full.x.col(i) - cut.x.col(static_cast<index>(k))).cwiseAbs().maxCoeff() > tol)
+    if ((full.x.col(i) - cut.x.col(static_cast<index_t>(k))).cwiseAbs().maxCoeff() > tol)
       detail::fail("restore_cut_stiffness: particle ", k, " of the cut body is not at full particle ", i,
                    " (the cut must keep positions)");
-    to_cut[static_cast<std::size_t>(i)] = static_cast<index>(k);
+    to_cut[static_cast<std::size_t>(i)] = static_cast<index_t>(k);
   }
   if (!b.adjacency_valid(cut.size())) b.build_adjacency(cut.size());
 
@@ -73,21 +73,21 @@ surface_correction_report restore_cut_stiffness(const Law& law, const particles<
   surface_correction_report rep;
   std::vector<std::vector<lost_beam>> lost(static_cast<std::size_t>(cut.size()));
   for (const auto& [i, j] : full_pairs) {
-    const index ci = to_cut[static_cast<std::size_t>(i)], cj = to_cut[static_cast<std::size_t>(j)];
+    const index_t ci = to_cut[static_cast<std::size_t>(i)], cj = to_cut[static_cast<std::size_t>(j)];
     if ((ci >= 0) == (cj >= 0)) continue;  // both kept, or both cut away
     const vector n = (full.x.col(j) - full.x.col(i)).normalized();
     lost[static_cast<std::size_t>(ci >= 0 ? ci : cj)].push_back({n, law.make_state(full, i, j)});
     ++rep.lost_bonds;
   }
-  auto direction = [&](index bond) {
+  auto direction = [&](index_t bond) {
     return vector((cut.x.col(b.ends[bond][1]) - cut.x.col(b.ends[bond][0])).normalized());
   };
-  auto c_of = [&](index i, const vector& t) -> double {
+  auto c_of = [&](index_t i, const vector& t) -> double {
     const auto& li = lost[static_cast<std::size_t>(i)];
     if (li.empty()) return 1.0;
     double W = 0, Wl = 0;
-    for (index e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
-      const index bond = b.entry[static_cast<std::size_t>(e)] >> 1;
+    for (index_t e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
+      const index_t bond = b.entry[static_cast<std::size_t>(e)] >> 1;
       W += double(Law::uniaxial_energy(b.state[bond], direction(bond), t));
     }
     for (const auto& l : li) Wl += double(Law::uniaxial_energy(l.s, l.n, t));
@@ -95,12 +95,12 @@ surface_correction_report restore_cut_stiffness(const Law& law, const particles<
   };
   for (std::size_t i = 0; i < lost.size(); ++i) rep.skin_particles += !lost[i].empty();
   std::vector<double> factor(static_cast<std::size_t>(b.size()), 1.0);  // all read before any is applied
-  for (index bond = 0; bond < b.size(); ++bond) {
+  for (index_t bond = 0; bond < b.size(); ++bond) {
     const vector n = direction(bond);
     factor[static_cast<std::size_t>(bond)] = 0.5 * (c_of(b.ends[bond][0], n) + c_of(b.ends[bond][1], n));
   }
   double sum = 0;
-  for (index bond = 0; bond < b.size(); ++bond) {
+  for (index_t bond = 0; bond < b.size(); ++bond) {
     const double f = factor[static_cast<std::size_t>(bond)];
     if (f == 1.0) continue;
     Law::scale_stiffness(b.state[bond], S(f));

@@ -76,8 +76,8 @@ namespace beamdem {
 template <Space Sp, class Law>
 double mean_axial_stiffness(const bonds<Sp, Law>& b) {
   double sum = 0;
-  index n = 0;
-  for (index k = 0; k < b.size(); ++k) {
+  index_t n = 0;
+  for (index_t k = 0; k < b.size(); ++k) {
     if (b.state[static_cast<std::size_t>(k)].broken) continue;
     sum += double(Law::stiffness(b.state[static_cast<std::size_t>(k)]).axial);
     ++n;
@@ -144,7 +144,7 @@ public:
     bo.min_bonds = o.min_bonds;
     bo.reach = S(o.bond_reach);
     particles<Sp> p, whole;
-    std::vector<index> kept;
+    std::vector<index_t> kept;
     std::vector<bond_pair> whole_pairs;
     std::vector<bond_pair> loaded_pairs;
     const auto packed_in = [&](const cylinder<Sp>& b) {
@@ -203,7 +203,7 @@ public:
   scene_type& get_scene() { return *s_; }
   const scene_type& get_scene() const { return *s_; }
   const bond_network_result<S>& network() const { return net_; }
-  index bond_count() const { return static_cast<index>(net_.pairs.size()); }
+  index_t bond_count() const { return static_cast<index_t>(net_.pairs.size()); }
   double alpha() const { return alpha_; }          ///< contact half-angle (rad)
   bool sprung() const { return o_.platens == diametral_compression_options::platen_kind::sprung; }
   /// Displacement of each platen towards the centre (m): strain R rigid, 2 strain R sprung
@@ -213,8 +213,8 @@ public:
   const surface_correction_report& surface_correction() const { return sc_; }
   double mean_diameter() const { return mean_d_; }  ///< m
   /// Number of particles in a platen group (left_group or right_group).
-  index driven(std::int32_t group) const {
-    return static_cast<index>(std::count(s_->p.group.begin(), s_->p.group.end(), group));
+  index_t driven(std::int32_t group) const {
+    return static_cast<index_t>(std::count(s_->p.group.begin(), s_->p.group.end(), group));
   }
   /// Thickness used for 2D areas (the tablet height h); 3D: h.
   double thickness() const { return o_.h; }
@@ -241,9 +241,9 @@ private:
     auto& dg = s.template get<driven_groups<Sp>>();
     const double delta = o_.strain * o_.R;
     p.x = x0_;
-    for (index i = 0; i < p.size(); ++i) p.set_orientation(i, particles<Sp>::identity());
+    for (index_t i = 0; i < p.size(); ++i) p.set_orientation(i, particles<Sp>::identity());
     const bool rigid = !sprung();
-    for (index i = 0; i < p.size(); ++i) {
+    for (index_t i = 0; i < p.size(); ++i) {
       const auto g = p.group[static_cast<std::size_t>(i)];
       if (rigid && g == left_group) p.x(0, i) += S(delta);
       else if (rigid && g == right_group) p.x(0, i) -= S(delta);
@@ -333,7 +333,7 @@ private:
       const auto x = s.p.x;
       const auto q = s.p.q;
       s.p.x = x0_;
-      for (index i = 0; i < s.p.size(); ++i) s.p.set_orientation(i, particles<Sp>::identity());
+      for (index_t i = 0; i < s.p.size(); ++i) s.p.set_orientation(i, particles<Sp>::identity());
       direct_ = factorize_tangent(s, bonds, dso, backend);
       s.p.x = x;
       s.p.q = q;
@@ -342,7 +342,7 @@ private:
       // negative stiffness the rest tangent (a weak tie there) does not see, which makes
       // modified Newton diverge on it (a million discs hold such clusters)
       const std::vector<char> loose = detail::number_static_dofs(s, bonds).floating;
-      for (index i = 0; i < s.p.size(); ++i)
+      for (index_t i = 0; i < s.p.size(); ++i)
         if (loose[static_cast<std::size_t>(i)]) {
           s.p.x.col(i) = x0_.col(i);
           s.p.set_orientation(i, particles<Sp>::identity());
@@ -419,7 +419,7 @@ public:
   particles<Sp> reference_particles() const {
     particles<Sp> p = s_->p;
     p.x = x0_;
-    for (index i = 0; i < p.size(); ++i) p.set_orientation(i, particles<Sp>::identity());
+    for (index_t i = 0; i < p.size(); ++i) p.set_orientation(i, particles<Sp>::identity());
     p.v.setZero();
     p.w.setZero();
     p.f.setZero();
@@ -460,7 +460,7 @@ private:
     const auto& p = d.particles;
     if (p.size() == 0) detail::refuse("diametral_compression: packing_file ", path, " holds no particles");
     double sum_r = 0, vol = 0;
-    for (index i = 0; i < p.size(); ++i) {
+    for (index_t i = 0; i < p.size(); ++i) {
       const double r = double(p.radius(i));
       if (double(b.distance(p.x.col(i))) < r * (1 - 1e-9))
         detail::refuse("diametral_compression: packing_file ", path, ": particle ", i, " (radius ", r, " m) reaches ",
@@ -504,27 +504,27 @@ private:
   /// nothing).
   void mark_contact_zones(particles<Sp>& p) const {
     const double R = o_.R;
-    std::vector<index> root;
-    index body_root = -1;
+    std::vector<index_t> root;
+    index_t body_root = -1;
     if (sprung()) {  // union-find over the bonds; the largest cluster is the body
       root.resize(static_cast<std::size_t>(p.size()));
-      for (index i = 0; i < p.size(); ++i) root[static_cast<std::size_t>(i)] = i;
-      const auto find = [&](index i) {
+      for (index_t i = 0; i < p.size(); ++i) root[static_cast<std::size_t>(i)] = i;
+      const auto find = [&](index_t i) {
         while (root[static_cast<std::size_t>(i)] != i)
           i = root[static_cast<std::size_t>(i)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
         return i;
       };
       for (const auto& e : net_.pairs) root[static_cast<std::size_t>(find(e[0]))] = find(e[1]);
-      std::vector<index> size(static_cast<std::size_t>(p.size()), 0);
-      for (index i = 0; i < p.size(); ++i) {
+      std::vector<index_t> size(static_cast<std::size_t>(p.size()), 0);
+      for (index_t i = 0; i < p.size(); ++i) {
         root[static_cast<std::size_t>(i)] = find(i);
         if (++size[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])] >
             (body_root < 0 ? 0 : size[static_cast<std::size_t>(body_root)]))
           body_root = root[static_cast<std::size_t>(i)];
       }
     }
-    index nl = 0, nr = 0;
-    for (index i = 0; i < p.size(); ++i) {
+    index_t nl = 0, nr = 0;
+    for (index_t i = 0; i < p.size(); ++i) {
       if (body_root >= 0 && root[static_cast<std::size_t>(i)] != body_root) continue;
       const double x = double(p.x(0, i)), y = double(p.x(1, i));
       const double rho = std::hypot(x, y);

@@ -11,9 +11,9 @@
 
 #include <cmath>
 #include <cstdint>
-#include <string>
 #include <functional>
 #include <numbers>
+#include <string>
 
 namespace beamdem {
 

@@ -282,7 +282,7 @@ private:
   /// c = mean over bonds of L sqrt(k_n / m), m the mean mass of the two ends.
   static double wave_speed(const particles<Sp>& p, const bond_forces<law>& bf) {
     double sum = 0;
-    for (index k = 0; k < bf.b.size(); ++k) {
+    for (index_t k = 0; k < bf.b.size(); ++k) {
       const auto& ends = bf.b.ends[static_cast<std::size_t>(k)];
       const double L = double((p.x.col(ends[1]) - p.x.col(ends[0])).norm());
       const double m = 0.5 * double(p.mass(ends[0]) + p.mass(ends[1]));

@@ -103,17 +103,17 @@ void local_tensile_ratios(const particles<Sp>& p, const bonds<Sp, Law>& b, const
   }
   for (std::size_t i = 0; i < n; ++i) {
     tensor m = tensor::Zero();
-    for (index e = b.offset[i]; e < b.offset[i + 1]; ++e) m += half[static_cast<std::size_t>(b.entry[static_cast<std::size_t>(e)] >> 1)];
+    for (index_t e = b.offset[i]; e < b.offset[i + 1]; ++e) m += half[static_cast<std::size_t>(b.entry[static_cast<std::size_t>(e)] >> 1)];
     M[i] = m;
-    const double r = double(p.radius(static_cast<index>(i)));
+    const double r = double(p.radius(static_cast<index_t>(i)));
     V[i] = (D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r * o.thickness) / o.phi;
   }
   for (int pass = 0; pass < o.smoothing; ++pass) {
     for (std::size_t i = 0; i < n; ++i) {
       tensor m = M[i];
       double v = V[i];
-      for (index e = b.offset[i]; e < b.offset[i + 1]; ++e) {
-        const index code = b.entry[static_cast<std::size_t>(e)];
+      for (index_t e = b.offset[i]; e < b.offset[i + 1]; ++e) {
+        const index_t code = b.entry[static_cast<std::size_t>(e)];
         if (b.state[static_cast<std::size_t>(code >> 1)].broken) continue;
         const std::size_t other = static_cast<std::size_t>(b.ends[static_cast<std::size_t>(code >> 1)][(code & 1) ? 0 : 1]);
         m += M[other];
@@ -184,10 +184,10 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   for (std::size_t k = 0; k < o.factor.size(); ++k)
     if (!std::isfinite(o.factor[k]) || !(o.factor[k] > 0))
       detail::refuse("quasi_static_fracture: strength factor[", k, "] = ", o.factor[k], " must be finite and > 0");
-  const index n = p.size();
+  const index_t n = p.size();
   if (!b.adjacency_valid(n)) b.build_adjacency(n);
-  index in_a = 0, in_b = 0;
-  for (index i = 0; i < n; ++i) {
+  index_t in_a = 0, in_b = 0;
+  for (index_t i = 0; i < n; ++i) {
     const auto g = p.group[static_cast<std::size_t>(i)];
     if (p.inv_mass(i) != 0) continue;
     in_a += g == group_a, in_b += g == group_b;
@@ -209,7 +209,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   const std::vector<std::int64_t> dof = free_dofs(p, n_free);
   Eigen::VectorXd U = Eigen::VectorXd::Zero(n * B);  // every particle's (u, theta)
   Eigen::VectorXd up = Eigen::VectorXd::Zero(n * B);  // the prescribed part
-  for (index i = 0; i < n; ++i) {
+  for (index_t i = 0; i < n; ++i) {
     if (p.inv_mass(i) != 0) continue;
     const auto g = p.group[static_cast<std::size_t>(i)];
     if (g == group_a) up(i * B) = 0.5 * delta_ref;
@@ -244,7 +244,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   {
     double sum[2] = {0, 0};
     std::int64_t cnt[2] = {0, 0};
-    for (index i = 0; i < n; ++i)
+    for (index_t i = 0; i < n; ++i)
       for (int c = 0; c < B; ++c) {
         const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
         if (d < 0) continue;
@@ -257,7 +257,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   const auto tie_loose = [&] {  // ties the particles that came loose since the last call
     const std::vector<char> loose = floating_particles(p, b);
     long count = 0;
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       if (!loose[static_cast<std::size_t>(i)]) continue;
       ++count;
       if (tied[static_cast<std::size_t>(i)]) continue;
@@ -273,17 +273,17 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
   tie_loose();
   const auto linked = [&] {  // a chain of unbroken bonds from group_a to group_b
     std::vector<char> seen(static_cast<std::size_t>(n), 0);
-    std::vector<index> stack;
-    for (index i = 0; i < n; ++i)
+    std::vector<index_t> stack;
+    for (index_t i = 0; i < n; ++i)
       if (p.inv_mass(i) == 0 && p.group[static_cast<std::size_t>(i)] == group_a) seen[static_cast<std::size_t>(i)] = 1, stack.push_back(i);
     while (!stack.empty()) {
-      const index i = stack.back();
+      const index_t i = stack.back();
       stack.pop_back();
       if (p.inv_mass(i) == 0 && p.group[static_cast<std::size_t>(i)] == group_b) return true;
-      for (index e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
-        const index entry = b.entry[static_cast<std::size_t>(e)], k = entry / 2;
+      for (index_t e = b.offset[static_cast<std::size_t>(i)]; e < b.offset[static_cast<std::size_t>(i) + 1]; ++e) {
+        const index_t entry = b.entry[static_cast<std::size_t>(e)], k = entry / 2;
         if (b.state[static_cast<std::size_t>(k)].broken) continue;
-        const index j = b.ends[static_cast<std::size_t>(k)][1 - entry % 2];
+        const index_t j = b.ends[static_cast<std::size_t>(k)][1 - entry % 2];
         if (!seen[static_cast<std::size_t>(j)]) seen[static_cast<std::size_t>(j)] = 1, stack.push_back(j);
       }
     }
@@ -317,7 +317,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
     // ---- the reference solve
     if (n_free > 0) {
       gather(up, nullptr);
-      for (index i = 0; i < n; ++i)
+      for (index_t i = 0; i < n; ++i)
         for (int c = 0; c < B; ++c) {
           const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
           if (d >= 0) g(d) = G(i * B + c);
@@ -337,7 +337,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
       if (reuse && pays && ts > since_factor / double(solves_since) && solves_since > 1) factor_now = true;
     }
     U = up;
-    for (index i = 0; i < n; ++i)
+    for (index_t i = 0; i < n; ++i)
       for (int c = 0; c < B; ++c) {
         const std::int64_t d = dof[static_cast<std::size_t>(i) * B + c];
         if (d >= 0) U(i * B + c) = x(d);
@@ -346,7 +346,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
     double energy = 0;
     gather(U, &energy);
     double Fa = 0, Fb = 0, res2 = 0;
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       const auto grp = p.group[static_cast<std::size_t>(i)];
       if (p.inv_mass(i) == 0) {
         if (grp == group_a) Fa += G(i * B);
@@ -430,7 +430,7 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
       ev.step = step;
       ev.delta = delta;
       ev.F = F;
-      ev.bond = static_cast<index>(k);
+      ev.bond = static_cast<index_t>(k);
       ev.mode = mode[k];
       const vector mid = 0.5 * (p.x.col(b.ends[k][0]) + p.x.col(b.ends[k][1]));
       ev.x = double(mid(0));
@@ -487,7 +487,7 @@ quasi_static_fracture_result quasi_static_fracture(const diametral_compression<S
   if (o.criterion == "local_tensile_stress" || o.criterion == "local_tensile_shear") {  // the body's solid fraction and the tablet's height
     const double lambda = test.options().lambda;
     double v = 0;
-    for (index i = 0; i < p.size(); ++i) {
+    for (index_t i = 0; i < p.size(); ++i) {
       const double ri = double(p.radius(i));
       v += Sp::dim == 3 ? 4.0 / 3.0 * std::numbers::pi * ri * ri * ri : std::numbers::pi * ri * ri;
     }
@@ -506,7 +506,7 @@ quasi_static_fracture_result quasi_static_fracture(const diametral_compression<S
   r.crack_length = double(std::count(hit.begin(), hit.end(), 1)) / bins;
   if (broken) {
     broken->resize(static_cast<std::size_t>(b.size()));
-    for (index k = 0; k < b.size(); ++k) (*broken)[static_cast<std::size_t>(k)] = char(b.state[static_cast<std::size_t>(k)].broken);
+    for (index_t k = 0; k < b.size(); ++k) (*broken)[static_cast<std::size_t>(k)] = char(b.state[static_cast<std::size_t>(k)].broken);
   }
   return r;
 }

@@ -42,7 +42,7 @@ struct quasi_static_fracture_event {
   long step = 0;       ///< the linear solve that found it (several bonds may share one)
   double delta = 0;    ///< approach of the two platen groups (m) at which it broke
   double F = 0;        ///< load (N) then: (F_b - F_a) / 2, the mean of the two reactions along x
-  index bond = 0;
+  index_t bond = 0;
   failure_mode mode = failure_mode::none;
   double x = 0, y = 0; ///< the bond's midpoint at rest (m)
 };

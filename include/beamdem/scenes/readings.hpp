@@ -43,7 +43,7 @@ struct reading_options {
 struct centre_halo_reading {
   analytic::plane_stress<double> dem;     ///< sigma* of the particles' halo
   analytic::plane_stress<double> theory;  ///< Hondros (arc alpha) averaged over the halo
-  index particles = 0;                    ///< particle centres in the halo
+  index_t particles = 0;                    ///< particle centres in the halo
 };
 
 /// The centre of a solid tablet, through the halo and through the Michell fit.
@@ -61,7 +61,7 @@ struct centre_reading {
 struct hole_halo_reading {
   double K0 = 0, K1 = 0;                      ///< means of the two symmetric points
   std::array<double, 2> K0_sides{}, K1_sides{};  ///< (+a, 0), (-a, 0); (0, +a), (0, -a)
-  std::array<index, 4> particles{};           ///< halo counts at those four points
+  std::array<index_t, 4> particles{};           ///< halo counts at those four points
   double K0_theory = 0, K1_theory = 0;        ///< the ring averaged over the halo
   double K0_linear = 0, K1_linear = 0;        ///< local linear halo
   double K0_linear_theory = 0, K1_linear_theory = 0;  ///< the ring through the local linear halo

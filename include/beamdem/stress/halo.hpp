@@ -56,7 +56,7 @@ template <int D>
 struct halo_value {
   stress_tensor<D> stress = stress_tensor<D>::Zero();
   double volume = 0;
-  index count = 0;
+  index_t count = 0;
 };
 
 template <Space Sp>
@@ -106,7 +106,7 @@ public:
   /// The halo estimate centred on every particle of p (the particles the estimator was
   /// built from, or any set inside the body).
   std::vector<halo_value<D>> at_particles(const particles<Sp>& p) const {
-    for (index i = 0; i < p.size(); ++i) check_inside(p.x.col(i));
+    for (index_t i = 0; i < p.size(); ++i) check_inside(p.x.col(i));
     std::vector<halo_value<D>> out(static_cast<std::size_t>(p.size()));
     detail::parallel_for(p.size(), [&](std::int64_t i) { out[static_cast<std::size_t>(i)] = evaluate(p.x.col(i)); });
     return out;
@@ -223,7 +223,7 @@ private:
   }
 
   void build(const particles<Sp>& p, const std::vector<tensor>& M) {
-    const index n = p.size();
+    const index_t n = p.size();
     cell_ = Rh_ / 4;
     // at most ~4 N + 4096 columns: sparse particles in a big body get coarser columns
     const double span = 2 * R_;
@@ -232,27 +232,27 @@ private:
     nc_ = static_cast<std::int64_t>(std::floor(2 * R_ * (1 + 1e-9) / cell_)) + 1;
     start_.assign(static_cast<std::size_t>(nc_ * nc_) + 1, 0);
     std::vector<std::int64_t> col(static_cast<std::size_t>(n));
-    for (index i = 0; i < n; ++i) {
+    for (index_t i = 0; i < n; ++i) {
       col[static_cast<std::size_t>(i)] = column_of(double(p.x(0, i)), double(p.x(1, i)));
       ++start_[static_cast<std::size_t>(col[static_cast<std::size_t>(i)]) + 1];
     }
     for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
-    std::vector<index> order(static_cast<std::size_t>(n));
+    std::vector<index_t> order(static_cast<std::size_t>(n));
     {
-      std::vector<index> fill(start_.begin(), start_.end() - 1);
-      for (index i = 0; i < n; ++i) order[static_cast<std::size_t>(fill[static_cast<std::size_t>(col[static_cast<std::size_t>(i)])]++)] = i;
+      std::vector<index_t> fill(start_.begin(), start_.end() - 1);
+      for (index_t i = 0; i < n; ++i) order[static_cast<std::size_t>(fill[static_cast<std::size_t>(col[static_cast<std::size_t>(i)])]++)] = i;
     }
     if constexpr (D == 3) {
       for (std::size_t c = 0; c + 1 < start_.size(); ++c)
         std::stable_sort(order.begin() + start_[c], order.begin() + start_[c + 1],
-                         [&](index i, index j) { return p.x(2, i) < p.x(2, j); });
+                         [&](index_t i, index_t j) { return p.x(2, i) < p.x(2, j); });
     }
     xs_.resize(static_cast<std::size_t>(n));
     ys_.resize(static_cast<std::size_t>(n));
     zs_.resize(static_cast<std::size_t>(n));
     prefix_.assign(static_cast<std::size_t>(n) + 1, voigt::Zero());
     for (std::size_t k = 0; k < order.size(); ++k) {
-      const index i = order[k];
+      const index_t i = order[k];
       xs_[k] = double(p.x(0, i));
       ys_[k] = double(p.x(1, i));
       zs_[k] = D == 3 ? double(p.x(D - 1, i)) : 0.0;
@@ -287,7 +287,7 @@ private:
     const auto [cx, cy, cz, r2, zlo, zhi] = frame(c);
     const std::int64_t x0 = first_column(cx), x1 = last_column(cx), y0 = first_column(cy), y1 = last_column(cy);
     voigt sum = voigt::Zero();
-    index count = 0;
+    index_t count = 0;
     for (std::int64_t iy = y0; iy <= y1; ++iy) {
       const double by0 = origin_ + double(iy) * cell_, by1 = by0 + cell_;
       const double dy_near = cy < by0 ? by0 - cy : (cy > by1 ? cy - by1 : 0.0);
@@ -306,7 +306,7 @@ private:
         const double dx_far = std::max(std::abs(cx - bx0), std::abs(cx - bx1));
         if (dx_far * dx_far + dy_far * dy_far <= r2) {  // column inside the halo disc
           sum += prefix_[k1] - prefix_[k0];
-          count += static_cast<index>(k1 - k0);
+          count += static_cast<index_t>(k1 - k0);
         } else {
           for (std::size_t k = k0; k < k1; ++k) {
             const double ex = xs_[k] - cx, ey = ys_[k] - cy;
@@ -331,7 +331,7 @@ private:
     const auto [cx, cy, cz, r2, zlo, zhi] = frame(c);
     // unknowns (s0, G) scaled by R_h so the system is O(1): x' = (x - c) / R_h
     Eigen::Matrix<double, 1 + D, V> rhs = Eigen::Matrix<double, 1 + D, V>::Zero();
-    index count = 0;
+    index_t count = 0;
     for (std::int64_t iy = first_column(cy); iy <= last_column(cy); ++iy) {
       for (std::int64_t ix = first_column(cx); ix <= last_column(cx); ++ix) {
         const std::size_t colk = static_cast<std::size_t>(iy * nc_ + ix);

@@ -122,7 +122,7 @@ public:
     return {rr, tt, rt};
   }
 
-  index particles = 0;  ///< particle centres in the fitted annulus (slab)
+  index_t particles = 0;  ///< particle centres in the fitted annulus (slab)
   int radial_bins = 0;
   int angular_bins = 0;
   double misfit = 0;  ///< sqrt(sum V_b |residual|^2 / sum V_b |S_b / V_b|^2), Frobenius norm
@@ -249,23 +249,23 @@ michell_field fit_michell_field(const cylinder<Sp>& body, const particles<Sp>& p
   const double per_bin = o.particles_per_bin > 0 ? o.particles_per_bin : 30.0;
   require_finite("fit_michell_field: particles per bin", per_bin);
 
-  auto in_slab = [&](index i) {
+  auto in_slab = [&](index_t i) {
     if constexpr (D == 3) return std::abs(double(p.x(2, i))) <= 0.5 * depth;
     else return true;
   };
-  index count = 0;
-  for (index i = 0; i < p.size(); ++i) {
+  index_t count = 0;
+  for (index_t i = 0; i < p.size(); ++i) {
     const double r = std::hypot(double(p.x(0, i)), double(p.x(1, i)));
     if (r >= a && r < r_out && in_slab(i)) ++count;
   }
   const auto g = detail::make_michell_bins(a, r_out, double(count), per_bin);
   // an empty bin reads as zero stress: fewer particles than bins would fit that zero (a
   // fit over no particle has misfit 0 and reads 0 at the centre)
-  if (count < index(g.nr * g.nt))
+  if (count < index_t(g.nr * g.nt))
     detail::fail("fit_michell_field: ", count, " particles in the fitted annulus ", a, " m <= r < ", r_out,
                  " m are fewer than its ", g.nr * g.nt, " bins: too few for a fit (more particles, or a wider annulus)");
   std::vector<Eigen::Vector3d> S(static_cast<std::size_t>(g.nr * g.nt), Eigen::Vector3d::Zero());
-  for (index i = 0; i < p.size(); ++i) {
+  for (index_t i = 0; i < p.size(); ++i) {
     if (!in_slab(i)) continue;
     const double x = double(p.x(0, i)), y = double(p.x(1, i));
     const int b = g.of(std::hypot(x, y), std::atan2(y, x));

@@ -60,7 +60,7 @@ std::vector<stress_tensor<Sp::dim>> zhou_tensors(const particles<Sp>& p, const b
       half[static_cast<std::size_t>(k)].setZero();
       return;
     }
-    const index i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
+    const index_t i = b.ends[static_cast<std::size_t>(k)][0], j = b.ends[static_cast<std::size_t>(k)][1];
     const bond_load<Sp> l = Law::evaluate(st, p.x.col(i), p.x.col(j), p.q.col(i), p.q.col(j));
     const typename Sp::vector d = p.x.col(j) - p.x.col(i);
     const typename Sp::vector f_on_i = -l.f;
@@ -69,7 +69,7 @@ std::vector<stress_tensor<Sp::dim>> zhou_tensors(const particles<Sp>& p, const b
   std::vector<stress_tensor<D>> M(static_cast<std::size_t>(p.size()));
   detail::parallel_for(p.size(), [&](std::int64_t pi) {
     stress_tensor<D> m = stress_tensor<D>::Zero();
-    for (index e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e)
+    for (index_t e = b.offset[static_cast<std::size_t>(pi)]; e < b.offset[static_cast<std::size_t>(pi) + 1]; ++e)
       m += half[static_cast<std::size_t>(b.entry[static_cast<std::size_t>(e)] >> 1)];
     M[static_cast<std::size_t>(pi)] = m;
   });
@@ -79,7 +79,7 @@ std::vector<stress_tensor<Sp::dim>> zhou_tensors(const particles<Sp>& p, const b
 /// Adds the dipole of an extra pair force (a contact: force f on i by j, branch d = x_j - x_i)
 /// to both ends, as zhou_tensors() does for bonds.
 template <int D, class Vf, class Vd>
-void add_pair_dipole(std::vector<stress_tensor<D>>& M, index i, index j, const Vf& f, const Vd& d) {
+void add_pair_dipole(std::vector<stress_tensor<D>>& M, index_t i, index_t j, const Vf& f, const Vd& d) {
   const stress_tensor<D> h = bond_dipole(f, d) / 2;
   M[static_cast<std::size_t>(i)] += h;
   M[static_cast<std::size_t>(j)] += h;
@@ -96,7 +96,7 @@ std::vector<stress_tensor<Sp::dim>> particle_stress(const particles<Sp>& p, cons
   if (M.size() != static_cast<std::size_t>(p.size()))
     detail::fail("particle_stress: ", M.size(), " tensors for ", p.size(), " particles");
   std::vector<stress_tensor<Sp::dim>> s(M.size());
-  for (index i = 0; i < p.size(); ++i) {
+  for (index_t i = 0; i < p.size(); ++i) {
     const double r = double(p.radius(i));
     const double v = Sp::dim == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r * thickness;
     s[static_cast<std::size_t>(i)] = M[static_cast<std::size_t>(i)] * (phi / v);
