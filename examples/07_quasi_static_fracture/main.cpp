@@ -10,6 +10,7 @@
 // The disc is the default 2D preset (presets::plane_disc: deflated packing, calibrated
 // lactose beams, rigid stuck platens). It prints the steps, the peak, sigma_BTS and the
 // solver's figures; --json writes them, --csv one line per broken beam.
+#include <beamdem/io/csv.hpp>
 #include <beamdem/io/json.hpp>
 #include <beamdem/scenes/presets.hpp>
 #include <beamdem/scenes/quasi_static_fracture.hpp>
@@ -21,6 +22,8 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+
+#include <unistd.h>
 
 namespace {
 
@@ -43,7 +46,9 @@ const char* usage =
     "    --refactor P       pays (reuse the factor until a solve costs more than the mean since it), cg-limit\n"
     "                       (until CG needs more than 30 iterations) or every (a factorisation per step; default pays)\n"
     "    --json FILE        the summary as JSON\n"
-    "    --csv FILE         one line per broken beam: step, delta (m), F (N), bond, mode, x, y (m)\n";
+    "    --csv FILE         one line per broken beam: step, delta (m), F (N), bond, mode, x, y (m);\n"
+    "                       rewritten (atomically) every 50 steps as the run goes, and at the end\n"
+    "    --progress         a progress line on stderr every 50 steps also when it is not a terminal\n";
 
 int run(int argc, char** argv) {
   examples::cli c(argc, argv, usage);
@@ -66,6 +71,7 @@ int run(int argc, char** argv) {
                                       : refactor_policy::when_it_pays;
   const std::string json = c.get_output_file("json", std::string());
   const std::string csv = c.get_output_file("csv", std::string());
+  const bool progress = c.has("progress") || isatty(2);
   c.check_unknown();
   if (o.criterion.ends_with("_shear") && !(o.tau_f > 0)) {
     std::fprintf(stderr, "error: --criterion %s needs --tau_f (the beams' shear strength, Pa)\n\n%s\n", o.criterion.c_str(), usage);
@@ -78,6 +84,22 @@ int run(int argc, char** argv) {
   if (m > 0) o.factor = weibull_factors<double>(static_cast<std::size_t>(test->bond_count()), m, pr.options.seed);
   std::printf("%ld discs, %ld beams (built in %.2f s); criterion %s, sigma_f %g Pa\n", long(test->get_scene().p.size()),
               long(test->bond_count()), build_s, o.criterion.c_str(), o.sigma_f);
+  // the broken beams so far, rewritten atomically (io/csv.hpp)
+  const auto write_csv = [&](const quasi_static_fracture_result& so_far) {
+    if (csv.empty()) return;
+    io::csv_table t({"step", "delta", "F", "bond", "mode", "x", "y"});
+    for (const auto& e : so_far.events)
+      t.add({double(e.step), e.delta, e.F, double(e.bond), double(static_cast<int>(e.mode)), e.x, e.y});
+    t.write(csv);
+  };
+  o.progress = [&](const quasi_static_fracture_result& so_far) {
+    if (so_far.steps % 50 != 0) return;
+    write_csv(so_far);
+    if (progress)
+      std::fprintf(stderr, "%sstep %ld: %zu beams broken, F %.4g N of F_max %.4g N, %.1f s%s", isatty(2) ? "\r" : "",
+                   so_far.steps, so_far.events.size(), so_far.events.empty() ? 0.0 : so_far.events.back().F, so_far.F_max,
+                   so_far.seconds, isatty(2) ? "   " : "\n");
+  };
   quasi_static_fracture_result r;
   if (o.refactor == refactor_policy::every_event) {
     eigen_ldlt solver;
@@ -86,6 +108,7 @@ int run(int argc, char** argv) {
     reused_factor<eigen_ldlt> solver;
     r = quasi_static_fracture(*test, o, solver);
   }
+  if (progress && isatty(2)) std::fprintf(stderr, "\n");
   const double R = test->options().R;
   const auto& first = r.events.empty() ? quasi_static_fracture_event{} : r.events.front();
   std::printf("%ld steps, %zu beams broken; first at F = %.5g N, (%.3f, %.3f) R; F_max = %.5g N at delta = %.4g m; "
@@ -127,14 +150,7 @@ int run(int argc, char** argv) {
         .set("build_seconds", build_s);
     out.write(json);
   }
-  if (!csv.empty()) {
-    std::ofstream f(csv);
-    f.precision(10);
-    f << "step,delta,F,bond,mode,x,y\n";
-    for (const auto& e : r.events)
-      f << e.step << ',' << e.delta << ',' << e.F << ',' << e.bond << ',' << int(e.mode) << ',' << e.x << ',' << e.y << '\n';
-    if (!f) throw error("quasi_static_fracture: could not write " + csv);
-  }
+  write_csv(r);
   return 0;
 }
 

@@ -56,6 +56,37 @@ TEMPLATE_TEST_CASE_SIG("direct_static: chain cantilever deflects P L^3 / (3 E I)
   }
 }
 
+TEMPLATE_TEST_CASE_SIG("direct_static: direct_static(scene, options) takes relax's argument order and the scene's bonds",
+                       "[integrate][direct]", ((int D), D), 2, 3) {
+  // the same solve through both forms, bit for bit; and relax(scene, options) on the same
+  // scene reaches the same deflection (one convention for both quasi-static paths)
+  chain<D> a, b, c;
+  const double P = a.tip_load();
+  const int dir = D == 3 ? 2 : 1;
+  for (auto* x : {&a, &b, &c}) x->load_tip(P, dir);
+  direct_static_options<double> o;
+  o.force_scale = P;
+  o.tolerance = 1e-6;
+  const auto ra = direct_static(a.s, a.b(), o);
+  const auto rb = direct_static(b.s, o);
+  eigen_ldlt solver;
+  const auto rc = direct_static(c.s, o, solver);
+  CHECK(ra.iterations == rb.iterations);
+  CHECK(a.s.p.x == b.s.p.x);
+  CHECK(a.s.p.q == b.s.p.q);
+  CHECK(a.s.p.x == c.s.p.x);
+  CHECK(rc.converged);
+  chain<D> d;
+  d.load_tip(P, dir);
+  relax_options<double> ro;
+  ro.force_scale = P;
+  ro.tolerance = 1e-6;
+  const auto rd = relax(d.s, ro);
+  CHECK(rd.converged);
+  const int tip = chain<D>::n - 1;
+  CHECK(std::abs(d.s.p.x(dir, tip) - a.s.p.x(dir, tip)) < 1e-4 * a.deflection(P));
+}
+
 TEST_CASE("direct_static: a chain twisted at its tip carries G J theta / L, its rotation linear", "[integrate][direct]") {
   chain<3> c;
   using Sp = chain<3>::Sp;

@@ -147,10 +147,18 @@ TEST_CASE("quasi_static_fracture: parallel chains of graded strengths give the c
   CHECK(r.floating == 0);  // each broken chain's middle particle hangs from its other bond
   CHECK(r.worst_residual <= 1e-9);
 
-  // stop_fraction 0.75: the third tooth (2 x 1.6 = 3.2 < 0.75 x 4.5) ends the run, recorded
+  // stop_fraction 0.75: the third tooth (2 x 1.6 = 3.2 < 0.75 x 4.5) ends the run, recorded;
+  // the progress hook sees every step once, with the events so far
   o.stop_fraction = 0.75;
+  std::vector<std::pair<long, std::size_t>> seen;
+  o.progress = [&](const quasi_static_fracture_result& so_far) { seen.emplace_back(so_far.steps, so_far.events.size()); };
   lattice l2(sites, pairs, a, b);
   const auto r2 = l2.run(o);
+  REQUIRE(seen.size() == 3);
+  for (std::size_t m = 0; m < seen.size(); ++m) {
+    CHECK(seen[m].first == long(m) + 1);
+    CHECK(seen[m].second == m + 1);
+  }
   CHECK(r2.dropped);
   CHECK(!r2.split);
   CHECK(r2.steps == 3);

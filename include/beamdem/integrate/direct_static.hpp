@@ -23,6 +23,10 @@
 // stops, unconverged, at max_iterations or after three iterations without a 10 % gain
 // (the round-off floor of the positions: ~1e-9 F for 2D double tablets at strain 1e-5).
 //
+// Calls: direct_static(scene, options[, solver]) takes relax(scene, options)'s order and
+// the bonds of the scene's one bond effect; direct_static(scene, bonds, options[, solver])
+// names the bonds (a scene with several bond effects).
+//
 // Effects other than the bonds enter the tangent only if they offer their stiffness
 // (add_stiffness(); sprung platens do, and hold the body through mark_held(), so a body
 // pushed by sprung platens needs no prescribed particle). The loads of the others
@@ -54,6 +58,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace beamdem {
@@ -485,6 +490,49 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
                                    const direct_static_options<typename Scene::S>& o = {}) {
   Solver solver;
   return direct_static(s, b, o, solver);
+}
+
+namespace detail {
+/// Where the scene's bond effects are (effects with a law and a bond list b: bond_forces).
+template <class E>
+inline constexpr bool holds_bonds = requires(E& e) {
+  e.law;
+  e.b.ends;
+};
+template <class Tuple>
+struct bond_effects;
+template <class... E>
+struct bond_effects<std::tuple<E...>> {
+  static constexpr bool is[] = {holds_bonds<E>...};
+  static constexpr int count = (0 + ... + int(holds_bonds<E>));
+  static constexpr std::size_t first = [] {
+    for (std::size_t k = 0; k < sizeof...(E); ++k)
+      if (is[k]) return k;
+    return std::size_t(0);
+  }();
+};
+/// The bonds of the scene's one bond effect; a scene with none, or with two, names its
+/// bonds explicitly instead.
+template <class Scene>
+const auto& scene_bonds(Scene& s) {
+  using found = bond_effects<decltype(s.effects)>;
+  static_assert(found::count == 1, "beamdem::direct_static(scene, options): the scene must name exactly one bond effect "
+                                   "(bond_forces); with none or several, pass the bonds: direct_static(scene, bonds, options)");
+  return std::get<found::first>(s.effects).b;
+}
+}  // namespace detail
+
+/// The argument order of relax(scene, options): the bonds are those of the scene's bond
+/// effect, and the backend, when given, comes last.
+template <class Scene, LinearSolver Solver>
+direct_static_result direct_static(Scene& s, const direct_static_options<typename Scene::S>& o, Solver& solver) {
+  return direct_static(s, detail::scene_bonds(s), o, solver);
+}
+template <LinearSolver Solver = eigen_ldlt, class Scene>
+  requires requires(Scene& s) { s.effects; }
+direct_static_result direct_static(Scene& s, const direct_static_options<typename Scene::S>& o = {}) {
+  Solver solver;
+  return direct_static(s, detail::scene_bonds(s), o, solver);
 }
 
 }  // namespace beamdem

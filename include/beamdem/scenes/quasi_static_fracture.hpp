@@ -448,6 +448,10 @@ quasi_static_fracture_result quasi_static_fracture(const particles<Sp>& p, bonds
         }
       }
     }
+    if (o.progress) {
+      r.seconds = detail::seconds_since(t0);
+      o.progress(r);
+    }
     if (broke && F < o.stop_fraction * r.F_max) {
       r.dropped = true;
       break;

@@ -6,6 +6,7 @@
 #include <beamdem/core/space.hpp>
 #include <beamdem/laws/failure.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ enum class refactor_policy {
   on_cg_limit,   ///< reuse the factor until the backend gives up on it (reused_factor: CG above max_iterations)
   every_event    ///< factorise K after every step (the reference the benchmark compares with)
 };
+
+struct quasi_static_fracture_result;
 
 struct quasi_static_fracture_options {
   /// "max_tensile_stress" (sigma / sigma_f), "tensile_shear" (and tau / tau_f) or
@@ -35,6 +38,9 @@ struct quasi_static_fracture_options {
   refactor_policy refactor = refactor_policy::when_it_pays;
   double residual_limit = 1e-6;  ///< ||g_free|| / F allowed at every step
   double energy_limit = 1e-6;    ///< |U - F delta / 2| / U allowed at every step
+  /// Called after every step with the result so far (its events, F_max, steps, seconds):
+  /// progress, and logs written as the run goes. Empty: none, at no cost.
+  std::function<void(const quasi_static_fracture_result&)> progress;
 };
 
 /// One broken bond.
