@@ -171,4 +171,19 @@ private:
   index_t n_particles_ = -1;
 };
 
+/// Mean axial stiffness k_n of the unbroken bonds (N/m), the unit of the sprung platens'
+/// stiffness; a network without bonds is an error.
+template <Space Sp, class Law>
+double mean_axial_stiffness(const bonds<Sp, Law>& b) {
+  double sum = 0;
+  index_t n = 0;
+  for (index_t k = 0; k < b.size(); ++k) {
+    if (b.state[static_cast<std::size_t>(k)].broken) continue;
+    sum += double(Law::stiffness(b.state[static_cast<std::size_t>(k)]).axial);
+    ++n;
+  }
+  if (!(n > 0 && sum > 0)) detail::fail("mean_axial_stiffness: the tablet has no unbroken bonds");
+  return sum / double(n);
+}
+
 }  // namespace beamdem

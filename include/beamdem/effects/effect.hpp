@@ -31,7 +31,10 @@
 // class cannot be probed and is checked only for having a hook.
 #pragma once
 
+#include <array>
 #include <concepts>
+#include <cstddef>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -117,6 +120,26 @@ concept Effect = std::move_constructible<E> && detail::has_a_hook<E, Scene> &&
                  detail::hook_energy_ok<E, Scene>;
 
 namespace detail {
+
+/// An effect that holds bonds: a law and a bond list b (bond_forces); bond_effects<tuple>
+/// counts and finds them in a scene's effects (direct_static, velocity_verlet).
+template <class E>
+inline constexpr bool holds_bonds = requires(E& e) {
+  e.law;
+  e.b.ends;
+};
+template <class Tuple>
+struct bond_effects;
+template <class... E>
+struct bond_effects<std::tuple<E...>> {
+  static constexpr std::array<bool, sizeof...(E)> is{holds_bonds<E>...};
+  static constexpr int count = (0 + ... + int(holds_bonds<E>));
+  static constexpr std::size_t first = [] {
+    for (std::size_t k = 0; k < sizeof...(E); ++k)
+      if (is[k]) return k;
+    return std::size_t(0);
+  }();
+};
 
 /// Any archive (io/checkpoint.hpp), for detecting an effect's `state` member.
 struct archive_probe {

@@ -36,6 +36,7 @@
 #include <beamdem/core/error.hpp>
 #include <beamdem/core/space.hpp>
 #include <beamdem/detail/parallel.hpp>
+#include <beamdem/effects/effect.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -75,21 +76,6 @@ inline constexpr std::int64_t float_undamped_max_steps = 20000;
 template <Space Sp>
 struct rayleigh_damping;
 
-namespace detail {
-/// Whether a scene's effects include bonds (an effect with a law and a bond list: bond_forces).
-template <class E>
-inline constexpr bool is_bond_effect = requires(E& e) {
-  e.law;
-  e.b.ends;
-};
-template <class Tuple>
-struct has_bond_effect;
-template <class... E>
-struct has_bond_effect<std::tuple<E...>> {
-  static constexpr bool value = (is_bond_effect<E> || ...);
-};
-}  // namespace detail
-
 template <class Scene>
 class velocity_verlet {
 public:
@@ -98,7 +84,7 @@ public:
   velocity_verlet(Scene& s, S dt, dt_check check = dt_check::enforce, growth_check growth = growth_check::off,
                   float_dynamics fd = float_dynamics::refuse_long_undamped)
       : s_(s), dt_(dt), watch_(growth == growth_check::watch) {
-    limited_ = std::is_same_v<S, float> && detail::has_bond_effect<decltype(Scene::effects)>::value &&
+    limited_ = std::is_same_v<S, float> && (detail::bond_effects<decltype(Scene::effects)>::count > 0) &&
                !Scene::template has<rayleigh_damping<typename Scene::space_type>> &&
                fd == float_dynamics::refuse_long_undamped;
     require_positive("velocity_verlet: time step dt (s)", dt);

@@ -43,7 +43,6 @@
 #include <beamdem/effects/driven_groups.hpp>
 #include <beamdem/integrate/direct_static.hpp>
 #include <beamdem/integrate/relax.hpp>
-#include <beamdem/io/packing_file.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/packing/bond_network.hpp>
 #include <beamdem/packing/carve.hpp>
@@ -53,6 +52,7 @@
 #include <beamdem/packing/surface_correction.hpp>
 #include <beamdem/scenes/diametral_compression_options.hpp>
 #include <beamdem/scenes/memory_estimate.hpp>
+#include <beamdem/scenes/saved_packing.hpp>
 #include <beamdem/scene/scene.hpp>
 #include <beamdem/stress/halo.hpp>
 #include <beamdem/stress/zhou.hpp>
@@ -70,21 +70,6 @@
 #include <vector>
 
 namespace beamdem {
-
-/// Mean axial stiffness k_n of the unbroken bonds (N/m), the unit of the sprung platens'
-/// stiffness; a network without bonds is an error.
-template <Space Sp, class Law>
-double mean_axial_stiffness(const bonds<Sp, Law>& b) {
-  double sum = 0;
-  index_t n = 0;
-  for (index_t k = 0; k < b.size(); ++k) {
-    if (b.state[static_cast<std::size_t>(k)].broken) continue;
-    sum += double(Law::stiffness(b.state[static_cast<std::size_t>(k)]).axial);
-    ++n;
-  }
-  if (!(n > 0 && sum > 0)) detail::fail("mean_axial_stiffness: the tablet has no unbroken bonds");
-  return sum / double(n);
-}
 
 template <Space Sp>
 class diametral_compression {
@@ -149,7 +134,7 @@ public:
     std::vector<bond_pair> loaded_pairs;
     const auto packed_in = [&](const cylinder<Sp>& b) {
       if (o.packing_file.empty()) return pack(b, sizes, po, report);
-      return load_packed(o.packing_file, b, mean_r, loaded_pairs, report);
+      return load_saved_packing(o.packing_file, b, mean_r, loaded_pairs, report);
     };
     if (o.lambda > 0 && o.carve_hole) {  // drill the hole into a packed tablet (packing/carve.hpp)
       diametral_compression_options solid = o;
@@ -442,48 +427,6 @@ public:
   const memory_estimate& memory() const { return mem_; }
 
 private:
-  /// The particles of a packing file, checked against the body and the mean radius the
-  /// options set (options::packing_file); its bonds into `pairs`.
-  static particles<Sp> load_packed(const std::string& path, const cylinder<Sp>& b, double mean_r,
-                                   std::vector<bond_pair>& pairs, pack_report<S>* report) {
-    const auto t0 = std::chrono::steady_clock::now();
-    packing_data<Sp> d;
-    try {
-      d = load_packing<Sp>(path);
-    } catch (const invalid_input&) {
-      throw;
-    } catch (const error& e) {
-      std::string what = e.what();
-      if (what.rfind("beamdem: ", 0) == 0) what.erase(0, 9);  // refuse() adds it again
-      detail::refuse("diametral_compression: packing_file: ", what);
-    }
-    const auto& p = d.particles;
-    if (p.size() == 0) detail::refuse("diametral_compression: packing_file ", path, " holds no particles");
-    double sum_r = 0, vol = 0;
-    for (index_t i = 0; i < p.size(); ++i) {
-      const double r = double(p.radius(i));
-      if (double(b.distance(p.x.col(i))) < r * (1 - 1e-9))
-        detail::refuse("diametral_compression: packing_file ", path, ": particle ", i, " (radius ", r, " m) reaches ",
-                       r - double(b.distance(p.x.col(i))), " m outside the body (R = ", double(b.radius()),
-                       " m): a packing of another body");
-      sum_r += r;
-      vol += D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r;
-    }
-    const double mean = sum_r / double(p.size());
-    if (std::abs(mean / mean_r - 1) > 0.05)
-      detail::refuse("diametral_compression: packing_file ", path, ": mean radius ", mean, " m, but the options' particle "
-                     "count sets ", mean_r, " m (", std::abs(mean / mean_r - 1) * 100, " % off, at most 5 %): pass the "
-                     "particle count of the run that saved it (", p.size(), " particles in the file)");
-    if (report) {
-      *report = {};
-      report->particles = p.size();
-      report->phi = S(vol / double(b.volume()));
-      report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    }
-    pairs = std::move(d.bonds);
-    return std::move(d.particles);
-  }
-
   static cylinder<Sp> make_body(const diametral_compression_options& o) {
     require_positive("diametral_compression: tablet radius R (m)", o.R);
     require_positive("diametral_compression: tablet height h (m)", o.h);
