@@ -327,6 +327,18 @@ public:
   }
   bool contains(const vector& x, S R) const { return distance(x) >= R; }
   aabb<Sp> bounds() const { return {lo_, hi_}; }
+  /// Calls f(ax, ay, bx, by) for every edge of every ring (m), directed with the body on
+  /// its left (outer ring counter-clockwise, holes clockwise) whatever the polygon's own
+  /// orientation: the boundary as Green's theorem wants it (stress/halo_clip.hpp).
+  template <class F>
+  void for_each_edge(F&& f) const {
+    for (std::size_t k = 0; k < ax_.size(); ++k) {
+      // the left normal of a -> b is (-ey, ex); the inward normal decides the direction
+      const S left = -(by_[k] - ay_[k]) * nx_[k] + (bx_[k] - ax_[k]) * ny_[k];
+      if (left >= S(0)) f(ax_[k], ay_[k], bx_[k], by_[k]);
+      else f(bx_[k], by_[k], ax_[k], ay_[k]);
+    }
+  }
   bool segment_inside(const vector& a, const vector& b) const {
     for (std::size_t k = 0; k < ax_.size(); ++k)
       if (detail::segments_cross(a(0), a(1), b(0), b(1), ax_[k], ay_[k], bx_[k], by_[k])) return false;

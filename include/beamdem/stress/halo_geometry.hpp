@@ -1,6 +1,9 @@
-// beamdem/stress/halo_geometry.hpp: the geometry of a halo disc clipped to an annulus
-// a <= r <= R (the tablet's cross-section): its exact area (circle-circle lenses) and its
-// area moments about the halo centre (docs/model-stress.md).
+// beamdem/stress/halo_geometry.hpp: the geometry of a halo disc clipped to a body's
+// cross-section, about the halo centre (docs/model-stress.md, "Clipping to the body"):
+//   an annulus a <= r <= R (the tablet's): exact area (circle-circle lenses), area
+//     moments by quadrature;
+//   a polygon given by its directed edges (a box's rectangle, a prism's polygon, with
+//     holes): exact area and area moments, by Green's theorem over the edges.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace beamdem {
@@ -151,6 +155,102 @@ inline clipped_moments halo_clipped_moments(double cx, double cy, double R_h, do
       for (const auto& [x, w] : gl) ray(mid + hw * x, hw * w);
     }
   }
+  return m;
+}
+
+/// A directed edge [a, b] of a polygon's boundary in the plane (m), with the polygon on its
+/// left: outer rings counter-clockwise, holes clockwise.
+struct plane_edge {
+  double ax, ay, bx, by;
+};
+
+namespace detail {
+
+/// Adds to m the signed area (and, if Moments, the first and second area moments) of
+/// disc(c, r) /\ triangle(c, a, b), about c, for the edge a -> b: Green's theorem along
+/// the triangle's boundary clipped to the disc, i.e. the pieces of the edge inside the
+/// disc as they are and the pieces outside as the circular arc they subtend from c. The
+/// radial sides c -> a and b -> c are left out: over a closed ring each is run once each
+/// way by the two edges meeting at its vertex (with the same clipping), so they cancel,
+/// and the sum over the rings' edges is exact for any simple polygon with holes, convex or
+/// not. The integrands (u = x - c_x, v = y - c_y):
+///   A = 1/2 oint (u dv - v du),  int u dA = oint u^2/2 dv,  int v dA = -oint v^2/2 du,
+///   int u^2 dA = oint u^3/3 dv,  int v^2 dA = -oint v^3/3 du,  int u v dA = oint u^2 v/2 dv.
+template <bool Moments>
+void add_edge_moments(double cx, double cy, double r, const plane_edge& e, clipped_moments& m) {
+  const double px = e.ax - cx, py = e.ay - cy, dx = e.bx - e.ax, dy = e.by - e.ay;
+  const double a2 = dx * dx + dy * dy;
+  if (!(a2 > 0)) return;
+  // parameters t in (0, 1) where |p + t d| = r (stable quadratic roots)
+  // (the line is inside the disc for t in (t_in, t_out); no real roots, or a double root
+  // at a tangent, leave the whole edge outside)
+  std::array<double, 4> ts{0, 1, 1, 1};
+  int nt = 1;
+  const double b = px * dx + py * dy, cq = px * px + py * py - r * r, disc = b * b - a2 * cq;
+  double t_in = 0, t_out = 0;
+  if (disc > 0) {
+    const double q = -(b + std::copysign(std::sqrt(disc), b));
+    t_in = q / a2, t_out = cq / q;
+    if (t_in > t_out) std::swap(t_in, t_out);
+    if (t_in > 0 && t_in < 1) ts[static_cast<std::size_t>(nt++)] = t_in;
+    if (t_out > 0 && t_out < 1) ts[static_cast<std::size_t>(nt++)] = t_out;
+  }
+  ts[static_cast<std::size_t>(nt)] = 1;
+  const double r2 = r * r;
+  for (int k = 0; k < nt; ++k) {
+    const double t0 = ts[static_cast<std::size_t>(k)], t1 = ts[static_cast<std::size_t>(k + 1)];
+    if (!(t1 > t0)) continue;
+    const double ux = px + t0 * dx, uy = py + t0 * dy, wx = px + t1 * dx, wy = py + t1 * dy;
+    const double tm = (t0 + t1) / 2;
+    if (tm > t_in && tm < t_out) {  // straight piece u -> w inside the disc
+      const double ex = wx - ux, ey = wy - uy;
+      m.area += (ux * wy - uy * wx) / 2;
+      if constexpr (Moments) {
+        m.first(0) += ey / 2 * (ux * ux + ux * ex + ex * ex / 3);
+        m.first(1) -= ex / 2 * (uy * uy + uy * ey + ey * ey / 3);
+        m.second(0, 0) += ey / 3 * (ux * ux * ux + 1.5 * ux * ux * ex + ux * ex * ex + ex * ex * ex / 4);
+        m.second(1, 1) -= ex / 3 * (uy * uy * uy + 1.5 * uy * uy * ey + uy * ey * ey + ey * ey * ey / 4);
+        const double xy = ux * ux * uy + (ux * ux * ey + 2 * ux * ex * uy) / 2 + (2 * ux * ex * ey + ex * ex * uy) / 3 +
+                          ex * ex * ey / 4;
+        m.second(0, 1) += ey / 2 * xy;
+      }
+    } else {  // outside: the arc of radius r from direction u to direction w
+      const double lu = std::hypot(ux, uy), lw = std::hypot(wx, wy);
+      const double c0 = ux / lu, s0 = uy / lu, c1 = wx / lw, s1 = wy / lw;
+      const double dth = std::atan2(c0 * s1 - s0 * c1, c0 * c1 + s0 * s1);
+      m.area += r2 * dth / 2;
+      if constexpr (Moments) {
+        const double r3 = r2 * r, r4 = r2 * r2;
+        m.first(0) += r3 / 2 * ((s1 - s1 * s1 * s1 / 3) - (s0 - s0 * s0 * s0 / 3));
+        m.first(1) += r3 / 2 * ((-c1 + c1 * c1 * c1 / 3) - (-c0 + c0 * c0 * c0 / 3));
+        // int cos^4 = 3 th/8 + sin 2th/4 + sin 4th/32, int sin^4 = 3 th/8 - sin 2th/4 + sin 4th/32
+        const double h0 = s0 * c0 / 2, h1 = s1 * c1 / 2;                                  // sin 2th / 4
+        const double q0 = s0 * c0 * (c0 * c0 - s0 * s0) / 8, q1 = s1 * c1 * (c1 * c1 - s1 * s1) / 8;  // sin 4th / 32
+        m.second(0, 0) += r4 / 3 * (3 * dth / 8 + (h1 - h0) + (q1 - q0));
+        m.second(1, 1) += r4 / 3 * (3 * dth / 8 - (h1 - h0) + (q1 - q0));
+        m.second(0, 1) -= r4 / 8 * (c1 * c1 * c1 * c1 - c0 * c0 * c0 * c0);
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+/// Area of disc(c, R_h) /\ the polygon bounded by edges (directed, body on the left; any
+/// number of rings). Exact for convex and non-convex simple polygons with holes: O(edges).
+inline double halo_polygon_area(double cx, double cy, double R_h, const std::vector<plane_edge>& edges) {
+  clipped_moments m;
+  for (const plane_edge& e : edges) detail::add_edge_moments<false>(cx, cy, R_h, e, m);
+  return std::max(0.0, m.area);
+}
+
+/// clipped_moments of disc(c, R_h) /\ the polygon bounded by edges, about c. Exact (closed
+/// forms along each edge and arc), O(edges).
+inline clipped_moments halo_polygon_moments(double cx, double cy, double R_h, const std::vector<plane_edge>& edges) {
+  clipped_moments m;
+  for (const plane_edge& e : edges) detail::add_edge_moments<true>(cx, cy, R_h, e, m);
+  m.area = std::max(0.0, m.area);
+  m.second(1, 0) = m.second(0, 1);
   return m;
 }
 
