@@ -1,5 +1,6 @@
 // beamdem/stress/halo.hpp: the halo stress estimator (Moukadiri et al.; the paper's eq. 6)
-// on a tablet (cylinder<Sp>: disc or annulus in 2D), docs/model-stress.md.
+// in any body with a halo_clip (stress/halo_clip.hpp): the tablet (cylinder<Sp>, the
+// default; disc or annulus in 2D), a box, a polygon prism; docs/model-stress.md.
 //
 // The stress at a point c (a particle centre or any probe point in the body) is
 //
@@ -9,11 +10,12 @@
 // height h_h centred on c, axis z (2D: the disc of radius R_h), and V(c) the volume of
 // the halo clipped to the body, computed exactly:
 //
-//   V = [A(c, R_h; R) - A(c, R_h; a)] * H(c)        (2D: times the body thickness t)
-//   A(c, r; s) = area of disc(c, r) /\ disc(0, s)   (circle-circle lens, closed form)
-//   H(c)      = min(c_z + h_h/2, h/2) - max(c_z - h_h/2, -h/2)
+//   V = A(c) * H(c)                                  (2D: times the body thickness t)
+//   A(c) = area of disc(c, R_h) /\ the body's cross-section    (halo_clip<Body>::area)
+//   H(c) = min(c_z + h_h/2, z_hi) - max(c_z - h_h/2, z_lo)      ([z_lo, z_hi] from bounds())
 //
-// (the hole lies inside the disc, so the annulus part is the difference of two lenses).
+// For the tablet A is the difference of two circle-circle lenses (the hole lies inside
+// the disc); for a box or a polygon prism, Green's theorem over the polygon's edges.
 //
 // Cost, O(N) for N evaluations: particles are bucketed in a grid of square columns of
 // edge ~R_h/4 in the xy plane (columns span the full height), sorted by z inside each
@@ -28,6 +30,7 @@
 #include <beamdem/core/space.hpp>
 #include <beamdem/detail/parallel.hpp>
 #include <beamdem/packing/domain.hpp>
+#include <beamdem/stress/halo_clip.hpp>
 #include <beamdem/stress/halo_geometry.hpp>
 #include <beamdem/stress/zhou.hpp>
 
@@ -36,6 +39,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <numbers>
@@ -59,24 +63,40 @@ struct halo_value {
   index_t count = 0;
 };
 
-template <Space Sp>
+/// Body: any Domain of space Sp with a halo_clip<Body> (stress/halo_clip.hpp); the tablet
+/// cylinder<Sp> by default.
+template <Space Sp, class Body = cylinder<Sp>>
 class halo_estimator {
+  static_assert(Domain<Body>, "beamdem::halo_estimator: Body must be a Domain (packing/domain.hpp)");
+  static_assert(std::same_as<typename Body::space_type, Sp>,
+                "beamdem::halo_estimator: the body's space_type must be the particles' space Sp");
+
 public:
   static constexpr int D = Sp::dim;
   using vector = typename Sp::vector;
   using tensor = stress_tensor<D>;
+  using body_type = Body;
 
-  /// body: the tablet (3D) or disc (2D), with its hole; shape: R_h, h_h; p, M: positions
-  /// and Zhou tensors (zhou_tensors(p, bonds)); thickness: the body thickness t (m) that
-  /// turns 2D areas into volumes (ignored in 3D, where it is body.height()).
-  halo_estimator(const cylinder<Sp>& body, halo_shape shape, const particles<Sp>& p, const std::vector<tensor>& M,
+  /// body: the tablet (3D) or disc (2D) with its hole, a box, a prism; shape: R_h, h_h;
+  /// p, M: positions and Zhou tensors (zhou_tensors(p, bonds)); thickness: the body
+  /// thickness t (m) that turns 2D areas into volumes (ignored in 3D, where the body's z
+  /// extent clips the halo).
+  halo_estimator(const Body& body, halo_shape shape, const particles<Sp>& p, const std::vector<tensor>& M,
                  double thickness = 1.0)
-      : R_(double(body.radius())), a_(double(body.hole_radius())), h_(D == 3 ? double(body.height()) : thickness),
-        Rh_(shape.radius), hh_(D == 3 ? shape.height : 0.0) {
+      : body_(body), clip_(body), Rh_(shape.radius), hh_(D == 3 ? shape.height : 0.0) {
+    const auto bb = body.bounds();
+    for (int d = 0; d < 2; ++d) {
+      lo_[d] = double(bb.lo(d));
+      hi_[d] = double(bb.hi(d));
+    }
+    if constexpr (D == 3) zlo_ = double(bb.lo(2)), zhi_ = double(bb.hi(2));
+    h_ = D == 3 ? zhi_ - zlo_ : thickness;
+    // the body's "radius": half its largest width in the plane (R for the tablet)
+    R_ = std::max((hi_[0] - lo_[0]) / 2, (hi_[1] - lo_[1]) / 2);
     require_positive("halo_estimator: halo radius R_h (m)", Rh_);
     if (Rh_ >= R_)
       detail::fail("halo_estimator: halo radius R_h = ", Rh_, " m is not smaller than the body radius R = ", R_,
-                   " m (a halo larger than the body is no local estimate)");
+                   " m (half the body's largest width in the plane; a halo larger than the body is no local estimate)");
     if constexpr (D == 3) {
       require_positive("halo_estimator: halo height h_h (m)", hh_);
       if (hh_ > h_ * (1 + 1e-12))
@@ -93,7 +113,7 @@ public:
 
   /// Clipped halo volume at c (m^3; 2D: m^2 times the thickness).
   double clipped_volume(const vector& c) const {
-    const double A = halo_clipped_area(double(c(0)), double(c(1)), Rh_, R_, a_);
+    const double A = clip_.area(double(c(0)), double(c(1)), Rh_);
     return A * clipped_height(c);
   }
 
@@ -157,7 +177,7 @@ public:
     Eigen::Matrix<double, D, D> second = Eigen::Matrix<double, D, D>::Zero();
   };
   volume_moments clipped_volume_moments(const vector& c) const {
-    const clipped_moments a = halo_clipped_moments(double(c(0)), double(c(1)), Rh_, R_, a_);
+    const clipped_moments a = clip_.moments(double(c(0)), double(c(1)), Rh_);
     volume_moments v;
     if constexpr (D == 2) {
       v.volume = a.area * h_;
@@ -165,7 +185,7 @@ public:
       v.second = a.second * h_;
     } else {
       const double cz = double(c(2));
-      const double lo = std::max(cz - hh_ / 2, -h_ / 2) - cz, hi = std::min(cz + hh_ / 2, h_ / 2) - cz;
+      const double lo = std::max(cz - hh_ / 2, zlo_) - cz, hi = std::min(cz + hh_ / 2, zhi_) - cz;
       const double H = std::max(0.0, hi - lo), z1 = (hi * hi - lo * lo) / 2, z2 = (hi * hi * hi - lo * lo * lo) / 3;
       v.volume = a.area * H;
       v.first << a.first * H, a.area * z1;
@@ -203,34 +223,41 @@ private:
       return h_;
     } else {
       const double z = double(c(2));
-      return std::max(0.0, std::min(z + hh_ / 2, h_ / 2) - std::max(z - hh_ / 2, -h_ / 2));
+      return std::max(0.0, std::min(z + hh_ / 2, zhi_) - std::max(z - hh_ / 2, zlo_));
     }
   }
 
+  /// The Domain's clearance, with a slack of 1e-9 R (or a few ulps of the scalar type,
+  /// whichever is larger) so that points on the boundary count as inside.
   void check_inside(const vector& c) const {
-    const double r = std::hypot(double(c(0)), double(c(1)));
-    const double slack = 1e-9;
-    bool in = std::isfinite(r) && r <= R_ * (1 + slack) && r >= a_ * (1 - slack);
-    if constexpr (D == 3) in = in && std::abs(double(c(2))) <= h_ / 2 * (1 + slack);
+    const double clearance = double(body_.distance(c));
+    const double slack = std::max(1e-9, 4.0 * double(std::numeric_limits<typename Sp::scalar>::epsilon())) * R_;
+    bool in = std::isfinite(clearance) && clearance >= -slack;
+    for (int d = 0; d < D; ++d) in = in && std::isfinite(double(c(d)));
     if (!in) {
       if constexpr (D == 3)
         detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ", ", double(c(2)),
-                     ") lies outside the body (a = ", a_, " <= r <= R = ", R_, ", |z| <= h/2 = ", h_ / 2, "): r = ", r);
+                     ") lies outside the body (clearance ", clearance, " m)");
       else
-        detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ") lies outside the body (a = ", a_,
-                     " <= r <= R = ", R_, "): r = ", r);
+        detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)),
+                     ") lies outside the body (clearance ", clearance, " m)");
     }
   }
 
   void build(const particles<Sp>& p, const std::vector<tensor>& M) {
     const index_t n = p.size();
     cell_ = Rh_ / 4;
+    // columns over the body's bounding box (for the tablet: the square [-R, R]^2)
+    const double ex = (hi_[0] - lo_[0]) / 2, ey = (hi_[1] - lo_[1]) / 2;
+    const double mx = (lo_[0] + hi_[0]) / 2, my = (lo_[1] + hi_[1]) / 2;
     // at most ~4 N + 4096 columns: sparse particles in a big body get coarser columns
-    const double span = 2 * R_;
-    while ((std::floor(span / cell_) + 1) * (std::floor(span / cell_) + 1) > 4.0 * double(n) + 4096.0) cell_ *= 1.5;
-    origin_ = -R_ * (1 + 1e-9);
-    nc_ = static_cast<std::int64_t>(std::floor(2 * R_ * (1 + 1e-9) / cell_)) + 1;
-    start_.assign(static_cast<std::size_t>(nc_ * nc_) + 1, 0);
+    const double span_x = 2 * ex, span_y = 2 * ey;
+    while ((std::floor(span_x / cell_) + 1) * (std::floor(span_y / cell_) + 1) > 4.0 * double(n) + 4096.0) cell_ *= 1.5;
+    origin_[0] = mx - ex * (1 + 1e-9);
+    origin_[1] = my - ey * (1 + 1e-9);
+    nc_[0] = static_cast<std::int64_t>(std::floor(2 * ex * (1 + 1e-9) / cell_)) + 1;
+    nc_[1] = static_cast<std::int64_t>(std::floor(2 * ey * (1 + 1e-9) / cell_)) + 1;
+    start_.assign(static_cast<std::size_t>(nc_[0] * nc_[1]) + 1, 0);
     std::vector<std::int64_t> col(static_cast<std::size_t>(n));
     for (index_t i = 0; i < n; ++i) {
       col[static_cast<std::size_t>(i)] = column_of(double(p.x(0, i)), double(p.x(1, i)));
@@ -263,10 +290,10 @@ private:
   }
 
   std::int64_t column_of(double x, double y) const {
-    const auto idx = [&](double u) {
-      return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((u - origin_) / cell_)), 0, nc_ - 1);
+    const auto idx = [&](double u, int a) {
+      return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor((u - origin_[a]) / cell_)), 0, nc_[a] - 1);
     };
-    return idx(y) * nc_ + idx(x);
+    return idx(y, 1) * nc_[0] + idx(x, 0);
   }
 
   /// The halo at c: centre (cx, cy, cz), R_h^2, and its z-range [zlo, zhi] (3D).
@@ -275,28 +302,30 @@ private:
     return {double(c(0)), double(c(1)), cz, Rh_ * Rh_, cz - hh_ / 2, cz + hh_ / 2};
   }
 
-  /// First and last column index (along x or y) that a halo centred at coordinate u reaches.
-  std::int64_t first_column(double u) const {
-    return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_) / cell_)));
+  /// First and last column index along axis a (0: x, 1: y) that a halo centred at
+  /// coordinate u reaches.
+  std::int64_t first_column(double u, int a) const {
+    return std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor((u - Rh_ - origin_[a]) / cell_)));
   }
-  std::int64_t last_column(double u) const {
-    return std::min<std::int64_t>(nc_ - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_) / cell_)));
+  std::int64_t last_column(double u, int a) const {
+    return std::min<std::int64_t>(nc_[a] - 1, static_cast<std::int64_t>(std::floor((u + Rh_ - origin_[a]) / cell_)));
   }
 
   halo_value<D> evaluate(const vector& c) const {
     const auto [cx, cy, cz, r2, zlo, zhi] = frame(c);
-    const std::int64_t x0 = first_column(cx), x1 = last_column(cx), y0 = first_column(cy), y1 = last_column(cy);
+    const std::int64_t x0 = first_column(cx, 0), x1 = last_column(cx, 0), y0 = first_column(cy, 1),
+                       y1 = last_column(cy, 1);
     voigt sum = voigt::Zero();
     index_t count = 0;
     for (std::int64_t iy = y0; iy <= y1; ++iy) {
-      const double by0 = origin_ + double(iy) * cell_, by1 = by0 + cell_;
+      const double by0 = origin_[1] + double(iy) * cell_, by1 = by0 + cell_;
       const double dy_near = cy < by0 ? by0 - cy : (cy > by1 ? cy - by1 : 0.0);
       const double dy_far = std::max(std::abs(cy - by0), std::abs(cy - by1));
       for (std::int64_t ix = x0; ix <= x1; ++ix) {
-        const double bx0 = origin_ + double(ix) * cell_, bx1 = bx0 + cell_;
+        const double bx0 = origin_[0] + double(ix) * cell_, bx1 = bx0 + cell_;
         const double dx_near = cx < bx0 ? bx0 - cx : (cx > bx1 ? cx - bx1 : 0.0);
         if (dx_near * dx_near + dy_near * dy_near > r2) continue;
-        const std::size_t colk = static_cast<std::size_t>(iy * nc_ + ix);
+        const std::size_t colk = static_cast<std::size_t>(iy * nc_[0] + ix);
         std::size_t k0 = static_cast<std::size_t>(start_[colk]), k1 = static_cast<std::size_t>(start_[colk + 1]);
         if (k0 == k1) continue;
         if constexpr (D == 3) {  // z-range of the halo inside the column (sorted by z)
@@ -332,9 +361,9 @@ private:
     // unknowns (s0, G) scaled by R_h so the system is O(1): x' = (x - c) / R_h
     Eigen::Matrix<double, 1 + D, V> rhs = Eigen::Matrix<double, 1 + D, V>::Zero();
     index_t count = 0;
-    for (std::int64_t iy = first_column(cy); iy <= last_column(cy); ++iy) {
-      for (std::int64_t ix = first_column(cx); ix <= last_column(cx); ++ix) {
-        const std::size_t colk = static_cast<std::size_t>(iy * nc_ + ix);
+    for (std::int64_t iy = first_column(cy, 1); iy <= last_column(cy, 1); ++iy) {
+      for (std::int64_t ix = first_column(cx, 0); ix <= last_column(cx, 0); ++ix) {
+        const std::size_t colk = static_cast<std::size_t>(iy * nc_[0] + ix);
         std::size_t k0 = static_cast<std::size_t>(start_[colk]), k1 = static_cast<std::size_t>(start_[colk + 1]);
         if constexpr (D == 3) {
           k0 = static_cast<std::size_t>(std::lower_bound(zs_.begin() + k0, zs_.begin() + k1, zlo) - zs_.begin());
@@ -368,9 +397,16 @@ private:
     return out;
   }
 
-  double R_, a_, h_, Rh_, hh_;
-  double cell_ = 1, origin_ = 0;
-  std::int64_t nc_ = 1;
+  Body body_;
+  halo_clip<Body> clip_;
+  double Rh_, hh_;
+  std::array<double, 2> lo_{}, hi_{};  ///< the body's bounding box in the plane
+  double zlo_ = 0, zhi_ = 0;           ///< and its z extent (3D)
+  double h_ = 1;                       ///< 3D: z_hi - z_lo; 2D: the thickness t
+  double R_ = 0;                       ///< half the body's largest width in the plane
+  double cell_ = 1;
+  std::array<double, 2> origin_{};
+  std::array<std::int64_t, 2> nc_{1, 1};
   std::vector<std::int64_t> start_;  ///< CSR over columns (row-major, x fastest)
   std::vector<double> xs_, ys_, zs_;  ///< positions in column order (z sorted inside a column)
   std::vector<voigt> prefix_;         ///< prefix sums of M in column order
