@@ -1,5 +1,6 @@
-// Halo stress estimator: exact clipped volumes, the imposed stress of a homogeneously
-// strained bonded body (interior and next to the rim, the hole and the faces), O(N)
+// Halo stress estimator: exact clipped volumes (tablet, box, polygon prism), the imposed
+// stress of a homogeneously strained bonded body (interior and next to the rim, the hole
+// and the faces) and of a uniform field in a box (at its corners, edges and faces), O(N)
 // sums against a brute-force scan, and errors for bad halos and probes.
 #include "beam_fixtures.hpp"
 #include "lattice_fixtures.hpp"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 using namespace beamdem;
@@ -221,4 +223,218 @@ TEST_CASE("halo: bad halos and probes are errors", "[stress][halo][errors]") {
   particles<Sp2> out;
   out.add(Sp2::vector(1.5, 0), 0.01, 1000);
   CHECK_THROWS_WITH(e2.at_particles(out), Catch::Contains("lies outside the body"));
+}
+
+// ----------------------------------------------------------------- other bodies
+
+namespace {
+
+/// Area and moments of disc(c, R_h) /\ {inside(x, y)} about c, midpoint rule on n x n.
+template <class Inside>
+clipped_moments grid_clip(double cx, double cy, double Rh, Inside inside, int n) {
+  clipped_moments m;
+  const double h = 2 * Rh / n, dA = h * h;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double ex = -Rh + (i + 0.5) * h, ey = -Rh + (j + 0.5) * h;
+      if (ex * ex + ey * ey > Rh * Rh || !inside(cx + ex, cy + ey)) continue;
+      m.area += dA;
+      m.first += dA * Eigen::Vector2d(ex, ey);
+      m.second += dA * (Eigen::Matrix2d() << ex * ex, ex * ey, ex * ey, ey * ey).finished();
+    }
+  return m;
+}
+
+template <class Sp>
+typename Sp::vector pt(double x, double y, double z = 0) {
+  return test::vec<Sp>(x, y, z);
+}
+
+template <class Sp>
+box<Sp> make_box(double x0, double y0, double z0, double x1, double y1, double z1) {
+  return box<Sp>(pt<Sp>(x0, y0, z0), pt<Sp>(x1, y1, z1));
+}
+
+/// One particle and its tensor: estimators built only for their clipped volumes.
+template <class Sp>
+struct one_particle {
+  particles<Sp> p;
+  std::vector<stress_tensor<Sp::dim>> M;
+  explicit one_particle(const typename Sp::vector& x) : M(1, stress_tensor<Sp::dim>::Identity()) {
+    p.add(x, typename Sp::scalar(0.01), typename Sp::scalar(1000));
+  }
+};
+
+/// An L-shaped (non-convex) polygon with a square hole, in the Boost default orientation
+/// (clockwise outer ring) or reversed; and its point-in-body test.
+polygon<double> notched_plate(bool reversed) {
+  polygon<double> g;
+  for (auto [x, y] : {std::pair{0., 0.}, {0., 2.}, {1., 2.}, {1., 1.}, {2., 1.}, {2., 0.}, {0., 0.}}) g.outer().push_back({x, y});
+  auto& hole = g.inners().emplace_back();
+  for (auto [x, y] : {std::pair{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}, {0.3, 0.3}}) hole.push_back({x, y});
+  if (reversed) {
+    std::reverse(g.outer().begin(), g.outer().end());
+    std::reverse(hole.begin(), hole.end());
+  }
+  return g;
+}
+bool in_notched_plate(double x, double y) {
+  const bool outer = x >= 0 && y >= 0 && x <= 2 && y <= 2 && !(x > 1 && y > 1);
+  const bool hole = x > 0.3 && x < 0.7 && y > 0.3 && y < 0.7;
+  return outer && !hole;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("halo: a halo clipped to a box has the closed-form volume", "[stress][halo][box]",
+                       BEAMDEM_ALL_SPACES) {
+  using Sp = space<D, S>;
+  const double pi = std::numbers::pi, r = 0.25;
+  // box [0, 2] x [0, 1] (x [-0.5, 0.5] in 3D)
+  const box<Sp> b = make_box<Sp>(0, 0, -0.5, 2, 1, 0.5);
+  const halo_clip<box<Sp>> clip(b);
+  // the float spaces store the box in float: its corners 0, 1, 2 are exact all the same
+  CHECK(clip.area(1.0, 0.5, r) == Approx(pi * r * r).epsilon(1e-14));      // inside
+  CHECK(clip.area(0.0, 0.0, r) == Approx(pi * r * r / 4).epsilon(1e-14));  // on a corner
+  CHECK(clip.area(2.0, 1.0, r) == Approx(pi * r * r / 4).epsilon(1e-14));
+  CHECK(clip.area(1.0, 0.0, r) == Approx(pi * r * r / 2).epsilon(1e-14));  // on an edge
+  CHECK(clip.area(2.0, 0.5, r) == Approx(pi * r * r / 2).epsilon(1e-14));
+  CHECK(clip.area(1.0, 0.5, 3.0) == Approx(2.0).epsilon(1e-14));           // covers the box
+  CHECK(clip.area(0.3, 0.8, 5.0) == Approx(2.0).epsilon(1e-14));
+  CHECK(clip.area(-1.0, 0.5, r) == 0.0);                                   // far outside
+  // a disc over one edge, its centre d inside: the circular segment cut off is missing
+  const double d = 0.1, seg = r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d);
+  CHECK(clip.area(1.0, d, r) == Approx(pi * r * r - seg).epsilon(1e-13));
+  CHECK(halo_clipped_area(b, 0.0, 0.0, r) == clip.area(0.0, 0.0, r));
+  // the estimator's volume: the area times the height overlap (2D: the thickness)
+  const one_particle<Sp> one(pt<Sp>(1, 0.5, 0));
+  const double hh = 0.4, t = 0.03;
+  const halo_estimator<Sp, box<Sp>> est(b, {r, hh}, one.p, one.M, t);
+  const double H_mid = D == 3 ? hh : t, H_face = D == 3 ? hh / 2 : t;
+  CHECK(est.clipped_volume(pt<Sp>(1, 0.5, 0)) == Approx(pi * r * r * H_mid).epsilon(1e-13));
+  CHECK(est.clipped_volume(pt<Sp>(0, 0, 0)) == Approx(pi * r * r / 4 * H_mid).epsilon(1e-13));
+  CHECK(est.clipped_volume(pt<Sp>(1, 1, 0)) == Approx(pi * r * r / 2 * H_mid).epsilon(1e-13));
+  // 3D: on the top face too (a box corner: an eighth of the halo)
+  CHECK(est.clipped_volume(pt<Sp>(2, 1, 0.5)) == Approx(pi * r * r / 4 * H_face).epsilon(1e-13));
+  CHECK(est.clipped_volume(pt<Sp>(1, 0.5, -0.5)) == Approx(pi * r * r * H_face).epsilon(1e-13));
+  // moments: exact, against a fine grid
+  for (const auto& c : std::vector<std::array<double, 2>>{{0.0, 0.0}, {0.1, 0.93}, {1.0, 0.05}, {1.9, 0.5}}) {
+    const clipped_moments m = clip.moments(c[0], c[1], r);
+    const clipped_moments g = grid_clip(c[0], c[1], r, [](double x, double y) { return x >= 0 && x <= 2 && y >= 0 && y <= 1; }, 1000);
+    INFO("c = (" << c[0] << ", " << c[1] << ")");
+    CHECK(m.area == Approx(clip.area(c[0], c[1], r)).epsilon(1e-14));
+    CHECK(m.area == Approx(g.area).epsilon(1e-3));
+    CHECK((m.first - g.first).norm() / std::pow(r, 3) < 1e-3);
+    CHECK((m.second - g.second).norm() / std::pow(r, 4) < 1e-3);
+  }
+  // a halo inside the box: the disc's own moments
+  const clipped_moments in = clip.moments(1.0, 0.5, r);
+  CHECK(in.first.norm() < 1e-15);
+  CHECK(in.second(0, 0) == Approx(pi * std::pow(r, 4) / 4).epsilon(1e-13));
+  CHECK(in.second(1, 1) == Approx(pi * std::pow(r, 4) / 4).epsilon(1e-13));
+  CHECK(std::abs(in.second(0, 1)) < 1e-15);
+}
+
+TEMPLATE_TEST_CASE_SIG("halo: a halo clipped to a polygon prism matches grid integration and the box",
+                       "[stress][halo][prism]", BEAMDEM_ALL_SPACES) {
+  using Sp = space<D, S>;
+  const auto make = [](const polygon<double>& g) {
+    if constexpr (D == 3) return prism<Sp>(g, S(1));
+    else return prism<Sp>(g);
+  };
+  // a square polygon reads as the box, to rounding
+  polygon<double> sq;
+  for (auto [x, y] : {std::pair{0., 0.}, {0., 1.}, {1., 1.}, {1., 0.}, {0., 0.}}) sq.outer().push_back({x, y});
+  const halo_clip<prism<Sp>> csq(make(sq));
+  const halo_clip<box<Sp>> cbox(make_box<Sp>(0, 0, -0.5, 1, 1, 0.5));
+  std::mt19937_64 g(17);
+  std::uniform_real_distribution<double> u(-0.2, 1.2), ur(0.05, 0.8);
+  for (int k = 0; k < 50; ++k) {
+    const double cx = u(g), cy = u(g), r = ur(g);
+    CHECK(std::abs(csq.area(cx, cy, r) - cbox.area(cx, cy, r)) <= 1e-12 * r * r);
+    const clipped_moments a = csq.moments(cx, cy, r), b = cbox.moments(cx, cy, r);
+    CHECK((a.first - b.first).norm() <= 1e-12 * r * r * r);
+    CHECK((a.second - b.second).norm() <= 1e-12 * r * r * r * r);
+  }
+  // a non-convex polygon with a hole, in either ring orientation, against a fine grid
+  const halo_clip<prism<Sp>> plate(make(notched_plate(false))), reversed(make(notched_plate(true)));
+  std::uniform_real_distribution<double> uc(-0.1, 2.1);
+  int tried = 0;
+  while (tried < 12) {
+    const double cx = uc(g), cy = uc(g), r = 0.1 + 0.3 * ur(g);
+    if (!in_notched_plate(cx, cy)) continue;
+    ++tried;
+    const clipped_moments m = plate.moments(cx, cy, r);
+    const clipped_moments ref = grid_clip(cx, cy, r, in_notched_plate, 1500);
+    INFO("c = (" << cx << ", " << cy << "), R_h = " << r);
+    CHECK(m.area == Approx(ref.area).epsilon(1e-3));
+    CHECK(plate.area(cx, cy, r) == Approx(m.area).epsilon(1e-13));
+    CHECK(reversed.area(cx, cy, r) == Approx(m.area).epsilon(1e-13));
+    CHECK((m.first - ref.first).norm() / std::pow(r, 3) < 1e-3);
+    CHECK((m.second - ref.second).norm() / std::pow(r, 4) < 1e-3);
+  }
+  // closed forms on the polygon: the re-entrant corner (1, 1) sees three quarters of the
+  // disc, the hole's corner (0.3, 0.3) three quarters, an edge half, a disc covering all the
+  // area (the float spaces store 0.3 and 0.7 rounded to float)
+  const double pi = std::numbers::pi, r = 0.2, tol = std::is_same_v<S, float> ? 1e-6 : 1e-13;
+  CHECK(plate.area(1.0, 1.0, r) == Approx(3 * pi * r * r / 4).epsilon(1e-13));
+  CHECK(plate.area(double(S(0.3)), double(S(0.3)), 0.1) == Approx(3 * pi * 0.01 / 4).epsilon(1e-13));
+  CHECK(plate.area(1.5, 0.0, r) == Approx(pi * r * r / 2).epsilon(1e-13));
+  CHECK(plate.area(1.0, 1.0, 3.0) == Approx(3 - 0.16).epsilon(tol));
+  // a fine regular polygon reads as the tablet's lens
+  polygon<double> round;
+  append_circle(round.outer(), 0.0, 0.0, 1.0, 4096, true);
+  const halo_clip<prism<Sp>> cr(make(round));
+  const double n_gon = 4096 / (2 * pi) * std::sin(2 * pi / 4096);  // inscribed area / pi
+  CHECK(cr.area(0.9, 0.2, 0.3) == Approx(halo_clipped_area(0.9, 0.2, 0.3, 1.0, 0.0)).epsilon(1e-5));
+  CHECK(cr.area(0.0, 0.0, 2.0) == Approx(pi * n_gon).epsilon(std::is_same_v<S, float> ? 1e-6 : 1e-12));
+  // the estimator over the prism: the area times the height overlap
+  const one_particle<Sp> one(pt<Sp>(0.5, 0.5, 0));
+  const halo_estimator<Sp, prism<Sp>> est(make(notched_plate(false)), {r, 0.6}, one.p, one.M, 0.05);
+  const double H = D == 3 ? 0.3 : 0.05;  // centred on the top face in 3D
+  CHECK(est.clipped_volume(pt<Sp>(1, 1, 0.5)) == Approx(3 * pi * r * r / 4 * H).epsilon(1e-12));
+  CHECK_THROWS_WITH(est.at(pt<Sp>(0.5, 0.5, 0)), Catch::Contains("lies outside the body"));  // in the hole
+  CHECK_THROWS_WITH(est.at(pt<Sp>(1.5, 1.5, 0)), Catch::Contains("lies outside the body"));  // in the notch
+  CHECK_NOTHROW(est.at(pt<Sp>(1, 1, 0)));
+}
+
+TEMPLATE_TEST_CASE_SIG("halo: a uniform field in a box reads right at its corners, edges and faces",
+                       "[stress][halo][box]", BEAMDEM_ALL_SPACES) {
+  // Particles on a cubic lattice of spacing s whose cells tile the box exactly, each with
+  // the Zhou tensor of a uniform stress field: M_i = sigma s^D (2D: sigma s^2 t). The halo
+  // sum is sigma times the cells whose centres fall in the halo, which the clipped volume
+  // matches up to the lattice's count of a disc (~1e-3 at R_h = 40 s); without the
+  // clipping the corner would read a quarter (3D: an eighth) of sigma.
+  using Sp = space<D, S>;
+  const double s = 0.01, t = 0.02, Lx = 1.2, Ly = 0.8, Lz = 0.6;
+  const box<Sp> b = make_box<Sp>(0, 0, 0, Lx, Ly, Lz);
+  stress_tensor<D> sigma;
+  if constexpr (D == 2) sigma << -3e6, 1e6, 1e6, 2e6;
+  else sigma << -3e6, 1e6, 0.5e6, 1e6, 2e6, -0.7e6, 0.5e6, -0.7e6, 1.5e6;
+  const double cell = D == 3 ? s * s * s : s * s * t;
+  particles<Sp> p;
+  const int nx = int(std::lround(Lx / s)), ny = int(std::lround(Ly / s)), nz = D == 3 ? int(std::lround(Lz / s)) : 1;
+  p.resize(beamdem::index_t(nx) * ny * nz);
+  beamdem::index_t q = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) p.set(q++, pt<Sp>((i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s), S(0.45 * s), 1500);
+  const std::vector<stress_tensor<D>> M(static_cast<std::size_t>(p.size()), sigma * cell);
+  const double Rh = 40 * s, hh = 40 * s;
+  const halo_estimator<Sp, box<Sp>> est(b, {Rh, hh}, p, M, t);
+  const double zm = D == 3 ? Lz / 2 : 0;
+  const std::vector<typename Sp::vector> probes{
+      pt<Sp>(0.6, 0.4, zm),   pt<Sp>(0, 0, zm),     pt<Sp>(Lx, Ly, zm), pt<Sp>(0.6, 0, zm),
+      pt<Sp>(Lx, 0.4, zm),    pt<Sp>(0.1, 0.05, zm), pt<Sp>(0, 0, 0),    pt<Sp>(Lx, 0.4, Lz),
+      pt<Sp>(0.6, 0.4, Lz),   pt<Sp>(0.3, 0.7, 0.1)};
+  const auto plain = est.at_points(probes), linear = est.at_points_linear(probes);
+  for (std::size_t k = 0; k < probes.size(); ++k) {
+    INFO("probe " << k << ": (" << probes[k].transpose() << "), " << plain[k].count << " particles");
+    CHECK((plain[k].stress - sigma).norm() / sigma.norm() < 3e-3);
+    CHECK((linear[k].stress - sigma).norm() / sigma.norm() < 3e-3);
+  }
+  // the corner's halo holds a quarter (3D on a face: an eighth) of the full halo's volume
+  const double full = std::numbers::pi * Rh * Rh * (D == 3 ? hh : t);
+  CHECK(plain[1].volume == Approx(full / 4).epsilon(1e-12));
+  if constexpr (D == 3) CHECK(plain[6].volume == Approx(full / 8).epsilon(1e-12));
 }
