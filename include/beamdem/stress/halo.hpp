@@ -235,12 +235,21 @@ private:
     bool in = std::isfinite(clearance) && clearance >= -slack;
     for (int d = 0; d < D; ++d) in = in && std::isfinite(double(c(d)));
     if (!in) {
-      if constexpr (D == 3)
+      if constexpr (std::same_as<Body, cylinder<Sp>>) {  // the tablet's limits, as the reader knows them
+        const double r = std::hypot(double(c(0)), double(c(1))), a = double(body_.hole_radius());
+        if constexpr (D == 3)
+          detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ", ", double(c(2)),
+                       ") lies outside the body (a = ", a, " <= r <= R = ", R_, ", |z| <= h/2 = ", h_ / 2, "): r = ", r);
+        else
+          detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ") lies outside the body (a = ",
+                       a, " <= r <= R = ", R_, "): r = ", r);
+      } else if constexpr (D == 3) {
         detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)), ", ", double(c(2)),
                      ") lies outside the body (clearance ", clearance, " m)");
-      else
+      } else {
         detail::fail("halo_estimator: probe point (", double(c(0)), ", ", double(c(1)),
                      ") lies outside the body (clearance ", clearance, " m)");
+      }
     }
   }
 
