@@ -438,3 +438,40 @@ TEMPLATE_TEST_CASE_SIG("halo: a uniform field in a box reads right at its corner
   CHECK(plain[1].volume == Approx(full / 4).epsilon(1e-12));
   if constexpr (D == 3) CHECK(plain[6].volume == Approx(full / 8).epsilon(1e-12));
 }
+
+TEST_CASE("halo: a homogeneously strained bonded box reads its stress at the corners and edges (2D)",
+          "[stress][halo][box]") {
+  // The bonded square lattice of the tablet test, cut to a box whose cells it tiles
+  // exactly: the Zhou tensors of a real bond network, whose surface particles lack their
+  // outward bonds (the ~0.5 s / R_h deficit of "What sets the boundary error").
+  using Sp = space<2, double>;
+  const double s = 1.0 / 60, t = 0.1, Lx = 1.0, Ly = 0.6, Rh = 15 * s;
+  particles<Sp> p;
+  const int nx = int(std::lround(Lx / s)), ny = int(std::lround(Ly / s));
+  p.resize(beamdem::index_t(nx) * ny);
+  for (int j = 0, q = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) p.set(q++, Sp::vector((i + 0.5) * s, (j + 0.5) * s), 0.45 * s, 1500);
+  std::vector<bond_pair> pairs;
+  cell_grid<Sp> grid(p.x, 1.5 * s);
+  for (beamdem::index_t q = 0; q < p.size(); ++q)
+    grid.for_each_within(p.x.col(q), 1.5 * s, [&](beamdem::index_t o, auto) {
+      if (o > q) pairs.push_back({q, o});
+    });
+  const cohesive_beam<Sp> l(2.469e9, 0.5);
+  bonds<Sp, cohesive_beam<Sp>> b;
+  b.add_all(l, p, pairs);
+  Eigen::Matrix2d eps;
+  eps << -1e-5, 0.3e-5, 0.3e-5, 0.4e-5;
+  const box<Sp> body(Sp::vector(0, 0), Sp::vector(Lx, Ly));  // the reference configuration's box
+  strain(p, eps);
+  const stress_tensor<2> target = lattice_stress<Sp>(l, s, eps) / t;
+  const halo_estimator<Sp, box<Sp>> est(body, {Rh, 0}, p, zhou_tensors(p, b), t);
+  // probes on the reference box (the strain of 1e-5 moves the boundary by 1e-5 m at most)
+  const std::vector<Sp::vector> inner{{0.5, 0.3}, {0.35, 0.25}}, rim{{0, 0}, {Lx, Ly}, {0.5, 0}, {Lx, 0.3}, {0.1, 0.05}};
+  for (const auto& c : inner) CHECK((est.at(c).stress - target).norm() / target.norm() < 0.02);
+  for (const auto& c : rim) {
+    const auto v = est.at(c);
+    INFO("probe (" << c.transpose() << "), " << v.count << " particles");
+    CHECK((v.stress - target).norm() / target.norm() < 0.10);
+  }
+}
