@@ -10,7 +10,7 @@ endif()
 option(BEAMDEM_BUILD_TESTS "Build the tests" ${BEAMDEM_TOP_LEVEL})
 option(BEAMDEM_BUILD_EXAMPLES "Build the examples" ${BEAMDEM_TOP_LEVEL})
 option(BEAMDEM_BUILD_BENCH "Build the Google Benchmark targets" ${BEAMDEM_TOP_LEVEL})
-option(BEAMDEM_OPENMP "Parallelise bond and particle loops with OpenMP" ON)
+option(BEAMDEM_OPENMP "Build the tests, examples and benches on beamdem::openmp (OpenMP threads)" ON)
 
 if(BEAMDEM_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,9 +29,16 @@ target_include_directories(beamdem INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(beamdem INTERFACE Eigen3::Eigen Boost::headers)
+
+# OpenMP is the component `openmp` (beamdem::openmp), not part of beamdem::beamdem: a
+# consumer opts in with find_package(beamdem COMPONENTS openmp). Our own targets use it
+# when BEAMDEM_OPENMP is ON (through beamdem_dev, below).
 if(BEAMDEM_OPENMP)
-  find_package(OpenMP REQUIRED COMPONENTS CXX)
-  target_link_libraries(beamdem INTERFACE OpenMP::OpenMP_CXX)
+  include(cmake/beamdemOpenmp.cmake)
+  if(NOT beamdem_openmp_FOUND)
+    message(FATAL_ERROR "beamdem: BEAMDEM_OPENMP=ON but the compiler has no OpenMP (GCC's libgomp); "
+                        "install it or configure with -DBEAMDEM_OPENMP=OFF")
+  endif()
 endif()
 
 # Optional solver backends, each an INTERFACE target when its library is on the machine
@@ -59,12 +66,15 @@ configure_package_config_file(cmake/beamdemConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${PROJECT_BINARY_DIR}/beamdemConfig.cmake ${PROJECT_BINARY_DIR}/beamdemConfigVersion.cmake
-              cmake/beamdemCholmod.cmake cmake/beamdemPetsc.cmake
+              cmake/beamdemCholmod.cmake cmake/beamdemPetsc.cmake cmake/beamdemOpenmp.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/beamdem)
 
 # Warnings and flags for our own targets (not propagated to users).
 add_library(beamdem_dev INTERFACE)
 target_link_libraries(beamdem_dev INTERFACE beamdem::beamdem)
+if(BEAMDEM_OPENMP)
+  target_link_libraries(beamdem_dev INTERFACE beamdem::openmp)
+endif()
 target_compile_options(beamdem_dev INTERFACE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized -fno-math-errno
   $<$<CONFIG:Release>:-march=native>)
 

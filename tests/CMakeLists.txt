@@ -156,22 +156,29 @@ foreach(src ${beamdem_failtests})
 endforeach()
 
 # The installed package works for a consumer: install into a scratch prefix, then
-# configure, build and run tests/consumer against it with find_package(beamdem CONFIG).
+# configure, build and run tests/consumer against it with find_package(beamdem CONFIG),
+# once on the core target alone (consumer_*: no OpenMP, which tests/consumer checks) and
+# once with the component openmp (consumer_openmp_*).
 set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix)
 add_test(NAME consumer_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
-add_test(NAME consumer_build
-         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -B ${CMAKE_CURRENT_BINARY_DIR}/consumer-build
-                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release
-                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
-add_test(NAME consumer_compile
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
-add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer-build/consumer)
 set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP consumer_installed)
-set_tests_properties(consumer_build PROPERTIES FIXTURES_REQUIRED consumer_installed FIXTURES_SETUP consumer_configured)
-set_tests_properties(consumer_compile PROPERTIES FIXTURES_REQUIRED consumer_configured FIXTURES_SETUP consumer_built)
-set_tests_properties(consumer_run PROPERTIES FIXTURES_REQUIRED consumer_built)
+foreach(variant consumer:OFF consumer_openmp:ON)
+  string(REPLACE ":" ";" v ${variant})
+  list(GET v 0 c)
+  list(GET v 1 c_openmp)
+  add_test(NAME ${c}_build
+           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -B ${CMAKE_CURRENT_BINARY_DIR}/${c}-build
+                   -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release
+                   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DBEAMDEM_CONSUMER_OPENMP=${c_openmp})
+  add_test(NAME ${c}_compile
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/${c}-build)
+  add_test(NAME ${c}_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/${c}-build/consumer)
+  set_tests_properties(${c}_build PROPERTIES FIXTURES_REQUIRED consumer_installed FIXTURES_SETUP ${c}_configured)
+  set_tests_properties(${c}_compile PROPERTIES FIXTURES_REQUIRED ${c}_configured FIXTURES_SETUP ${c}_built)
+  set_tests_properties(${c}_run PROPERTIES FIXTURES_REQUIRED ${c}_built)
+endforeach()
 add_test(NAME readme_snippet
          COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -DPROGRAM=${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp
