@@ -27,6 +27,7 @@ inline void parallel_for(std::int64_t n, Body&& body, std::int64_t threshold = p
 #pragma omp parallel for schedule(static) if (n >= threshold)
   for (std::int64_t k = 0; k < n; ++k) body(k);
 #else
+  (void)threshold;  // serial build (no -fopenmp, or beamdem::beamdem without beamdem::openmp)
   for (std::int64_t k = 0; k < n; ++k) body(k);
 #endif
 }
