@@ -30,6 +30,37 @@ target_include_directories(beamdem INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(beamdem INTERFACE Eigen3::Eigen Boost::headers)
 
+# Bytes per SIMD batch of the bond loop (detail::simd_bytes, laws/cohesive_beam.hpp): one
+# value for every unit of every program that uses the target, exported with it, so that
+# units built with different -march still see one definition of the bond loop (issue #33).
+# Default: the widest vector register under the flags of our own Release targets
+# (-march=native, beamdem_dev below), found once at the first configure; set 16 for an
+# install meant for other machines (every x86-64 and AArch64 has 16-byte registers).
+if(NOT DEFINED CACHE{BEAMDEM_SIMD_BYTES})
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_QUIET ON)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    set(CMAKE_REQUIRED_FLAGS -march=native)
+  endif()
+  check_cxx_source_compiles("#ifndef __AVX512F__\n#error no AVX-512\n#endif\nint main() {}" BEAMDEM_TARGET_AVX512F)
+  check_cxx_source_compiles("#ifndef __AVX__\n#error no AVX\n#endif\nint main() {}" BEAMDEM_TARGET_AVX)
+  unset(CMAKE_REQUIRED_FLAGS)
+  set(beamdem_simd_default 16)
+  if(BEAMDEM_TARGET_AVX512F)
+    set(beamdem_simd_default 64)
+  elseif(BEAMDEM_TARGET_AVX)
+    set(beamdem_simd_default 32)
+  endif()
+  set(BEAMDEM_SIMD_BYTES ${beamdem_simd_default} CACHE STRING
+      "Bytes per SIMD batch of bond loads (16, 32 or 64), one value for every unit using beamdem")
+  set_property(CACHE BEAMDEM_SIMD_BYTES PROPERTY STRINGS 16 32 64)
+endif()
+if(NOT BEAMDEM_SIMD_BYTES MATCHES "^(16|32|64)$")
+  message(FATAL_ERROR "beamdem: BEAMDEM_SIMD_BYTES = ${BEAMDEM_SIMD_BYTES} must be 16, 32 or 64")
+endif()
+message(STATUS "beamdem: SIMD batches of ${BEAMDEM_SIMD_BYTES} bytes (BEAMDEM_SIMD_BYTES)")
+target_compile_definitions(beamdem INTERFACE BEAMDEM_SIMD_BYTES=${BEAMDEM_SIMD_BYTES})
+
 # OpenMP is the component `openmp` (beamdem::openmp), not part of beamdem::beamdem: a
 # consumer opts in with find_package(beamdem COMPONENTS openmp). Our own targets use it
 # when BEAMDEM_OPENMP is ON (through beamdem_dev, below).

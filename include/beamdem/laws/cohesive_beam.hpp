@@ -55,18 +55,26 @@ struct lanes {
   typedef S type __attribute__((vector_size(W * sizeof(S))));
 };
 
-/// Bytes of the widest vector register the target has: 64 (AVX-512), 32 (AVX), 16
-/// (SSE2, NEON). Wider lanes than the target's would be split into several registers and
-/// change the calling convention of the lane helpers (GCC's -Wpsabi).
-#if defined(__AVX512F__)
-inline constexpr int simd_bytes = 64;
-#elif defined(__AVX__)
-inline constexpr int simd_bytes = 32;
-#else
-inline constexpr int simd_bytes = 16;
+/// Bytes of one SIMD batch of bond loads (issue #33): 16, 32 or 64, i.e. one SSE2/NEON,
+/// AVX or AVX-512 register. A macro with one value for the whole program, not derived from
+/// the unit's ISA (__AVX512F__, __AVX__): units built with different -march would see
+/// different definitions of batch_width and of the bond loops built on it (an ODR
+/// violation; the linker keeps one copy of each). The CMake target beamdem::beamdem
+/// defines it for every unit from the cache variable BEAMDEM_SIMD_BYTES (by default the
+/// widest register under the project's Release flags, found at configure time); without
+/// CMake the default is 16, which every x86-64 and AArch64 target has. A width above a
+/// unit's ISA is still correct there (the compiler splits each vector into registers it
+/// has), which is why no lane helper takes or returns a vector by value and all of them
+/// are always inlined: an out-of-line vector argument wider than the ISA changes the
+/// calling convention (GCC's -Wpsabi), and two units would disagree on it.
+#ifndef BEAMDEM_SIMD_BYTES
+#define BEAMDEM_SIMD_BYTES 16
 #endif
+static_assert(BEAMDEM_SIMD_BYTES == 16 || BEAMDEM_SIMD_BYTES == 32 || BEAMDEM_SIMD_BYTES == 64,
+              "beamdem: BEAMDEM_SIMD_BYTES must be 16, 32 or 64 (set the CMake cache variable of that name)");
+inline constexpr int simd_bytes = BEAMDEM_SIMD_BYTES;
 
-/// Bonds per SIMD batch: one register of S (8 doubles under AVX-512, 4 under AVX).
+/// Bonds per SIMD batch: simd_bytes of S (8 doubles at 64 bytes, 2 at 16).
 template <class S>
 inline constexpr int batch_width = int(simd_bytes / sizeof(S));
 
@@ -261,19 +269,23 @@ public:
       L0[l] = st[l].L0, kn[l] = st[l].k_n, kb[l] = st[l].k_b, kt[l] = st[l].k_t;
       if (st[l].broken) skip |= 1u << l;
     }
-    const auto cross = [](const V* a, const V* b, V* c) {
+    // lane helpers: vectors through pointers and references only, always inlined (see
+    // detail::simd_bytes)
+    const auto cross = [](const V* a, const V* b, V* c) __attribute__((always_inline)) {
       c[0] = a[1] * b[2] - a[2] * b[1], c[1] = a[2] * b[0] - a[0] * b[2], c[2] = a[0] * b[1] - a[1] * b[0];
     };
-    const auto dot = [](const V* a, const V* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    const auto dot = [](const V* a, const V* b, V& r) __attribute__((always_inline)) {
+      r = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    };
     // chord
     V dx[3] = {(xj[0] - xi[0]) + dlo[0], (xj[1] - xi[1]) + dlo[1], (xj[2] - xi[2]) + dlo[2]};
-    V L;
-    const V L2 = dot(dx, dx);
+    V L, L2;
+    dot(dx, dx, L2);
     for (int l = 0; l < W; ++l) L[l] = std::sqrt(L2[l]);
     const V inv_L = S(1) / L, delta = L - L0;
     const V n[3] = {dx[0] * inv_L, dx[1] * inv_L, dx[2] * inv_L};
     // end frames F = q r (Hamilton product, coefficients x, y, z, w) and their axes d, e
-    const auto axes = [](const V* a, const V* r, V* d, V* e) {
+    const auto axes = [](const V* a, const V* r, V* d, V* e) __attribute__((always_inline)) {
       const V w = a[3] * r[3] - a[0] * r[0] - a[1] * r[1] - a[2] * r[2];
       const V fx = a[3] * r[0] + a[0] * r[3] + a[1] * r[2] - a[2] * r[1];
       const V fy = a[3] * r[1] + a[1] * r[3] + a[2] * r[0] - a[0] * r[2];
@@ -289,26 +301,33 @@ public:
     V ki[3], kj[3];
     cross(n, di, ki);
     cross(n, dj, kj);
-    const V ci = dot(n, di), cj = dot(n, dj), si2 = dot(ki, ki), sj2 = dot(kj, kj);
-    const auto series = [](V s2) {
-      return S(1) + s2 * (S(1) / S(6) + s2 * (S(3) / S(40) + s2 * (S(5) / S(112) + s2 * (S(35) / S(1152)))));
+    V ci, cj, si2, sj2;
+    dot(n, di, ci), dot(n, dj, cj), dot(ki, ki, si2), dot(kj, kj, sj2);
+    const auto series = [](const V& s2, V& g) __attribute__((always_inline)) {
+      g = S(1) + s2 * (S(1) / S(6) + s2 * (S(3) / S(40) + s2 * (S(5) / S(112) + s2 * (S(35) / S(1152)))));
     };
-    const V gi = series(si2), gj = series(sj2);
+    V gi, gj;
+    series(si2, gi), series(sj2, gj);
     // twist: e transported onto the plane normal to n, t = c e - k x e + k (k . e) / (1 + c)
-    const auto transport = [&](const V* k, const V c, const V* e, V* t) {
-      V ke[3];
+    const auto transport = [&](const V* k, const V& c, const V* e, V* t) __attribute__((always_inline)) {
+      V ke[3], h;
       cross(k, e, ke);
-      const V h = dot(k, e) / (S(1) + c);
+      dot(k, e, h);
+      h /= S(1) + c;
       for (int a = 0; a < 3; ++a) t[a] = c * e[a] - ke[a] + k[a] * h;
     };
     V ti[3], tj[3], tt[3];
     transport(ki, ci, ei, ti);
     transport(kj, cj, ej, tj);
     cross(ti, tj, tt);
-    const V sphi = dot(n, tt), cphi = dot(ti, tj), sphi2 = sphi * sphi;
-    const V phi = series(sphi2) * sphi;
-    const auto inside = [](V c, V s2) { return (c > S(0)) & (s2 < S(2.5e-3)); };  // all-ones lanes: series valid
-    const auto ok = inside(ci, si2) & inside(cj, sj2) & inside(cphi, sphi2) & (L == L);
+    V sphi, cphi, phi;
+    dot(n, tt, sphi), dot(ti, tj, cphi);
+    const V sphi2 = sphi * sphi;
+    series(sphi2, phi);
+    phi *= sphi;
+    // all-ones lanes: every series valid (cosine positive, sine squared below 2.5e-3)
+    const S lim = S(2.5e-3);
+    const auto ok = (ci > S(0)) & (si2 < lim) & (cj > S(0)) & (sj2 < lim) & (cphi > S(0)) & (sphi2 < lim) & (L == L);
     // loads: m_i = -k_b (4 theta_i + 2 theta_j) + k_t phi n, m_j = ..., f = -k_n delta n + n x (m_i + m_j) / L
     V mi[3], mj[3], ms[3], f[3];
     const V ktphi = kt * phi, kndelta = kn * delta;
