@@ -1,5 +1,5 @@
 # Tests mirror include/: tests/laws/cohesive_beam.cpp tests include/beamdem/laws/cohesive_beam.hpp.
-# Every .cpp below tests/ (except consumer/ and failtest/) becomes one Catch2 executable,
+# Every .cpp below tests/ (except consumer/, failtest/ and odr/) becomes one Catch2 executable,
 # so adding a test is adding a file.
 find_package(Catch2 2.13 REQUIRED)
 
@@ -24,7 +24,7 @@ if(BEAMDEM_FPE_TRAPS)
 endif()
 
 file(GLOB_RECURSE beamdem_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest)/")
+list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest|odr)/")
 list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Tests of optional components, built where the component is found, labelled optional
 # (.ci/run runs them after tools/ensure-deps --solvers).
@@ -73,6 +73,23 @@ if(TARGET beamdem::petsc AND NOT BEAMDEM_FPE_TRAPS)
                                           $<TARGET_FILE:test_solvers_petsc> "[mpi]")
   set_tests_properties(solvers_petsc_mpi PROPERTIES LABELS optional
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# One definition of the bond loop whatever a unit's -march (issue #33): the two units of
+# tests/odr, built with -march=x86-64 and -march=native into one executable, must agree on
+# detail::batch_width and on the bond loads bit for bit. Both with -ffp-contract=off: a
+# fused multiply-add is each unit's own choice and changes the last bits of any arithmetic,
+# not the definition under test. Eigen's alignment is pinned on every unit, which Eigen
+# asks of units built with different SIMD options (docs/design.md, "Build layout").
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_odr_simd odr/main.cpp odr/portable.cpp odr/native.cpp)
+  target_link_libraries(test_odr_simd PRIVATE beamdem::beamdem)
+  target_compile_options(test_odr_simd PRIVATE -Wall -Wextra -Wpedantic -Werror=psabi -fno-math-errno -ffp-contract=off)
+  target_compile_definitions(test_odr_simd PRIVATE EIGEN_MAX_ALIGN_BYTES=${BEAMDEM_SIMD_BYTES}
+                                                   EIGEN_MAX_STATIC_ALIGN_BYTES=${BEAMDEM_SIMD_BYTES})
+  set_source_files_properties(odr/portable.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64)
+  set_source_files_properties(odr/native.cpp PROPERTIES COMPILE_OPTIONS -march=native)
+  add_test(NAME odr_simd COMMAND test_odr_simd)
 endif()
 
 # ctest -j starts the tests of higher COST first: the longest ones (seconds under the
