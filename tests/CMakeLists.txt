@@ -1,5 +1,5 @@
 # Tests mirror include/: tests/laws/cohesive_beam.cpp tests include/beamdem/laws/cohesive_beam.hpp.
-# Every .cpp below tests/ (except consumer/ and failtest/) becomes one Catch2 executable,
+# Every .cpp below tests/ (except consumer/, failtest/ and odr/) becomes one Catch2 executable,
 # so adding a test is adding a file.
 find_package(Catch2 2.13 REQUIRED)
 
@@ -24,7 +24,7 @@ if(BEAMDEM_FPE_TRAPS)
 endif()
 
 file(GLOB_RECURSE beamdem_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest)/")
+list(FILTER beamdem_test_sources EXCLUDE REGEX "/(consumer|failtest|odr)/")
 list(REMOVE_ITEM beamdem_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Tests of optional components, built where the component is found, labelled optional
 # (.ci/run runs them after tools/ensure-deps --solvers).
@@ -73,6 +73,23 @@ if(TARGET beamdem::petsc AND NOT BEAMDEM_FPE_TRAPS)
                                           $<TARGET_FILE:test_solvers_petsc> "[mpi]")
   set_tests_properties(solvers_petsc_mpi PROPERTIES LABELS optional
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# One definition of the bond loop whatever a unit's -march (issue #33): the two units of
+# tests/odr, built with -march=x86-64 and -march=native into one executable, must agree on
+# detail::batch_width and on the bond loads bit for bit. Both with -ffp-contract=off: a
+# fused multiply-add is each unit's own choice and changes the last bits of any arithmetic,
+# not the definition under test. Eigen's alignment is pinned on every unit, which Eigen
+# asks of units built with different SIMD options (docs/design.md, "Build layout").
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_odr_simd odr/main.cpp odr/portable.cpp odr/native.cpp)
+  target_link_libraries(test_odr_simd PRIVATE beamdem::beamdem)
+  target_compile_options(test_odr_simd PRIVATE -Wall -Wextra -Wpedantic -Werror=psabi -fno-math-errno -ffp-contract=off)
+  target_compile_definitions(test_odr_simd PRIVATE EIGEN_MAX_ALIGN_BYTES=${BEAMDEM_SIMD_BYTES}
+                                                   EIGEN_MAX_STATIC_ALIGN_BYTES=${BEAMDEM_SIMD_BYTES})
+  set_source_files_properties(odr/portable.cpp PROPERTIES COMPILE_OPTIONS -march=x86-64)
+  set_source_files_properties(odr/native.cpp PROPERTIES COMPILE_OPTIONS -march=native)
+  add_test(NAME odr_simd COMMAND test_odr_simd)
 endif()
 
 # ctest -j starts the tests of higher COST first: the longest ones (seconds under the
@@ -156,22 +173,29 @@ foreach(src ${beamdem_failtests})
 endforeach()
 
 # The installed package works for a consumer: install into a scratch prefix, then
-# configure, build and run tests/consumer against it with find_package(beamdem CONFIG).
+# configure, build and run tests/consumer against it with find_package(beamdem CONFIG),
+# once on the core target alone (consumer_*: no OpenMP, which tests/consumer checks) and
+# once with the component openmp (consumer_openmp_*).
 set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix)
 add_test(NAME consumer_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
-add_test(NAME consumer_build
-         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
-                 -B ${CMAKE_CURRENT_BINARY_DIR}/consumer-build
-                 -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release
-                 -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
-add_test(NAME consumer_compile
-         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
-add_test(NAME consumer_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/consumer-build/consumer)
 set_tests_properties(consumer_install PROPERTIES FIXTURES_SETUP consumer_installed)
-set_tests_properties(consumer_build PROPERTIES FIXTURES_REQUIRED consumer_installed FIXTURES_SETUP consumer_configured)
-set_tests_properties(consumer_compile PROPERTIES FIXTURES_REQUIRED consumer_configured FIXTURES_SETUP consumer_built)
-set_tests_properties(consumer_run PROPERTIES FIXTURES_REQUIRED consumer_built)
+foreach(variant consumer:OFF consumer_openmp:ON)
+  string(REPLACE ":" ";" v ${variant})
+  list(GET v 0 c)
+  list(GET v 1 c_openmp)
+  add_test(NAME ${c}_build
+           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -B ${CMAKE_CURRENT_BINARY_DIR}/${c}-build
+                   -DCMAKE_PREFIX_PATH=${consumer_prefix} -DCMAKE_BUILD_TYPE=Release
+                   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DBEAMDEM_CONSUMER_OPENMP=${c_openmp})
+  add_test(NAME ${c}_compile
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_CURRENT_BINARY_DIR}/${c}-build)
+  add_test(NAME ${c}_run COMMAND ${CMAKE_CURRENT_BINARY_DIR}/${c}-build/consumer)
+  set_tests_properties(${c}_build PROPERTIES FIXTURES_REQUIRED consumer_installed FIXTURES_SETUP ${c}_configured)
+  set_tests_properties(${c}_compile PROPERTIES FIXTURES_REQUIRED ${c}_configured FIXTURES_SETUP ${c}_built)
+  set_tests_properties(${c}_run PROPERTIES FIXTURES_REQUIRED ${c}_built)
+endforeach()
 add_test(NAME readme_snippet
          COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -DPROGRAM=${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp
