@@ -134,7 +134,7 @@ public:
     std::vector<bond_pair> loaded_pairs;
     const auto packed_in = [&](const cylinder<Sp>& b) {
       if (o.packing_file.empty()) return pack(b, sizes, po, report);
-      return load_saved_packing(o.packing_file, b, mean_r, loaded_pairs, report);
+      return detail::load_saved_packing(o.packing_file, b, mean_r, loaded_pairs, report);
     };
     if (o.lambda > 0 && o.carve_hole) {  // drill the hole into a packed tablet (packing/carve.hpp)
       diametral_compression_options solid = o;
