@@ -94,7 +94,17 @@ if(BEAMDEM_BUILD_TESTS)
   # installs both). Label optional: not every machine has it.
   find_program(BEAMDEM_PVBATCH pvbatch)
   find_program(BEAMDEM_XVFB_RUN xvfb-run)
-  if(BEAMDEM_PVBATCH AND BEAMDEM_XVFB_RUN)
+  # pvbatch runs its script on the paraview Python package (Debian's python3-paraview, which
+  # another install can remove: it conflicts with python3-vtk9), looked for at every configure
+  set(paraview_python 1)
+  if(BEAMDEM_PVBATCH)
+    execute_process(COMMAND /usr/bin/python3 -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('paraview') is None)"
+                    RESULT_VARIABLE paraview_python OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(BEAMDEM_PVBATCH AND NOT paraview_python EQUAL 0)
+    message(STATUS "beamdem: pvbatch found without its Python package (python3-paraview), the ParaView script test "
+                   "(scripts/paraview_fracture.py) is off; tools/ensure-deps --paraview installs it")
+  elseif(BEAMDEM_PVBATCH AND BEAMDEM_XVFB_RUN)
     add_test(NAME example_main_job_paraview
              COMMAND ${BEAMDEM_XVFB_RUN} -a -s "-noreset -screen 0 1280x1024x24" ${BEAMDEM_PVBATCH} ${PROJECT_SOURCE_DIR}/scripts/paraview_fracture.py
                      ${vtp_out}/fracture_2d/fracture.pvd ${vtp_out}/fracture_2d.png XX)

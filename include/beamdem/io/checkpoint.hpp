@@ -230,8 +230,8 @@ checkpoint_file load_checkpoint(const std::string& path, std::string_view finger
   if (dim != std::uint32_t(D) || bytes != sizeof(S))
     beamdem::detail::refuse(what, " holds a ", dim, "D state of ", bytes, "-byte scalars; this run is ", D, "D with ", sizeof(S),
                             "-byte scalars");
-  if (nf > b.size()) beamdem::detail::refuse(what, " is corrupt (fingerprint of ", nf, " bytes)");
   const std::size_t at = 8 + h.position();
+  if (nf > b.size() - at - 16) beamdem::detail::refuse(what, " is corrupt (fingerprint of ", nf, " bytes)");
   const std::string_view stored_fp(reinterpret_cast<const char*>(b.data() + at), nf);
   if (stored_fp != fingerprint)
     beamdem::detail::refuse(what, " was written by another run: its run is \"", stored_fp, "\", this one is \"", fingerprint,
