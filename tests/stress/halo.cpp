@@ -301,7 +301,7 @@ TEMPLATE_TEST_CASE_SIG("halo: a halo clipped to a box has the closed-form volume
   CHECK(clip.area(2.0, 0.5, r) == Approx(pi * r * r / 2).epsilon(1e-14));
   CHECK(clip.area(1.0, 0.5, 3.0) == Approx(2.0).epsilon(1e-14));           // covers the box
   CHECK(clip.area(0.3, 0.8, 5.0) == Approx(2.0).epsilon(1e-14));
-  CHECK(clip.area(-1.0, 0.5, r) == 0.0);                                   // far outside
+  CHECK(std::abs(clip.area(-1.0, 0.5, r)) <= 1e-14 * pi * r * r);  // far outside: the edges' terms cancel to round-off
   // a disc over one edge, its centre d inside: the circular segment cut off is missing
   const double d = 0.1, seg = r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d);
   CHECK(clip.area(1.0, d, r) == Approx(pi * r * r - seg).epsilon(1e-13));

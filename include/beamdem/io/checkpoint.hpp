@@ -86,6 +86,7 @@ public:
 
 private:
   void raw(const void* p, std::size_t n) {
+    if (n == 0) return;  // an empty array's data() may be null
     const auto* c = static_cast<const unsigned char*>(p);
     bytes.insert(bytes.end(), c, c + n);
   }
@@ -132,6 +133,7 @@ public:
 
 private:
   void raw(void* out, std::size_t k) {
+    if (k == 0) return;  // an empty array's data() may be null (memcpy forbids it even for 0 bytes)
     if (k > n_ - at_)
       beamdem::detail::fail(where_, ": the state ends after ", n_, " bytes, ", at_ + k, " needed (a checkpoint of another "
                             "scene type?)");
