@@ -10,10 +10,14 @@
 # Included by beamdem's own build and by the installed beamdemConfig.cmake.
 if(NOT TARGET beamdem::petsc)
   find_package(PkgConfig QUIET)
-  set(MPI_CXX_SKIP_MPICXX ON)
-  find_package(MPI QUIET COMPONENTS CXX)
   if(PKG_CONFIG_FOUND)
     pkg_check_modules(BEAMDEM_PETSC QUIET petsc)
+  endif()
+  # MPI only with PETSc: a machine with Debian's openmpi-bin but not libopenmpi-dev has
+  # mpicxx without mpi.h, and FindMPI's test project then stops the configure with an error
+  if(BEAMDEM_PETSC_FOUND)
+    set(MPI_CXX_SKIP_MPICXX ON)
+    find_package(MPI QUIET COMPONENTS CXX)
   endif()
   if(BEAMDEM_PETSC_FOUND AND MPI_CXX_FOUND)
     add_library(beamdem::petsc INTERFACE IMPORTED)
