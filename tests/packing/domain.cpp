@@ -1,4 +1,5 @@
 #include <beamdem/packing/domain.hpp>
+#include <beamdem/packing/prism.hpp>
 
 #include <catch2/catch.hpp>
 #include <numbers>

@@ -1,5 +1,6 @@
 // Packing acceptance: phi, CV, overlaps, containment, reproducibility, hard cases.
 #include <beamdem/packing/pack.hpp>
+#include <beamdem/packing/prism.hpp>
 #include <beamdem/packing/stats.hpp>
 
 #include <catch2/catch.hpp>

@@ -3,6 +3,8 @@
 // and the faces) and of a uniform field in a box (at its corners, edges and faces), O(N)
 // sums against a brute-force scan, and errors for bad halos and probes.
 #include "beam_fixtures.hpp"
+
+#include <beamdem/packing/prism.hpp>
 #include "lattice_fixtures.hpp"
 #include "test_support.hpp"
 
