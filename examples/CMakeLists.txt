@@ -1,7 +1,9 @@
 # One executable per examples/<NN_name>/main.cpp, named after the folder without its
 # number (examples/01_single_beam -> single_beam), plus the main job diametral_compression.
 # The other .cpp files of a folder are its further translation units (the main job's one
-# per dimension and scalar, which keeps each compile under a minute and 1.5 GB).
+# per dimension and scalar, the calibration's virtual tests one per dimension: 04_calibration
+# is main.cpp, virtual_tests_2.cpp, virtual_tests_3.cpp), which keeps each compile under a
+# minute and 1.5 GB.
 file(GLOB beamdem_examples CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
 foreach(src ${beamdem_examples})
   get_filename_component(dir ${src} DIRECTORY)

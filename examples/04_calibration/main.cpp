@@ -12,8 +12,14 @@
 // calibration/elastic.hpp with the calibrated beams and reports the measured E_M, nu_M.
 // --strength runs the quasi-static tension test to the peak of calibration/strength.hpp
 // on one sample per seed and turns the macroscopic tensile strength into sigma_f.
-#include <beamdem/calibration/elastic.hpp>
-#include <beamdem/calibration/strength.hpp>
+//
+// Translation units (virtual_tests.hpp): this one reads the command line, packs the
+// samples, makes the sweep's table and writes the reports; the virtual tests, elastic and
+// strength, are explicitly instantiated per dimension in virtual_tests_2.cpp and
+// virtual_tests_3.cpp, which keeps each compile under a minute and 1.5 GB
+// (docs/build-cost.md).
+#include "virtual_tests.hpp"
+
 #include <beamdem/calibration/reference_table.hpp>
 #include <beamdem/io/json.hpp>
 
@@ -70,40 +76,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-struct measured {
-  double E_M = 0, nu_M = 0, E_reaction = 0, residual = 0, energy = 0, kinetic = 0, seconds = 0;
-  std::vector<double> E_axes, nu_axes;
-  long long steps = 0;
-};
-
-template <int D>
-measured measure(const cal::sample<D>& s, double E_mu, double r_mu, int axes, double tol) {
-  measured m;
-  for (int a = 0; a < axes; ++a) {
-    cal::elastic_options o;
-    o.axis = a;
-    o.tolerance = tol;
-    const auto r = cal::elastic_test(s, E_mu, r_mu, o);
-    std::printf("    axis %d: E_M = %.6g Pa (E_M/E_mu %.5f; from the reaction F/A %.5f), nu_M = %.5f (lateral %.5f %.5f), relax %lld steps, residual %.2g, "
-                "U/W-1 %.2g, K/U %.2g, reactions balance %.2g, %d interior, %.1f s\n",
-                a, r.E_M, r.E_ratio, r.E_M_reaction / E_mu, r.nu_M, r.nu_lateral[0], r.nu_lateral[1], (long long)r.steps, r.residual,
-                r.energy_balance, r.kinetic_ratio, r.reaction_balance, int(r.interior), r.seconds);
-    std::fflush(stdout);
-    if (!r.converged) throw beamdem::error("calibration: relax did not converge");
-    m.E_axes.push_back(r.E_M);
-    m.E_reaction += r.E_M_reaction / axes;
-    m.nu_axes.push_back(r.nu_M);
-    m.E_M += r.E_M / axes;
-    m.nu_M += r.nu_M / axes;
-    m.residual = std::max(m.residual, r.residual);
-    m.energy = std::max(m.energy, std::abs(r.energy_balance));
-    m.kinetic = std::max(m.kinetic, r.kinetic_ratio);
-    m.steps += r.steps;
-    m.seconds += r.seconds;
-  }
-  return m;
-}
-
 template <int D>
 int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
   auto pd = cal::packing_description::reference(D);
@@ -152,7 +124,7 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
         if (std::abs(rs[k] - 0.5) < 1e-12 && sd == seeds[0]) E_list = Es;
         for (double E : E_list) {
           std::printf("  r_mu %.3f, E_mu %.4g Pa\n", rs[k], E);
-          const auto m = measure(s, E, rs[k], axes, tol);
+          const auto m = calib::measure(s, E, rs[k], axes, tol);
           if (E == E_list[0]) {
             nu[k].push_back(m.nu_M);
             er[k].push_back(m.E_M / E);
@@ -205,7 +177,7 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
       std::vector<double> factor;
       if (m_w > 0) factor = beamdem::weibull_factors<double>(smp.pairs.size(), m_w, std::uint64_t(sd));
       cal::strength_options so;
-      const auto r = cal::tension_strength(smp, E_mu, r_mu, factor, so);
+      const auto r = calib::tension_peak(smp, E_mu, r_mu, factor, so);
       peak.push_back(r.peak_ratio);
       first.push_back(r.first_ratio);
       sf.push_back(cal::beam_strength_for(sigma_t, r));
@@ -260,7 +232,7 @@ int run(const examples::cli& c, std::chrono::steady_clock::time_point t0) {
   const auto s = cal::make_sample<D>(pd, n, seed);
   std::printf("sample: seed %llu, %d particles, %zu bonds, core phi %.4f Z %.4f, global phi %.4f Z %.4f, %d packings in %.1f s\n",
               (unsigned long long)seed, int(s.p.size()), s.pairs.size(), s.phi, s.Z, s.phi_global, s.Z_global, s.packings, s.seconds);
-  const auto m = measure(s, E_mu, r_mu, axes, tol);
+  const auto m = calib::measure(s, E_mu, r_mu, axes, tol);
   std::printf("%s: E_mu = %.6g Pa, r_mu = %.5f -> E_M = %.6g Pa, nu_M = %.5f\n", forward ? "forward" : "verified", E_mu,
               r_mu, m.E_M, m.nu_M);
   if (!forward)
