@@ -396,4 +396,36 @@ execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 1000 --lambda 0.4 
 if(rc EQUAL 0 OR NOT err MATCHES "surface_correction needs a drilled hole")
   message(FATAL_ERROR "--packed-hole --surface-correction should be refused; got status ${rc}: ${err}")
 endif()
+# --law bpm: the same test on parallel bonds, calibrated first on a sample of the run's
+# packing; the virtual test at the returned parameters gives nu_M within the calibration's
+# 1e-3, the work of the platens is the stored energy (Clapeyron), and the centre lies
+# within the guard above. In 3D the bonds are given (no calibration: seconds)
+run_job(bpm --particles 2000 --law bpm)
+string(JSON law GET "${js}" law)
+string(JSON cal GET "${js}" bpm_calibrated)
+string(JSON nu GET "${js}" bpm_calibration_nu_M)
+string(JSON er GET "${js}" energy_ratio)
+string(JSON sxx GET "${js}" sigma_xx_center)
+string(JSON syy GET "${js}" sigma_yy_center)
+string(JSON emu ERROR_VARIABLE e GET "${js}" E_mu)
+if(NOT law STREQUAL "bpm" OR NOT cal OR nu LESS 0.239 OR nu GREATER 0.241 OR er LESS 0.999 OR er GREATER 1.001
+   OR sxx GREATER -2.25 OR sxx LESS -3.75 OR syy LESS 0.75 OR syy GREATER 1.25 OR NOT e)
+  message(FATAL_ERROR "bpm: law ${law}, calibrated ${cal}, nu_M ${nu}, energy_ratio ${er}, sigma* ${sxx}, ${syy}, "
+                      "E_mu '${emu}' (expected bpm, true, 0.24 +- 1e-3, 1 +- 1e-3, -3 and 1 +- 25 %, no E_mu)")
+endif()
+run_job(bpm3d --dim 3 --particles 1500 --law bpm --E_c 1e10 --kn_over_ks 2.5)
+string(JSON cal GET "${js}" bpm_calibrated)
+string(JSON ec GET "${js}" E_c)
+string(JSON er GET "${js}" energy_ratio)
+if(cal OR NOT ec EQUAL 10000000000 OR er LESS 0.99 OR er GREATER 1.01)
+  message(FATAL_ERROR "bpm3d: calibrated ${cal}, E_c ${ec}, energy_ratio ${er} (expected false, 1e10 as given, 1 +- 1e-2)")
+endif()
+foreach(bad "--law spring" "--law bpm --to-failure" "--law bpm --float" "--E_c 1e9" "--law bpm --E_c 1e9")
+  separate_arguments(args UNIX_COMMAND "${bad}")
+  execute_process(COMMAND ${EXE} --no-plot --no-vtk --particles 500 ${args} --out ${OUT}/bad
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "error: --")
+    message(FATAL_ERROR "${bad} should be refused with status 2 and an error naming the option; got ${rc}: ${err}")
+  endif()
+endforeach()
 message(STATUS "main job checks passed")

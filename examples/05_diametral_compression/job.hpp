@@ -8,6 +8,7 @@
 #pragma once
 
 #include <beamdem/io/json.hpp>
+#include <beamdem/laws/parallel_bond.hpp>
 #include <beamdem/scenes/presets.hpp>
 
 #include <algorithm>
@@ -29,8 +30,21 @@ namespace job {
 
 namespace bd = beamdem;
 
+/// --law bpm: the parallel bond's parameters, given (--E_c, --kn_over_ks, --bond-lambda) or
+/// calibrated on a sample of the run's packing for E_M, nu_M (bpm.cpp: calibrate_bpm).
+struct bpm_choice {
+  double E_c = 0, lambda = 1, kn_over_ks = 0;
+  bool calibrated = false;
+  double E_M_check = 0, nu_M_check = 0;  ///< the virtual test at the returned parameters
+  long long sample_particles = 0;
+  int tests = 0;
+  double seconds = 0;
+};
+
 struct args {
   bd::presets::plan plan;  ///< the calibrated preset with the command line's options
+  std::string law = "beam";  ///< --law: beam (cohesive_beam) or bpm (parallel_bond)
+  bpm_choice bpm;            ///< --law bpm: the parallel bond
   std::string reading = "fit";  ///< the estimator behind the summary's headline keys: fit or halo
   std::vector<double> halo_sweep;         ///< extra halo ratios evaluated on the same equilibrium
   std::vector<double> halo_height_sweep;  ///< extra 3D halo heights h_h / h, same equilibrium
@@ -284,14 +298,25 @@ private:
   double last_ = 0;
 };
 
+/// The tests the main job runs: on beams (--law beam) in float or double, on parallel
+/// bonds (--law bpm) in double.
+template <int D, class T = double>
+using beam_test = bd::diametral_compression<bd::space<D, T>>;
+template <int D>
+using bpm_test = bd::diametral_compression<bd::space<D, double>, bd::parallel_bond<bd::space<D, double>>>;
+
+/// Calibrates a.bpm on a sample of a.plan's packing (bpm.cpp), unless E_c and k_n / k_s
+/// are given; prints what it did. Throws beamdem::error when nu_M is out of reach.
+void calibrate_bpm(args& a);
+
 /// Packs and bonds the test (presets::build) and prints what it built (scene.hpp).
-template <class Sp>
-std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::build_report<typename Sp::scalar>& rep);
+template <class Test>
+std::unique_ptr<Test> pack(const args& a, bd::presets::build_report<typename Test::S>& rep);
 /// Solves the test to equilibrium with a progress bar and prints the balance (scene.hpp);
 /// backend "cholmod" runs the direct path on solvers/cholmod.hpp, "gamg" on solvers/petsc.hpp
-/// (when built with them).
-template <class Sp>
-bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, const std::string& backend);
+/// (when built with them; beams only).
+template <class Test>
+bd::diametral_compression_result solve(Test& test, const std::string& backend);
 
 /// The direct path on CHOLMOD (cholmod/on.cpp where the component is found, else
 /// cholmod/off.cpp, which says how to get it): the one unit that needs CHOLMOD's headers.
@@ -306,7 +331,7 @@ bd::diametral_compression_result solve_on_petsc(bd::diametral_compression<Sp>& t
                                                 const std::function<void(const bd::relax_progress&)>& progress);
 
 /// The test, packed, solved and read (run.hpp); 0 on success.
-template <int D, class T>
+template <class Test>
 int run(const args& a);
 
 /// The run to failure of the solved test (fracture.hpp), its keys added to js; throws

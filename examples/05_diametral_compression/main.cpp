@@ -6,18 +6,15 @@
 //   diametral_compression                 2D disc of 100,000 discs, no hole (about 15 s)
 //   diametral_compression --lambda 0.4    with a hole: K0, K1 against the ring (about 20 s)
 //   diametral_compression --dim 3         3D tablet of 20,000 spheres on FIRE
+//   diametral_compression --law bpm       the 2D test on parallel bonds, calibrated first
 //   diametral_compression --full          the paper's reference tablet: 1.38 million
 //                                         spheres, about 11 minutes and 2.1 GB
 //
-// Output folder (--out, default out/diametral_compression): summary.json, profile_x.csv
-// (sigma_yy* along x, then sigma_xx*), profile_y.csv (sigma_xx* along y, then sigma_yy*),
-// each with the Michell fit's two components, stress.vtp (particles with their
-// Zhou and halo stress tensors, normalised, and the bonds with their loads: VTK XML for
-// ParaView), plots via scripts/plot_diametral.py; with --to-failure also fracture_curve.csv,
-// broken_bonds.csv and the time series fracture.pvd (docs/outputs.md).
-// docs/diametral-compression.md explains the test, the quasi-static path and the results.
-// This file is the command line over the library's presets and readings
-// (scenes/presets.hpp, scenes/readings.hpp); run.hpp and fracture.hpp do the run.
+// Output folder (--out): summary.json, profile_x.csv, profile_y.csv, stress.vtp, plots via
+// scripts/plot_diametral.py; with --to-failure also fracture_curve.csv, broken_bonds.csv and
+// fracture.pvd (docs/outputs.md). docs/diametral-compression.md explains the test. This file
+// is the command line over the library's presets and readings (scenes/presets.hpp,
+// scenes/readings.hpp); run.hpp and fracture.hpp do the run.
 #include "common/cli.hpp"
 #include "job.hpp"
 
@@ -39,35 +36,27 @@ const char* usage =
     "  --radius R       tablet radius in m (default 0.02)\n"
     "  --height h       tablet height in m (default 0.016; 2D: thickness for normalisation)\n"
     "  --lambda L       hole radius / tablet radius in [0, 1) (default 0)\n"
-    "  --particles N    about N particles (default 100000 in 2D, 20000 in 3D); sets the\n"
-    "                   mean diameter\n"
-    "  --halo X         halo radius: R_h = X R without hole (default 0.08),\n"
-    "                   R_h = X a with a hole (default 0.1)\n"
+    "  --particles N    about N particles, sets the mean diameter (default 100000 2D, 20000 3D)\n"
+    "  --halo X         halo radius R_h = X R without hole (default 0.08), X a with (0.1)\n"
     "  --halo-height Y  3D halo height h_h = Y h (default 0.8)\n"
-    "  --halo-sweep X,Y,...  also read the same equilibrium with these halo ratios\n"
-    "                   (centre stresses, or K0 and K1 with a hole) beside the closed\n"
-    "                   form averaged over each halo; JSON keys halo_sweep_*\n"
+    "  --halo-sweep X,Y,...  also read the centre (or K0, K1) with these halo ratios beside\n"
+    "                   the closed form averaged over each halo; JSON keys halo_sweep_*\n"
     "  --halo-height-sweep Y,Z,...  3D: the same with these halo heights h_h / h at the\n"
     "                   default radius (the stress through the thickness); halo_height_sweep_*\n"
-    "  --fit-outer X    also fit the plane elastic field (Michell series) to the region\n"
-    "                   r <= X R and read it at the centre (JSON sigma_*_center_fit), or\n"
-    "                   with a hole, the field of a traction-free hole to a <= r <= X R and\n"
-    "                   read K0, K1 at its edge (JSON K0_fit, K1_fit), each beside the\n"
-    "                   closed form through the same fit (stress/michell_fit.hpp; default\n"
-    "                   X = 0.8 in 2D without a hole, else lambda + 0.6 (1 - lambda); 0:\n"
-    "                   that second, the library's)\n"
+    "  --fit-outer X    fit the plane field (Michell series, stress/michell_fit.hpp) over\n"
+    "                   r <= X R, read at the centre (JSON sigma_*_center_fit), or with a hole\n"
+    "                   over a <= r <= X R, read at its edge (K0_fit, K1_fit), beside the closed\n"
+    "                   form through the same fit (default 0.8 in 2D without a hole, else\n"
+    "                   lambda + 0.6 (1 - lambda), the library's, also chosen by 0)\n"
     "  --fit-modes N    Michell modes n = 2, 4, ..., 2N of that fit (default 8)\n"
-    "  --reading R      which estimator the summary's sigma_xx_center, sigma_yy_center,\n"
-    "                   K0 and K1 report: fit (the Michell fit above, the default) or\n"
-    "                   halo (the halo of --halo); both are always written as *_fit and\n"
-    "                   *_halo (docs/diametral-compression.md, \"Which reading\")\n"
+    "  --reading R      what the summary's sigma_*_center, K0 and K1 report: fit (the\n"
+    "                   default) or halo; both are always written as *_fit and *_halo\n"
+    "                   (docs/diametral-compression.md, \"Which reading\")\n"
     "  --phi F          target solid fraction (default 0.82 in 2D; 3D 0.64, stepping down\n"
     "                   to 0.62 and 0.60 where a small tablet jams before 0.64)\n"
-    "  --compress-phi C pack to fraction C > phi, then shrink the radii to phi: a\n"
-    "                   homogeneous packing without the voids left below jamming\n"
-    "                   (docs/packing.md, \"Compress, then deflate\"; default 0.835 in\n"
-    "                   2D without --phi, whose calibration is shipped; 0: off, the 3D\n"
-    "                   default)\n"
+    "  --compress-phi C pack to C > phi, then shrink the radii to phi (docs/packing.md,\n"
+    "                   \"Compress, then deflate\"; default 0.835 in 2D without --phi, whose\n"
+    "                   calibration is shipped; 0: off, the 3D default)\n"
     "  --Z Z            target mean cardinal number of the bonds (default 5 in 2D, 7.5\n"
     "                   in 3D); calibrations are shipped for the default packings, so\n"
     "                   another Z keeps the normalised stresses but not F (a note says so)\n"
@@ -86,18 +75,18 @@ const char* usage =
     "  --strain E       platen displacement / R on each side (default 1e-5)\n"
     "  --tolerance T    equilibrium: residual force / F (default 1e-4)\n"
     "  --max-steps N    FIRE step budget; beyond it the run fails (default 2000000)\n"
-    "  --solver S       quasi-static path: direct (Newton on a sparse LDLT factor of the\n"
-    "                   bonds' tangent stiffness, integrate/direct_static.hpp: 2D runs in\n"
-    "                   seconds, memory grows with the factor; JSON direct_*; the 2D\n"
-    "                   default), cholmod (the same on CHOLMOD's supernodal Cholesky,\n"
-    "                   solvers/cholmod.hpp, when built with it), gamg (the same on\n"
-    "                   PETSc's CG with algebraic multigrid, solvers/petsc.hpp, when\n"
-    "                   built with it: memory O(N), for 3D) or fire (FIRE relaxation,\n"
-    "                   the 3D default)\n"
+    "  --solver S       direct (Newton on a sparse LDLT factor of the bonds' tangent,\n"
+    "                   integrate/direct_static.hpp; JSON direct_*; the 2D default), cholmod\n"
+    "                   (the same on CHOLMOD, solvers/cholmod.hpp), gamg (on PETSc's CG with\n"
+    "                   algebraic multigrid, solvers/petsc.hpp: memory O(N)), each when built\n"
+    "                   with it, or fire (FIRE relaxation, the 3D default)\n"
     "  --E_M E          material Young's modulus in Pa (default 5.1e9, lactose)\n"
     "  --nu_M nu        material Poisson ratio (default 0.24)\n"
-    "  --E_mu E         beam Young's modulus in Pa (default: calibrated from E_M, nu_M)\n"
-    "  --r_mu r         beam radius ratio (default: calibrated from nu_M)\n"
+    "  --E_mu E, --r_mu r  beam modulus (Pa) and radius ratio (default: calibrated)\n"
+    "  --law L          bond law: beam (the cohesive beam, default) or bpm (the parallel bond\n"
+    "                   of Potyondy and Cundall, double only, not --to-failure; docs/laws.md)\n"
+    "  --E_c E, --kn_over_ks K  its modulus (Pa) and k_n / k_s (default: calibrated for E_M,\n"
+    "                   nu_M on a sample of the run's packing); --bond-lambda B (default 1)\n"
     "  --seed S         packing seed (default 1)\n"
     "  --full           the reference tablet of the paper: 3D, R = 2 cm, h = 1.6 cm, mean\n"
     "                   diameter 240 um (1.38 million spheres at phi 0.64: about 12 minutes\n"
@@ -106,9 +95,8 @@ const char* usage =
     "  --json FILE      also write the summary to FILE\n"
     "  --no-plot        do not run scripts/plot_diametral.py\n"
     "  --no-vtk         do not write the VTK XML files (stress.vtp, fracture.pvd)\n"
-    "  --vtk-halo       write the halo stress at every particle into them at any size\n"
-    "                   (by default only up to 500000 particles; above, a note names\n"
-    "                   the arrays left out and summary.json lists them as vtk_omitted)\n"
+    "  --vtk-halo       write the halo stress at every particle into them at any size (by\n"
+    "                   default up to 500000 particles; above, summary.json's vtk_omitted)\n"
     "  --to-failure     then load the tablet dynamically until it breaks (docs/strength.md):\n"
     "                   F_max, sigma_t = F_max / (pi R h), the loading curve\n"
     "                   (fracture_curve.csv) and the broken beams (broken_bonds.csv)\n"
@@ -131,11 +119,9 @@ const char* usage =
     "  --packing FILE   the packed tablet and its bonds from FILE (--save-packing FILE)\n"
     "  --contacts       broken pairs that touch interact by contact (k_n of a mean beam,\n"
     "                   k_t = 0.5 k_n, friction mu = 0.5)\n"
-    "  --sprung-platens push the contact zones through springs as a uniform traction (the\n"
-    "                   load of the closed form) instead of rigid, stuck zones, which read\n"
-    "                   the centre low by about 1 % at alpha 0.05 (docs/diametral-\n"
-    "                   compression.md, \"Sprung platens\"); with --to-failure it needs\n"
-    "                   --contacts\n"
+    "  --sprung-platens push the zones through springs as a uniform traction (the closed\n"
+    "                   form's load), not rigid, stuck zones (docs/diametral-compression.md,\n"
+    "                   \"Sprung platens\"); with --to-failure it needs --contacts\n"
     "  --progress       progress on stderr also when it is not a terminal (a line per\n"
     "                   10 %, or per 10 s of bonding); on a terminal it is always drawn\n"
     "  --help";
@@ -208,6 +194,10 @@ void parse_run(examples::cli& cl, args& a) {
   a.single = cl.has("float");
   a.checkpoint_every = static_cast<long>(cl.get_int("checkpoint", 0, 0, 1000000000));
   a.resume = cl.get("resume", std::string());
+  a.law = cl.get("law", a.law);
+  a.bpm.E_c = cl.get("E_c", 0.0, examples::range::above(0));
+  a.bpm.kn_over_ks = cl.get("kn_over_ks", 0.0, examples::range::above(0));
+  a.bpm.lambda = cl.get_positive("bond-lambda", a.bpm.lambda);
   o.packing_file = cl.get("packing", std::string());
   o.save_packing_file = cl.get_output_file("save-packing", std::string(), true);
 }
@@ -254,6 +244,13 @@ bool valid(const examples::cli& cl, const args& a) {
   if (!o.packing_file.empty() && access(o.packing_file.c_str(), R_OK) != 0)
     return refuse("error: --packing %s: the packing file cannot be read\n", o.packing_file.c_str());
   if (a.single && a.to_failure) return refuse("error: --to-failure runs in double precision only; drop --float\n");
+  if (a.law != "beam" && a.law != "bpm") return refuse("error: --law %s: must be beam or bpm\n", a.law.c_str());
+  const bool bpm = a.law == "bpm";
+  if ((a.bpm.E_c > 0) != (a.bpm.kn_over_ks > 0) || (!bpm && (a.bpm.E_c > 0 || cl.has("bond-lambda"))))
+    return refuse("error: --E_c and --kn_over_ks go together (or neither), and with --bond-lambda need --law bpm\n");
+  if (bpm && (a.to_failure || a.single || o.surface_correction || a.backend != "eigen" || cl.has("E_mu") || cl.has("r_mu")))
+    return refuse("error: --law bpm runs the elastic test in double on --solver direct or fire: not with --to-failure, "
+                  "--float, --surface-correction, --solver cholmod or gamg, --E_mu or --r_mu\n");
   for (const double y : a.halo_height_sweep)
     if (!(y > 0 && y <= 1)) return refuse("error: --halo-height-sweep %g: h_h / h must lie in (0, 1]\n", y);
   if (!a.halo_height_sweep.empty() && dim != 3)
@@ -290,8 +287,12 @@ int main(int argc, char** argv) {
   if (!valid(cl, a)) return 2;
   for (const auto& n : a.plan.notes) std::fprintf(stderr, "%s\n", n.c_str());
   try {
-    if (p.dim == 2) return a.single ? job::run<2, float>(a) : job::run<2, double>(a);
-    return a.single ? job::run<3, float>(a) : job::run<3, double>(a);
+    if (a.law == "bpm") {
+      job::calibrate_bpm(a);
+      return p.dim == 2 ? job::run<job::bpm_test<2>>(a) : job::run<job::bpm_test<3>>(a);
+    }
+    if (p.dim == 2) return a.single ? job::run<job::beam_test<2, float>>(a) : job::run<job::beam_test<2>>(a);
+    return a.single ? job::run<job::beam_test<3, float>>(a) : job::run<job::beam_test<3>>(a);
   } catch (const std::exception& e) {
     return examples::exit_status(e);
   }

@@ -1,7 +1,8 @@
 // examples/05_diametral_compression/run.hpp: the main job's run of one test in dimension D
-// and scalar T: pack and bond (presets::build), solve (both in scene.hpp), read the centre or the hole through
+// and scalar T on one bond law: pack and bond (presets::build), solve (both in scene.hpp), read the centre or the hole through
 // the halo and the Michell fit (scenes/readings.hpp), then the halo sweeps, the profiles,
-// the VTK XML file (stress.vtp, snapshot.hpp) and summary.json. Instantiated once per (D, T) by run_<D><f|d>.cpp.
+// the VTK XML file (stress.vtp, snapshot.hpp) and summary.json. Instantiated once per test type (job.hpp: beam_test<D, T>, bpm_test<D>) by
+// run_<D><f|d>.cpp and run_<D>b.cpp.
 #pragma once
 
 #include "job.hpp"
@@ -26,9 +27,18 @@ namespace job {
 /// them when tracked files differed from it, or "unknown" outside a git checkout.
 const char* git_commit();
 
+/// The summary's keys of the parallel bond (--law bpm).
+inline void law_summary(bd::io::json_object& js, const bpm_choice& b) {
+  js.set("E_c", b.E_c).set("bond_lambda", b.lambda).set("kn_over_ks", b.kn_over_ks).set("bpm_calibrated", b.calibrated);
+  if (b.calibrated)
+    js.set("bpm_calibration_E_M", b.E_M_check).set("bpm_calibration_nu_M", b.nu_M_check)
+        .set("bpm_calibration_particles", b.sample_particles).set("bpm_calibration_tests", b.tests)
+        .set("bpm_calibration_seconds", b.seconds);
+}
+
 /// The summary's keys of the packing and the solve.
-template <class Sp>
-void summary_of_test(bd::io::json_object& js, const bd::diametral_compression<Sp>& test,
+template <class Test, class Sp = typename Test::space_type>
+void summary_of_test(bd::io::json_object& js, const args& a, const Test& test,
                      const bd::presets::build_report<typename Sp::scalar>& rep, const bd::diametral_reader<Sp>& rd,
                      const bd::diametral_compression_result& res) {
   constexpr int D = Sp::dim;
@@ -37,7 +47,10 @@ void summary_of_test(bd::io::json_object& js, const bd::diametral_compression<Sp
   js.set("dim", D).set("particles", static_cast<long long>(test.get_scene().p.size())).set("bonds", static_cast<long long>(test.bond_count()));
   js.set("R", o.R).set("h", o.h).set("lambda", o.lambda).set("mean_diameter", test.mean_diameter());
   if (!rep.calibration_packing.empty()) js.set("calibration_packing", rep.calibration_packing);
-  js.set("E_mu", o.E_mu).set("r_mu", o.r_mu).set("Z", double(test.network().Z)).set("phi", double(rep.pack.phi)).set("phi_target", o.phi).set("compress_phi", o.compress_phi);
+  js.set("law", Test::beam ? "beam" : "bpm");
+  if (Test::beam) js.set("E_mu", o.E_mu).set("r_mu", o.r_mu);
+  else law_summary(js, a.bpm);
+  js.set("Z", double(test.network().Z)).set("phi", double(rep.pack.phi)).set("phi_target", o.phi).set("compress_phi", o.compress_phi);
   js.set("min_bonds", o.min_bonds).set("bond_reach", o.bond_reach).set("fraction_below_3", double(test.network().fraction_below_3));
   if (with_hole) js.set("hole", o.carve_hole ? "carved" : "packed");
   js.set("surface_correction", o.surface_correction);
@@ -259,11 +272,11 @@ void profile(const args& a, const bd::diametral_reader<Sp>& rd, const bd::michel
 /// stress.vtp: the solved state (snapshot.hpp), stresses normalised by F / (pi R h) as in
 /// the summary; the halo stress at every particle up to vtk_halo_limit particles (or with
 /// --vtk-halo). Returns the names of the arrays left out.
-template <class Sp>
-std::string write_stress_vtp(const args& a, const bd::diametral_compression<Sp>& test, const bd::diametral_reader<Sp>& rd,
+template <class Test, class Sp = typename Test::space_type>
+std::string write_stress_vtp(const args& a, const Test& test, const bd::diametral_reader<Sp>& rd,
                              const snapshot_inputs& in, double F) {
   const auto& s = test.get_scene();
-  const auto& b = s.template get<bd::bond_forces<typename bd::diametral_compression<Sp>::law>>().b;
+  const auto& b = s.template get<bd::bond_forces<typename Test::law>>().b;
   const bool with_halo = vtk_with_halo(a, s.p.size());
   bd::io::vtp_writer<Sp> w;
   point_fields(w, s.p, rd.reference_particles(), b, test.body(), in, with_halo, rd.stress_unit(), "_star");
@@ -288,17 +301,18 @@ inline void plot(const args& a) {
   }
 }
 
-template <int D, class T>
+template <class Test>
 int run(const args& a) {
-  using Sp = bd::space<D, T>;
+  using Sp = typename Test::space_type;
+  using T = typename Sp::scalar;
   const auto t_start = clock_type::now();
   bd::presets::build_report<T> rep;
-  const auto test = pack<Sp>(a, rep);
+  const auto test = pack<Test>(a, rep);
   const auto res = solve(*test, a.backend);
   const auto t_stress = clock_type::now();
   const bd::diametral_reader<Sp> rd(*test, res.F, a.ro());
   bd::io::json_object js;
-  summary_of_test(js, *test, rep, rd, res);
+  summary_of_test(js, a, *test, rep, rd, res);
   js.set("reading", a.reading);  // the estimator behind the headline keys (docs/diametral-compression.md, "Which reading")
   const auto fit = rd.with_hole() ? report_hole(a, rd, test->mean_diameter(), js)
                                   : report_centre(a, rd, test->mean_diameter(), js);
@@ -337,11 +351,11 @@ int run(const args& a) {
       js.write(a.json);
     }
   };
-  if constexpr (std::is_same_v<T, double>)
+  if constexpr (std::is_same_v<T, double> && Test::beam)
     if (a.to_failure) {
       write_summary();  // the static part, before the run to failure (which may be killed)
       try {
-        fracture<D>(a, *test, js, in);
+        fracture<Sp::dim>(a, *test, js, in);
       } catch (const interrupted& e) {
         js.set("wall_seconds", seconds_since(t_start));
         write_summary();

@@ -1,4 +1,4 @@
-// examples/05_diametral_compression: the run in 3D, double, its own translation unit.
+// examples/05_diametral_compression: the run in 3D, double, on beams, its own translation unit.
 #include "run.hpp"
 
-template int job::run<3, double>(const args&);
+template int job::run<job::beam_test<3, double>>(const args&);

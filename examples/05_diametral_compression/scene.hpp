@@ -8,12 +8,17 @@
 
 namespace job {
 
-template <class Sp>
-std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::build_report<typename Sp::scalar>& rep) {
+template <class Test>
+std::unique_ptr<Test> pack(const args& a, bd::presets::build_report<typename Test::S>& rep) {
+  using Sp = typename Test::space_type;
   const auto& o = a.o();
-  std::printf("diametral compression %dD: R = %g m, h = %g m, lambda = %g, E_mu = %g Pa, r_mu = %g\n", Sp::dim, o.R, o.h,
-              o.lambda, o.E_mu, o.r_mu);
-  std::unique_ptr<bd::diametral_compression<Sp>> test;
+  if constexpr (Test::beam)
+    std::printf("diametral compression %dD: R = %g m, h = %g m, lambda = %g, E_mu = %g Pa, r_mu = %g\n", Sp::dim, o.R, o.h,
+                o.lambda, o.E_mu, o.r_mu);
+  else
+    std::printf("diametral compression %dD: R = %g m, h = %g m, lambda = %g, parallel bonds E_c = %g Pa, lambda_b = %g, "
+                "k_n / k_s = %g\n", Sp::dim, o.R, o.h, o.lambda, a.bpm.E_c, a.bpm.lambda, a.bpm.kn_over_ks);
+  std::unique_ptr<Test> test;
   {
     // the bars hold their state in shared objects: the test keeps a copy of its options
     auto packing = std::make_shared<pack_display>();
@@ -21,10 +26,14 @@ std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::
     bd::presets::plan pl = a.plan;
     pl.p.options.pack_progress = [packing](const bd::pack_progress& e) { (*packing)(e); };
     pl.p.options.solve_progress = [solving](const bd::static_progress& e) { (*solving)(e); };
-    test = bd::presets::build<Sp>(pl, &rep, [&](const std::string& n) {
+    const auto note = [&](const std::string& n) {
       packing->finish();
       std::fprintf(stderr, "%s\n", n.c_str());
-    });
+    };
+    if constexpr (Test::beam)
+      test = bd::presets::build<Sp>(pl, &rep, note);
+    else
+      test = bd::presets::build<Sp>(pl, typename Test::law(a.bpm.E_c, a.bpm.lambda, a.bpm.kn_over_ks), &rep, note);
     packing->end();
   }
   const auto& p = test->get_scene().p;
@@ -43,8 +52,9 @@ std::unique_ptr<bd::diametral_compression<Sp>> pack(const args& a, bd::presets::
   return test;
 }
 
-template <class Sp>
-bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, const std::string& backend) {
+template <class Test>
+bd::diametral_compression_result solve(Test& test, const std::string& backend) {
+  using Sp = typename Test::space_type;
   const auto& o = test.options();
   progress_bar bar("relaxing");
   std::fflush(stdout);
@@ -57,13 +67,13 @@ bd::diametral_compression_result solve(bd::diametral_compression<Sp>& test, cons
   };
   bd::diametral_compression_result res;
   if (backend == "cholmod") {
-    if constexpr (std::is_same_v<typename Sp::scalar, float>)
-      bd::detail::fail("--solver cholmod: double precision only (drop --float)");
+    if constexpr (std::is_same_v<typename Sp::scalar, float> || !Test::beam)
+      bd::detail::fail("--solver cholmod: beams in double precision only (drop --float, --law bpm)");
     else
       res = solve_on_cholmod(test, show);
   } else if (backend == "gamg") {
-    if constexpr (std::is_same_v<typename Sp::scalar, float>)
-      bd::detail::fail("--solver gamg: double precision only (drop --float)");
+    if constexpr (std::is_same_v<typename Sp::scalar, float> || !Test::beam)
+      bd::detail::fail("--solver gamg: beams in double precision only (drop --float, --law bpm)");
     else
       res = solve_on_petsc(test, show);
   } else {

@@ -27,7 +27,7 @@ inline constexpr long long vtk_halo_limit = 500000;
 inline bool vtk_with_halo(const args& a, long long n) { return a.vtk_halo || n <= vtk_halo_limit; }
 
 /// Per-bond loads at the current positions and orientations, from the law's elastic
-/// response (zero for a broken bond): normal_force N = k_n (L - L0) (N, tension > 0),
+/// response (zero for a broken bond): normal_force N = -f . n, the axial force (N, tension > 0; the beam's k_n (L - L0)),
 /// moment_i and moment_j (N m, the moments the beam exerts on its ends; 2D: the z
 /// component as a scalar) and beam_stress sigma = N / S + |M| a / I (Pa), the stress the
 /// beam criterion compares with its strength. `sigma` receives beam_stress.
@@ -49,8 +49,8 @@ void bond_cells(bd::io::vtp_writer<Sp>& w, const bd::particles<Sp>& p, const bd:
     }
     const bd::index_t i = b.ends[k][0], j = b.ends[k][1];
     const auto d = Law::deform_chord(st, p.chord(i, j), p.q.col(i), p.q.col(j));
-    const auto l = Law::loads(st, d.n, d.L, d.delta, d.theta_i, d.theta_j, d.phi);
-    N[k] = double(st.k_n * d.delta);
+    const auto l = Law::loads(st, d);
+    N[k] = -double(l.f.dot(d.n));  // f acts on j; its shear part is normal to the chord
     sigma[k] = double(Law::stresses(st, d, l).sigma);
     if constexpr (Sp::dim == 2) mi[k] = double(l.mi(0)), mj[k] = double(l.mj(0));
     else mi[k] = l.mi.template cast<double>(), mj[k] = l.mj.template cast<double>();

@@ -2,11 +2,13 @@
 // normalised field in the platen displacement, centre stresses and stress concentration
 // factors near the closed forms (loose bounds: a few thousand discs are noisy; the
 // example diametral_compression and docs/diametral-compression.md measure the accuracy),
-// and errors for bad input and an unreachable equilibrium.
+// and errors for bad input and an unreachable equilibrium; the same test on parallel
+// bonds (laws/parallel_bond.hpp): the scene is templated on the bond law.
 #include "test_support.hpp"
 
 #include <beamdem/analytic/brazilian_disc.hpp>
 #include <beamdem/analytic/ring.hpp>
+#include <beamdem/laws/parallel_bond.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
 
 #include <catch2/catch.hpp>
@@ -203,4 +205,36 @@ TEST_CASE("diametral_compression: bad input and no equilibrium are errors", "[sc
   o.platens = diametral_compression_options::platen_kind::sprung;
   o.platen_stiffness = -2;
   CHECK_THROWS_WITH(diametral_compression<Sp>(o), Catch::Contains("platen_stiffness") && Catch::Contains("-2"));
+}
+
+TEST_CASE("diametral_compression: on parallel bonds, a checked equilibrium near Hondros and the average-stress theorem",
+          "[scenes][diametral][bpm]") {
+  using bpm = parallel_bond<Sp>;
+  // E_c and k_n / k_s near the calibration of 2D lactose (docs/laws.md); the normalised
+  // field does not depend on E_c, and the closed form not on the Poisson ratio (2D)
+  diametral_compression<Sp, bpm> t(small(4000), bpm(2e10, 1.0, 2.5));
+  const auto r = t.solve();
+  INFO("F " << r.F << " balance " << r.balance << " residual " << r.residual << " steps " << r.steps);
+  CHECK(r.balance < 0.01);
+  CHECK(r.residual <= 1e-5);
+  CHECK(r.elastic_energy / r.work == Approx(1).epsilon(2e-3));  // linear: U = F delta (Clapeyron)
+  const double p = t.stress_unit(r.F);
+  const auto c = t.halo({0.2 * t.options().R, 0}).at(Sp::vector::Zero());
+  const auto th = analytic::brazilian_disc<double>(t.options().R, t.options().h, r.F, t.alpha()).halo(0, 0, 0.2 * t.options().R);
+  INFO("centre sigma* " << c.stress(0, 0) / p << ", " << c.stress(1, 1) / p << " vs halo theory " << th.stress.xx / p << ", "
+                        << th.stress.yy / p << " (" << c.count << " particles)");
+  // the beam's bounds above: the scatter of a 0.2 R halo over packings
+  CHECK(c.stress(0, 0) / p == Approx(th.stress.xx / p).epsilon(0.1));
+  CHECK(c.stress(1, 1) / p == Approx(th.stress.yy / p).epsilon(0.15));
+  const auto M = t.zhou();
+  const auto& q = t.get_scene().p;
+  double sxx = 0, virial = 0;
+  for (const auto& m : M) sxx += m(0, 0);
+  for (beamdem::index_t i = 0; i < q.size(); ++i) virial -= q.x(0, i) * q.f(0, i);
+  CHECK(sxx == Approx(virial).epsilon(1e-3));
+  // the law has no surface correction: asking for it is refused, not ignored
+  auto o = small(500, 0.3);
+  o.surface_correction = true;
+  CHECK_THROWS_WITH((diametral_compression<Sp, bpm>(o, bpm(2e10, 1.0, 2.5))),
+                    Catch::Contains("surface_correction needs a law with uniaxial_energy"));
 }

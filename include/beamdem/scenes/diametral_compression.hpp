@@ -43,6 +43,7 @@
 #include <beamdem/effects/driven_groups.hpp>
 #include <beamdem/integrate/direct_static.hpp>
 #include <beamdem/integrate/relax.hpp>
+#include <beamdem/laws/bond_law.hpp>
 #include <beamdem/laws/cohesive_beam.hpp>
 #include <beamdem/packing/bond_network.hpp>
 #include <beamdem/packing/carve.hpp>
@@ -60,6 +61,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -71,20 +73,33 @@
 
 namespace beamdem {
 
-template <Space Sp>
+/// The test on bonds of law Law (laws/bond_law.hpp): the cohesive beam of options.E_mu,
+/// options.r_mu by default, or any BondLaw given to the constructor (the parallel bond of
+/// laws/parallel_bond.hpp, say: docs/laws.md, "Which law to choose").
+template <Space Sp, BondLaw Law = cohesive_beam<Sp>>
+  requires std::same_as<typename Law::space_type, Sp>
 class diametral_compression {
 public:
+  using space_type = Sp;
   using S = typename Sp::scalar;
   using vector = typename Sp::vector;
-  using law = cohesive_beam<Sp>;
+  using law = Law;
   using scene_type = scene<Sp, bond_forces<law>, driven_groups<Sp>>;
   static constexpr int D = Sp::dim;
   static constexpr std::int32_t left_group = 1, right_group = 2;
+  static constexpr bool beam = std::same_as<Law, cohesive_beam<Sp>>;
 
-  /// Packs and bonds the tablet and marks the contact zones. Throws for a bad lambda,
-  /// sizes or an unreachable packing.
-  explicit diametral_compression(const diametral_compression_options& o,
-                                 pack_report<S>* report = nullptr)
+  /// Packs and bonds the tablet, with beams of options.E_mu, r_mu and nu_mu, and marks the
+  /// contact zones. Throws for a bad lambda, sizes or an unreachable packing.
+  explicit diametral_compression(const diametral_compression_options& o, pack_report<S>* report = nullptr)
+    requires beam
+      : diametral_compression(o, nullptr, report) {}
+  /// The same with bonds of the given law (options.E_mu, r_mu and nu_mu are not read).
+  diametral_compression(const diametral_compression_options& o, const Law& bond_law, pack_report<S>* report = nullptr)
+      : diametral_compression(o, &bond_law, report) {}
+
+private:
+  diametral_compression(const diametral_compression_options& o, const Law* given, pack_report<S>* report)
       : o_(o), body_(make_body(o)) {
     require_positive("diametral_compression: strain", o.strain);
     require_positive("diametral_compression: tolerance", o.tolerance);
@@ -121,6 +136,10 @@ public:
     po.seed = o.seed;
     po.density = S(o.density);
     po.progress = o.pack_progress;
+    if constexpr (!restores_cut)
+      if (o.surface_correction)
+        detail::refuse("diametral_compression: surface_correction needs a law with uniaxial_energy and scale_stiffness "
+                       "(the cohesive beam's, packing/surface_correction.hpp); this law has neither");
     if (o.surface_correction && o.lambda > 0 && !o.carve_hole)
       detail::refuse("diametral_compression: surface_correction needs a drilled hole (carve_hole = true): a hole "
                    "packed against its wall (lambda = ", o.lambda, ") cut no bonds to restore");
@@ -165,10 +184,11 @@ public:
     if (!(alpha_ > 0 && alpha_ < std::numbers::pi / 2))
       detail::fail("diametral_compression: contact half-angle alpha = ", alpha_, " rad must lie in (0, pi/2)");
     mark_contact_zones(p);
-    law l(S(o.E_mu), S(o.r_mu), S(o.nu_mu));
+    const law l = make_law(o, given);
     bond_forces<law> bf(l);
     bf.connect(p, net_.pairs);
-    if (!kept.empty() && o.surface_correction) sc_ = restore_cut_stiffness(l, whole, whole_pairs, kept, p, bf.b);
+    if constexpr (restores_cut)
+      if (!kept.empty() && o.surface_correction) sc_ = restore_cut_stiffness(l, whole, whole_pairs, kept, p, bf.b);
     driven_groups<Sp> dg;
     if (sprung()) {
       const double kn = mean_axial_stiffness(bf.b);
@@ -182,6 +202,21 @@ public:
     s_->prepare();
     x0_ = s_->p.x;
   }
+  /// The law's surface correction (packing/surface_correction.hpp): the beam has it.
+  static constexpr bool restores_cut =
+      requires(typename Law::state& st, const vector& n) {
+        Law::uniaxial_energy(st, n, n);
+        Law::scale_stiffness(st, S(1));
+      };
+  /// The beam of the options (after the checks above) or the given law.
+  static law make_law(const diametral_compression_options& o, const Law* given) {
+    if constexpr (beam)
+      return given ? *given : law(S(o.E_mu), S(o.r_mu), S(o.nu_mu));
+    else
+      return *given;
+  }
+
+public:
 
   const diametral_compression_options& options() const { return o_; }
   const cylinder<Sp>& body() const { return body_; }

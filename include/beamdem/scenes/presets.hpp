@@ -211,11 +211,33 @@ struct build_report {
   bool fell_back = false;                 ///< the deflated packing jammed: packed straight
 };
 
-/// Step 2: packs and bonds the test of plan pl (throws for a bad option, or pack_jammed
-/// when the last attempt jams). note, if set, receives each note as it happens.
+namespace detail {
+template <Space Sp, class Law>
+std::unique_ptr<diametral_compression<Sp, Law>> build(const plan& pl, const Law* given, build_report<typename Sp::scalar>* report,
+                                                      const std::function<void(const std::string&)>& note);
+}  // namespace detail
+
+/// Step 2: packs and bonds the test of plan pl on beams (throws for a bad option, or
+/// pack_jammed when the last attempt jams). note, if set, receives each note as it happens.
 template <Space Sp>
 std::unique_ptr<diametral_compression<Sp>> build(const plan& pl, build_report<typename Sp::scalar>* report = nullptr,
                                                  const std::function<void(const std::string&)>& note = {}) {
+  return detail::build<Sp, cohesive_beam<Sp>>(pl, nullptr, report, note);
+}
+
+/// The same on bonds of another law (the plan's beams are not read; the jam fallback
+/// keeps these bonds).
+template <Space Sp, BondLaw Law>
+std::unique_ptr<diametral_compression<Sp, Law>> build(const plan& pl, const Law& bond_law,
+                                                      build_report<typename Sp::scalar>* report = nullptr,
+                                                      const std::function<void(const std::string&)>& note = {}) {
+  return detail::build<Sp, Law>(pl, &bond_law, report, note);
+}
+
+template <Space Sp, class Law>
+std::unique_ptr<diametral_compression<Sp, Law>> detail::build(const plan& pl, const Law* given,
+                                                              build_report<typename Sp::scalar>* report,
+                                                              const std::function<void(const std::string&)>& note) {
   using clock = std::chrono::steady_clock;
   struct attempt {
     double phi, compress_phi;
@@ -231,25 +253,34 @@ std::unique_ptr<diametral_compression<Sp>> build(const plan& pl, build_report<ty
   }
   if (pl.straight) tries.push_back({o.phi, 0});
   double seconds = 0;
-  std::unique_ptr<diametral_compression<Sp>> test;
+  std::unique_ptr<diametral_compression<Sp, Law>> test;
   for (std::size_t k = 0; k < tries.size(); ++k) {
     o.phi = tries[k].phi;
     if (tries[k].compress_phi != o.compress_phi) {  // the jam fallback
       o.compress_phi = tries[k].compress_phi;
-      o.E_mu = pl.straight->E_mu, o.r_mu = pl.straight->r_mu;
-      rep.calibration_packing = pl.straight->calibration_packing;
+      if (!given) {
+        o.E_mu = pl.straight->E_mu, o.r_mu = pl.straight->r_mu;
+        rep.calibration_packing = pl.straight->calibration_packing;
+      }
       rep.fell_back = true;
     }
     const auto t_try = clock::now();
     try {
-      test = std::make_unique<diametral_compression<Sp>>(o, &rep.pack);
+      if (given)
+        test = std::make_unique<diametral_compression<Sp, Law>>(o, *given, &rep.pack);
+      else if constexpr (std::same_as<Law, cohesive_beam<Sp>>)
+        test = std::make_unique<diametral_compression<Sp, Law>>(o, &rep.pack);
       seconds += rep.pack.seconds;
       break;
     } catch (const pack_jammed& e) {
       seconds += std::chrono::duration<double>(clock::now() - t_try).count();
       if (k + 1 == tries.size()) throw;
       std::string n;
-      if (tries[k + 1].compress_phi != tries[k].compress_phi)
+      if (tries[k + 1].compress_phi != tries[k].compress_phi && given)
+        n = detail::note_of("  note: the deflated packing (compress_phi = %.3f) jams in this disc (at %.4f); packed straight "
+                            "to phi instead, with the same bonds (calibrated on the deflated packing)",
+                            tries[k].compress_phi, e.phi_reached);
+      else if (tries[k + 1].compress_phi != tries[k].compress_phi)
         n = detail::note_of("  note: the deflated packing (compress_phi = %.3f) jams in this disc (at %.4f); packed straight "
                             "to phi instead, with the beams of its calibration: E_mu = %g Pa, r_mu = %g",
                             tries[k].compress_phi, e.phi_reached, pl.straight->E_mu, pl.straight->r_mu);

@@ -84,12 +84,14 @@ public:
   static constexpr int D = Sp::dim;
   using vector = typename Sp::vector;
 
-  /// test: solved; F: its load (diametral_compression_result::F, N); ro: how to read.
-  diametral_reader(const diametral_compression<Sp>& test, double F, const reading_options& ro)
-      : test_(test), ro_(ro), o_(test.options()), pu_(test.stress_unit(F)), hole_(o_.lambda * o_.R),
+  /// test: solved, on bonds of any law; F: its load (diametral_compression_result::F, N);
+  /// ro: how to read.
+  template <class Law>
+  diametral_reader(const diametral_compression<Sp, Law>& test, double F, const reading_options& ro)
+      : body_(test.body()), ro_(ro), o_(test.options()), pu_(test.stress_unit(F)), hole_(o_.lambda * o_.R),
         halo_ratio_(ro.halo > 0 ? ro.halo : (o_.lambda > 0 ? 0.1 : 0.08)),
         shape_{halo_ratio_ * (o_.lambda > 0 ? hole_ : o_.R), ro.halo_height * o_.h}, M_(test.zhou()),
-        p_ref_(test.reference_particles()), halo_(test.body(), shape_, p_ref_, M_, o_.h),
+        p_ref_(test.reference_particles()), halo_(body_, shape_, p_ref_, M_, o_.h),
         disc_arc_(o_.R, o_.h, F, test.alpha()), disc_point_(o_.R, o_.h, F) {
     if (with_hole()) ring_.emplace(o_.R, o_.h, F, o_.lambda);
   }
@@ -106,7 +108,7 @@ public:
   const analytic::ring<double>& ring() const { return *ring_; }  ///< with a hole only
 
   /// A halo over the same state with another shape (the sweeps).
-  halo_estimator<Sp> halo_with(halo_shape s) const { return {test_.body(), s, p_ref_, M_, o_.h}; }
+  halo_estimator<Sp> halo_with(halo_shape s) const { return {body_, s, p_ref_, M_, o_.h}; }
   /// A point of the mid-plane.
   static vector point(double x, double y) {
     vector c = vector::Zero();
@@ -138,7 +140,7 @@ public:
     r.halo = centre_halo(halo_, shape_.radius);
     r.arc = disc_arc_.normalised_stress(0, 0);
     const auto fo = fit_options();
-    r.fit_field = fit_michell_field(test_.body(), p_ref_, M_, fo);
+    r.fit_field = fit_michell_field(body_, p_ref_, M_, fo);
     const auto fit_th = fit_michell_field(disc_arc_, o_.R, 0.0, fo);
     r.fit = (1 / pu_) * r.fit_field.stress(0, 0);
     r.fit_theory = (1 / pu_) * fit_th.stress(0, 0);
@@ -169,7 +171,7 @@ public:
     const auto scf = ring_->scf();
     r.K0_point = scf.K0, r.K1_point = scf.K1;
     const auto fo = fit_options();
-    r.fit_field = fit_michell_field(test_.body(), p_ref_, M_, fo);
+    r.fit_field = fit_michell_field(body_, p_ref_, M_, fo);
     const auto fit_ring = fit_michell_field(*ring_, o_.R, hole_, fo);
     r.K0_fit = r.fit_field.edge_hoop(0) / pu_, r.K1_fit = -r.fit_field.edge_hoop(std::numbers::pi / 2) / pu_;
     r.K0_fit_theory = fit_ring.edge_hoop(0) / pu_, r.K1_fit_theory = -fit_ring.edge_hoop(std::numbers::pi / 2) / pu_;
@@ -190,7 +192,7 @@ private:
     return {0.5 * (star(v[0])(1, 1) + star(v[1])(1, 1)), -0.5 * (star(v[2])(0, 0) + star(v[3])(0, 0))};
   }
 
-  const diametral_compression<Sp>& test_;
+  cylinder<Sp> body_;
   reading_options ro_;
   diametral_compression_options o_;
   double pu_, hole_, halo_ratio_;
