@@ -17,11 +17,19 @@
 // call skips the assembly and the factorisation and iterates on the factor it holds. Each
 // iteration then computes the scene's forces,
 // stops when the residual r = sqrt(sum_free |f_i|^2 + |t_i / R_i|^2) (as relax.hpp)
-// is below tolerance * force_scale, and otherwise moves the free particles by
+// is below tolerance * scale, and otherwise moves the free particles by
 // du = K^-1 g (modified Newton: the tangent of the start state is reused, which converges
 // at a rate set by how far the loads are from linear, ~ the strain for small strains). It
 // stops, unconverged, at max_iterations or after three iterations without a 10 % gain
 // (the round-off floor of the positions: ~1e-9 F for 2D double tablets at strain 1e-5).
+//
+// The scale is force_scale (N) when that is > 0, and by default (force_scale = 0) the
+// residual r_0 of the starting state (the first evaluation, before any move), as in
+// relax.hpp: the same tolerance then means the same for any unit of force. A start with
+// r_0 = 0 exactly is in equilibrium: converged after 0 iterations (the tangent is still
+// assembled and factorised, or the held factor checked, so a backend passed in is ready
+// for reuse_factor). A caller that solves in passes (reuse_factor, each pass resuming the
+// last) must fix force_scale, or each pass is relative to its own start.
 //
 // Calls: direct_static(scene, options[, solver]) takes relax(scene, options)'s order and
 // the bonds of the scene's one bond effect; direct_static(scene, bonds, options[, solver])
@@ -201,7 +209,9 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
   using Sp = typename Scene::space_type;
   using S = typename Sp::scalar;
   constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
-  require_positive("direct_static: force_scale (N)", o.force_scale);
+  if (!(o.force_scale >= S(0)) || !std::isfinite(o.force_scale))
+    detail::refuse("direct_static: force_scale (N) = ", o.force_scale,
+                   " must be finite and >= 0 (0: relative to the residual of the starting state)");
   require_positive("direct_static: tolerance", o.tolerance);
   if (!(o.max_iterations >= 1))
     detail::fail("direct_static: max_iterations = ", o.max_iterations, " must be >= 1");
@@ -234,7 +244,16 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
   double r_first = -1;
   for (;;) {
     s.compute_forces();
-    out.residual = double(residual_force(s) / o.force_scale);
+    if (out.iterations == 0) {
+      out.force_scale = o.force_scale > S(0) ? double(o.force_scale) : double(residual_force(s));
+      if (out.force_scale == 0) {  // the start is in equilibrium
+        out.residual = 0;
+        out.converged = true;
+        solving.at(1.0, 0, 0.0);
+        break;
+      }
+    }
+    out.residual = double(residual_force(s) / S(out.force_scale));
     if (!std::isfinite(out.residual))
       detail::fail("direct_static: non-finite residual after ", out.iterations, " iterations");
     if (o.progress) {
@@ -281,7 +300,8 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
   }
   solving.end();
   if (!out.converged && o.throw_if_not_converged)
-    detail::fail("direct_static: relative residual ", out.residual, " above the tolerance ", o.tolerance, " after ",
+    detail::fail("direct_static: relative residual ", out.residual, " (force_scale ", out.force_scale,
+                 " N) above the tolerance ", o.tolerance, " after ",
                  out.iterations, " Newton iterations",
                  out.stalled ? " (stalled: three iterations without progress; the round-off floor of the scalar type, "
                                "loads outside the bonds' tangent, or far from linear)"

@@ -54,7 +54,10 @@ inline const char* name_of(static_phase p) {
 
 template <class S>
 struct direct_static_options {
-  S force_scale = S(1);    ///< N: the residual is compared with tolerance * force_scale
+  /// N: the residual is compared with tolerance * force_scale; 0 (the default): with
+  /// tolerance * r_0, r_0 the residual of the starting state (integrate/direct_static.hpp;
+  /// fix it when solving in passes, each resuming the last). Finite and >= 0.
+  S force_scale = S(0);
   S tolerance = S(1e-8);   ///< relative residual at convergence
   int max_iterations = 20; ///< Newton iterations (each one force evaluation and one solve)
   double floating_stiffness = 1e-8;  ///< tie of a floating particle's dofs / mean diagonal of K
@@ -74,7 +77,8 @@ struct direct_static_result {
   std::int64_t factor_nonzeros = 0;  ///< of the LDLT factor L
   std::int64_t floating = 0;     ///< free particles in clusters no bond links to a prescribed one
   int iterations = 0;            ///< Newton iterations taken
-  double residual = 0;           ///< final relative residual r / force_scale
+  double residual = 0;           ///< final relative residual r / force_scale (the scale used)
+  double force_scale = 0;        ///< N: the scale used, options.force_scale or r_0; 0 if r_0 was 0
   bool converged = false;
   bool stalled = false;          ///< stopped after three iterations without progress
   bool reused = false;           ///< iterated on the backend's earlier factor (reuse_factor)

@@ -6,7 +6,14 @@
 // velocities are zeroed and the step halved. Translational and rotational velocities are
 // mixed separately (their units differ). Converged when the residual
 //   r = sqrt(sum_free |f_i|^2 + |t_i / R_i|^2)
-// drops below tolerance * force_scale (force_scale in N: the applied load, say).
+// drops below tolerance * scale. The scale is force_scale (N) when that is > 0 (the
+// applied load, say), and by default (force_scale = 0) the residual r_0 of the starting
+// state, as a Krylov solver's relative tolerance is relative to its initial residual: the
+// same tolerance then means the same thing for micro-newton and kilo-newton scenes. A
+// start with r_0 = 0 exactly is already in equilibrium and returns at once (0 steps). A
+// caller that relaxes in chunks (several calls, each resuming the last) must fix
+// force_scale: with the default each call would be relative to its own start, and the
+// tolerance would tighten by that factor at every chunk.
 // Stalled when the best residual has not fallen by stall_progress (1 % by default) in
 // stall_steps steps: the round-off floor of the scalar type (float stalls between 1e-3
 // and 1e-1 on large 3D packings) or a mechanism. A stall ends the run with a message
@@ -26,7 +33,10 @@ namespace beamdem {
 
 template <class S>
 struct relax_options {
-  S force_scale = S(1);   ///< N: the residual is compared with tolerance * force_scale
+  /// N: the residual is compared with tolerance * force_scale; 0 (the default): with
+  /// tolerance * r_0, r_0 the residual of the starting state (see the header comment;
+  /// fix it when relaxing in chunks). Finite and >= 0.
+  S force_scale = S(0);
   S tolerance = S(1e-8);  ///< relative residual at convergence
   std::int64_t max_steps = 1000000;
   S dt_fraction = S(0.5);      ///< initial step as a fraction of the critical step
@@ -39,7 +49,8 @@ struct relax_options {
 template <class S>
 struct relax_result {
   std::int64_t steps = 0;
-  S residual = S(0);  ///< final relative residual r / force_scale
+  S residual = S(0);  ///< final relative residual r / force_scale (the scale used)
+  S force_scale = S(0);  ///< N: the scale used, options.force_scale or r_0; 0 if r_0 was 0
   S kinetic = S(0);   ///< kinetic energy (J, relaxation masses) at exit, before velocities are zeroed
   bool converged = false;
   bool stalled = false;  ///< stopped by the stall test (see the header comment)
@@ -60,7 +71,9 @@ typename Scene::S residual_force(const Scene& s) {
 template <class Scene>
 relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Scene::S>& o = {}) {
   using S = typename Scene::S;
-  require_positive("relax: force_scale (N)", o.force_scale);
+  if (!(o.force_scale >= S(0)) || !std::isfinite(o.force_scale))
+    detail::refuse("relax: force_scale (N) = ", o.force_scale,
+                   " must be finite and >= 0 (0: relative to the residual of the starting state)");
   require_positive("relax: tolerance", o.tolerance);
   if (o.stall_steps < 0) detail::fail("relax: stall_steps = ", o.stall_steps, " must be >= 0 (0: no stall test)");
   if (!(o.stall_progress > S(0) && o.stall_progress < S(1)))
@@ -78,11 +91,16 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
   p.w.setZero();
   s.compute_forces();
   relax_result<S> r;
+  r.force_scale = o.force_scale > S(0) ? o.force_scale : residual_force(s);
+  if (r.force_scale == S(0)) {  // the start is in equilibrium: nothing to relax to
+    r.converged = true;
+    return r;
+  }
   S window_best = std::numeric_limits<S>::infinity();  // best residual when the window opened
   std::int64_t window_start = 0;
   r.best = window_best;
   for (; r.steps < o.max_steps; ++r.steps) {
-    r.residual = residual_force(s) / o.force_scale;
+    r.residual = residual_force(s) / r.force_scale;
     if (!std::isfinite(r.residual))
       detail::fail("relax: non-finite residual at step ", r.steps, " (dt = ", dt, " s, dt_crit = ", dt_crit, " s)");
     if (r.residual <= o.tolerance) {
@@ -145,11 +163,11 @@ relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Sce
   if (r.stalled && o.throw_if_not_converged)
     detail::fail("relax: stalled at step ", r.steps, ": the best relative residual ", r.best, " fell by less than ",
                  o.stall_progress, " of itself in the last stall_steps = ", o.stall_steps,
-                 " steps, above the tolerance ", o.tolerance, " (force_scale ", o.force_scale,
+                 " steps, above the tolerance ", o.tolerance, " (force_scale ", r.force_scale,
                  " N): the round-off floor of the scalar type (use double, or a looser tolerance) or a mechanism");
   if (!r.converged && o.throw_if_not_converged)
     detail::fail("relax: no equilibrium after max_steps = ", o.max_steps, " steps: relative residual ", r.residual,
-                 " is above the tolerance ", o.tolerance, " (force_scale ", o.force_scale, " N)");
+                 " is above the tolerance ", o.tolerance, " (force_scale ", r.force_scale, " N)");
   return r;
 }
 
