@@ -331,7 +331,7 @@ elastic_result elastic_test_with(const sample<D>& smp, const Law& law_, const el
   s.compute_forces();
   const double F0 = 0.5 * (std::abs(pl.F_lo) + std::abs(pl.F_hi));
   relax_options<S> ro;
-  ro.force_scale = S(F0 > 0 ? F0 : 1.0);
+  ro.force_scale = S(F0 > 0 ? F0 : 0.0);  // 0 (no platen load on the affine guess): relative to the start's residual
   ro.tolerance = S(o.tolerance);
   ro.max_steps = o.max_steps;
   ro.throw_if_not_converged = false;

@@ -109,7 +109,9 @@ strength_result tension_strength(const sample<D>& smp, double E_mu, double r_mu,
     s.compute_forces();
     const double F_start = 0.5 * std::abs(pl.F_lo - pl.F_hi);
     relax_options<double> ro;
-    ro.force_scale = F_start > 0 ? F_start : 1.0;
+    // the platen load; without one, the first event's reaction (0 at event 0: relative to
+    // the start's residual), a scale of the test's loads where 1 N was none
+    ro.force_scale = F_start > 0 ? F_start : F_ref;
     ro.tolerance = o.tolerance;
     ro.max_steps = o.max_steps;
     ro.throw_if_not_converged = false;
