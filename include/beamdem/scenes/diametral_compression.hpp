@@ -261,7 +261,7 @@ private:
     double best = r0, window_best = std::numeric_limits<double>::infinity();  // the stall test (relax.hpp)
     long window_start = 0;
     for (;;) {
-      ro.force_scale = S(F);
+      ro.force_scale = S(F);  // fixed: relax's default would be relative to each chunk's start
       ro.tolerance = S(target);
       ro.max_steps = std::min<long>(chunk, o_.max_steps - steps);
       const relax_result<S> r = relax(s, ro);
@@ -335,7 +335,7 @@ private:
     }
     dso.reuse_factor = true;
     for (int pass = 0;; ++pass) {
-      dso.force_scale = S(F);
+      dso.force_scale = S(F);  // fixed, as for FIRE's chunks: each pass resumes the last
       dso.tolerance = S(target);
       const direct_static_result r = direct_static(s, bonds, dso, backend);
       iterations += r.iterations;
