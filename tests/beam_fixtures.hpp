@@ -86,6 +86,8 @@ struct lattice_cluster {
 /// clamped at particle 0, with an optional detached row of `extra` particles above it (the
 /// last one unbonded). tip_load() deflects the tip by 1e-4 L, in the geometrically linear
 /// range, where the beam elements reproduce the cantilever w = P L^3 / (3 E I) exactly.
+/// With a stiffness_factor c the beams' E_mu is c E: tip_load() is c times as large and
+/// deflects the tip as far (the same chain with forces in another unit).
 template <int D>
 struct chain {
   using Sp = space<D, double>;
@@ -93,10 +95,12 @@ struct chain {
   using sc = scene<Sp, bond_forces<law>, external_loads<Sp>>;
   static constexpr int n = 21;
   static constexpr double R = 1e-3, E = 2e9, r_mu = 0.5, nu = 0.3;
-  sc s{particles<Sp>{}, bond_forces<law>(law(E, r_mu, nu)), external_loads<Sp>{}};
-  double L = 2 * R * (n - 1), EI = E * section(r_mu * R).I;
+  double E_mu;  ///< Pa: E times the stiffness factor
+  sc s;
+  double L = 2 * R * (n - 1), EI = E_mu * section(r_mu * R).I;
 
-  explicit chain(int extra = 0) {
+  explicit chain(int extra = 0, double stiffness_factor = 1)
+      : E_mu(E * stiffness_factor), s{particles<Sp>{}, bond_forces<law>(law(E_mu, r_mu, nu)), external_loads<Sp>{}} {
     s.p.resize(n + extra);
     std::vector<bond_pair> pairs;
     for (int k = 0; k < n; ++k) {

@@ -3,13 +3,15 @@
 // P L^2 / (2 E I): the beam elements are exact for the cubic), a chain twisted at its tip
 // (torque G J theta / L, rotation linear along the chain), the same cantilever after a
 // large rigid rotation (objectivity of the finite-difference tangent around turned
-// orientations), floating clusters, and the errors.
+// orientations), floating clusters, the tolerance relative to the starting residual by
+// default (the same in any unit of force), and the errors.
 #include "beam_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 using namespace beamdem;
@@ -214,6 +216,71 @@ TEST_CASE("direct_static: a beam between two sprung platens carries the series l
   CHECK(double(s.stored_energy()) == Approx(F * d).epsilon(1e-5));
 }
 
+// The default force_scale (0) takes the residual of the starting state as the scale
+// (integrate/direct_static.hpp), so a tolerance means the same in every unit of force: the
+// chain with its stiffness and its tip load multiplied by 1e-6 (micro-newtons) and by 1e6
+// (kilo-newtons) has the same displacements, and Newton on an LDLT factor takes the same
+// iterations to the same field, to round-off (the factor and the loads scale together).
+// An absolute scale of 1 N (the former default) stops the micro-newton chain before its
+// first iteration and never reaches the kilo-newton one's equilibrium.
+TEMPLATE_TEST_CASE_SIG("direct_static: the default tolerance is relative to the starting residual, in any unit of force",
+                       "[integrate][direct]", ((int D), D), 2, 3) {
+  const int dir = D == 3 ? 2 : 1;
+  struct run {
+    direct_static_result r;
+    Eigen::Matrix<double, D, Eigen::Dynamic> u;  // displacements / the closed-form tip deflection
+    double P;
+  };
+  const auto solved = [&](double c, const direct_static_options<double>& o) {
+    chain<D> ch(0, c);
+    const auto x0 = ch.s.p.x;
+    const double P = ch.tip_load();
+    ch.load_tip(P, dir);
+    const auto r = direct_static(ch.s, ch.b(), o);
+    return run{r, (ch.s.p.x - x0) / ch.deflection(P), P};
+  };
+  direct_static_options<double> o;
+  o.tolerance = 1e-6;  // the chain's round-off floor is ~5e-7 of its load, above the default 1e-8
+  o.throw_if_not_converged = false;
+  const run micro = solved(1e-6, o), kilo = solved(1e6, o);
+  const double diff = (micro.u - kilo.u).norm() / kilo.u.norm();
+  INFO("iterations " << micro.r.iterations << " and " << kilo.r.iterations << ", residuals " << micro.r.residual
+                     << " and " << kilo.r.residual << ", difference of the normalised fields " << diff);
+  CHECK(micro.r.converged);
+  CHECK(kilo.r.converged);
+  CHECK(micro.r.iterations >= 2);
+  CHECK(micro.r.iterations == kilo.r.iterations);
+  CHECK(micro.r.residual == Approx(kilo.r.residual).epsilon(1e-6));
+  CHECK(diff < 1e-13);
+  CHECK(micro.r.force_scale == Approx(micro.P).epsilon(1e-15));  // the starting residual: the tip load
+  CHECK(kilo.r.force_scale == Approx(kilo.P).epsilon(1e-15));
+  CHECK(std::abs(kilo.u(dir, chain<D>::n - 1) - 1) < 1e-5);  // P L^3 / (3 E I)
+  // the former absolute scale
+  o.force_scale = 1;
+  const run absolute = solved(1e-6, o);
+  CHECK(absolute.r.converged);
+  CHECK(absolute.r.iterations == 0);
+  CHECK(absolute.r.force_scale == 1);
+  CHECK(absolute.u.norm() == 0.0);
+  const run absolute_kilo = solved(1e6, o);
+  INFO("kilo-newtons against 1 N: residual " << absolute_kilo.r.residual << " N after " << absolute_kilo.r.iterations
+                                             << " iterations");
+  CHECK_FALSE(absolute_kilo.r.converged);
+}
+
+TEST_CASE("direct_static: a start already in equilibrium returns converged after 0 iterations",
+          "[integrate][direct]") {
+  chain<3> c;  // straight and unloaded: every force is exactly zero
+  const auto x0 = c.s.p.x;
+  const auto r = direct_static(c.s, c.b());
+  CHECK(r.converged);
+  CHECK(r.iterations == 0);
+  CHECK(r.residual == 0.0);
+  CHECK(r.force_scale == 0.0);
+  CHECK(r.dofs == (chain<3>::n - 1) * 6);  // the tangent was still assembled and factorised
+  CHECK(c.s.p.x == x0);
+}
+
 TEST_CASE("direct_static: bad input and unreachable equilibria are errors", "[integrate][direct][errors]") {
   chain<2> c;
   using Sp = chain<2>::Sp;
@@ -223,6 +290,14 @@ TEST_CASE("direct_static: bad input and unreachable equilibria are errors", "[in
     CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("no particle is prescribed"));
   }
   SECTION("bad options") {
+    o.force_scale = -1;
+    CHECK_THROWS_AS(direct_static(c.s, c.b(), o), invalid_input);
+    CHECK_THROWS_WITH(direct_static(c.s, c.b(), o),
+                      Catch::Contains("direct_static: force_scale (N) = -1 must be finite and >= 0"));
+    o.force_scale = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THROWS_WITH(direct_static(c.s, c.b(), o),
+                      Catch::Contains("direct_static: force_scale (N) = nan must be finite and >= 0"));
+    o.force_scale = 0;
     o.tolerance = -1;
     CHECK_THROWS_WITH(direct_static(c.s, c.b(), o), Catch::Contains("tolerance"));
     o.tolerance = 1e-8;
