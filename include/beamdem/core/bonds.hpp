@@ -186,4 +186,26 @@ double mean_axial_stiffness(const bonds<Sp, Law>& b) {
   return sum / double(n);
 }
 
+/// Membership of the largest cluster the pairs link among n particles (1: in it), by
+/// union-find with path halving; ties go to the cluster that reached the size first.
+inline std::vector<char> largest_cluster(index_t n, const std::vector<bond_pair>& pairs) {
+  const auto u = [](index_t i) { return static_cast<std::size_t>(i); };
+  std::vector<index_t> root(u(n));
+  for (index_t i = 0; i < n; ++i) root[u(i)] = i;
+  const auto find = [&](index_t i) {
+    while (root[u(i)] != i) i = root[u(i)] = root[u(root[u(i)])];
+    return i;
+  };
+  for (const auto& e : pairs) root[u(find(e[0]))] = find(e[1]);
+  std::vector<index_t> size(u(n), 0);
+  index_t best = -1;
+  for (index_t i = 0; i < n; ++i) {
+    root[u(i)] = find(i);
+    if (++size[u(root[u(i)])] > (best < 0 ? 0 : size[u(best)])) best = root[u(i)];
+  }
+  std::vector<char> in(u(n), 0);
+  for (index_t i = 0; i < n; ++i) in[u(i)] = root[u(i)] == best;
+  return in;
+}
+
 }  // namespace beamdem

@@ -1,39 +1,25 @@
 // beamdem/scenes/diametral_compression.hpp: the diametral compression (Brazilian) test of a
-// tablet, with or without a central hole, as a ready-made scene (docs/diametral-compression.md).
+// tablet, with or without a central hole, as a ready-made scene, on any bond law
+// (docs/diametral-compression.md explains each choice below).
 //
 // Geometry (loading axis x, as in analytic/): a tablet of radius R, height h (3D; in 2D a
-// disc of discs, with h the thickness used for normalisation), central hole a = lambda R.
-// The particles of the outer layer within the half-angle alpha of the x axis at x = +-R
-// form two groups (ids 1 at x = -R, 2 at x = +R) driven along x: the platens, rigid and
-// stuck (no slip, no rotation), as the test names them, or with
-// options.platens = sprung, pulled through springs that spread their force over the zone
-// as a uniform traction (driven_groups::add_sprung), the load of the closed form
-// (analytic/brazilian_disc.hpp: a uniform pressure on the arc). Rigid, stuck zones read
-// the centre low by an amount that grows with alpha and with the zone's width in
-// particles (docs/diametral-compression.md, "One run's centre"); sprung zones do not.
-// F is the reaction of the body on the driven particles (rigid) or of the springs.
+// disc of discs, h the thickness that normalises), central hole a = lambda R. The outer
+// particles within the half-angle alpha of the x axis form the platen groups (ids 1 at
+// x = -R, 2 at x = +R), driven along x: rigid and stuck (no slip, no rotation), or with
+// options.platens = sprung pulled through springs that spread their force as a uniform
+// traction (driven_groups::add_sprung), the closed form's load. Rigid zones read the
+// centre low by an amount that grows with alpha and the zone's width in particles
+// (docs/studies/2026-12-18-one-run-centre-and-sprung-platens.md). F is the reaction of the body on the driven particles or of the springs.
 //
-// The quasi-static path. The reference test moves the platens at 1 mm/min; integrating
-// that explicitly would take ~1e9 steps. The elastic problem is linear for the small
-// strains of interest, and its normalised field s* = s pi R h / F does not depend on the
-// displacement magnitude, so the scene instead
-//   1. moves both groups by delta = strain * R towards the centre (strain 1e-5 keeps the
-//      co-rotational beams in their linear range: geometric terms ~ strain ~ 1e-5),
-//   2. starts the free particles from the affine guess u_x = -delta x / R (it carries the
-//      lowest, slowest mode of the relaxation),
-//   3. relaxes to static equilibrium with FIRE (integrate/relax.hpp) until the residual
-//      force norm of the free particles is below `tolerance` * F and the two reactions
-//      balance within half the allowed imbalance (|F_1 + F_2| <= balance_tolerance F / 2:
-//      the net residual force grows with the particle count at a fixed residual norm, so
-//      the norm alone let 50,000-disc runs stop at a 1.6 % imbalance),
-// (or, with options.solver = direct, replaces 3 by modified Newton iterations on one sparse
-// factor of the bonds' tangent at the stress-free rest state, integrate/direct_static.hpp,
-// on eigen_ldlt or the LinearSolver backend passed to solve(backend), to tolerance / 100
-// or the round-off floor of the residual), and then checks the equilibrium: the two reactions must balance (|F_1 + F_2| below
-// `balance_tolerance` * F) and the residual be below the tolerance, else beamdem::error
-// (a run never returns an unconverged field silently). Kinetic energy is exactly zero at
-// the end of a FIRE relaxation; the residual is the honest measure of what is left, and
-// the elastic energy it could still release is bounded by residual^2 / (2 k_min).
+// The quasi-static path ("The quasi-static path"): the normalised field does not depend on
+// the displacement magnitude, so the scene moves both groups by delta = strain R (1e-5:
+// the co-rotational bonds stay linear), starts the free particles from the affine guess
+// u_x = -delta x / R, and relaxes with FIRE (integrate/relax.hpp) until the residual is
+// below `tolerance` F and the reactions balance within balance_tolerance F / 2, or with
+// options.solver = direct iterates modified Newton on one factor of the bonds' rest
+// tangent (integrate/direct_static.hpp, eigen_ldlt or the backend given to solve). The
+// equilibrium is then checked (|F_1 + F_2| <= balance_tolerance F, residual <= tolerance),
+// else beamdem::error: a run never returns an unconverged field silently.
 #pragma once
 
 #include <beamdem/core/error.hpp>
@@ -482,28 +468,10 @@ private:
   /// nothing).
   void mark_contact_zones(particles<Sp>& p) const {
     const double R = o_.R;
-    std::vector<index_t> root;
-    index_t body_root = -1;
-    if (sprung()) {  // union-find over the bonds; the largest cluster is the body
-      root.resize(static_cast<std::size_t>(p.size()));
-      for (index_t i = 0; i < p.size(); ++i) root[static_cast<std::size_t>(i)] = i;
-      const auto find = [&](index_t i) {
-        while (root[static_cast<std::size_t>(i)] != i)
-          i = root[static_cast<std::size_t>(i)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])];
-        return i;
-      };
-      for (const auto& e : net_.pairs) root[static_cast<std::size_t>(find(e[0]))] = find(e[1]);
-      std::vector<index_t> size(static_cast<std::size_t>(p.size()), 0);
-      for (index_t i = 0; i < p.size(); ++i) {
-        root[static_cast<std::size_t>(i)] = find(i);
-        if (++size[static_cast<std::size_t>(root[static_cast<std::size_t>(i)])] >
-            (body_root < 0 ? 0 : size[static_cast<std::size_t>(body_root)]))
-          body_root = root[static_cast<std::size_t>(i)];
-      }
-    }
+    const std::vector<char> body = sprung() ? largest_cluster(p.size(), net_.pairs) : std::vector<char>();
     index_t nl = 0, nr = 0;
     for (index_t i = 0; i < p.size(); ++i) {
-      if (body_root >= 0 && root[static_cast<std::size_t>(i)] != body_root) continue;
+      if (!body.empty() && !body[static_cast<std::size_t>(i)]) continue;
       const double x = double(p.x(0, i)), y = double(p.x(1, i));
       const double rho = std::hypot(x, y);
       if (R - rho - double(p.radius(i)) > 0.25 * mean_d_) continue;
