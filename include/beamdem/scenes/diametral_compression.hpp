@@ -458,6 +458,37 @@ public:
     return halo_estimator<Sp>(body_, shape, reference_particles(), zhou(), o_.h);
   }
 
+  /// The centre trace T* = s*_xx + s*_yy that the platens' load implies, for a solid tablet
+  /// (lambda = 0; refused with a hole, where the identity does not hold), read from the
+  /// forces the last solve() left computed (F: its load, N). Why (docs/diametral-compression.md,
+  /// "The trace check"): T is harmonic in a plane disc loaded on its rim, so T(0) is its
+  /// mean, and the average-stress theorem gives integral(T dA) h = sum_k x_k . f_k; with
+  /// x_k = R n_k on the rim, T*(0) = sum_k (f_k . n_k) / F. 3D: exact on the axis for a
+  /// load uniform in z (docs/fe-reference.md, "The axis identity"), approximate otherwise.
+  /// f_k is the external force on driven particle k, minus the bond force it carries (the
+  /// spring's share is taken out of a sprung particle's force), n_k its in-plane outward
+  /// normal at the reference position.
+  diametral_load_trace load_trace(double F) const {
+    if (o_.lambda > 0)
+      detail::fail("diametral_compression: the load's centre trace needs a solid tablet, not lambda = ", o_.lambda,
+                   ": the hole's free face breaks the identity");
+    require_positive("diametral_compression: load_trace F (N)", F);
+    const auto& p = s_->p;
+    const auto& dg = s_->template get<driven_groups<Sp>>();
+    diametral_load_trace out;
+    for (const auto& g : dg.groups)
+      for (std::size_t k = 0; k < g.members.size(); ++k) {
+        const index_t i = g.members[k];
+        vector f = -p.f.col(i);
+        if (g.spring > S(0)) f -= g.weight[k] * g.reaction;  // p.f holds the spring's share -w_k reaction too
+        const double x = double(x0_(0, i)), y = double(x0_(1, i)), rho = std::hypot(x, y);
+        const double fn = (x * double(f(0)) + y * double(f(1))) / rho;
+        out.load += fn / F;
+        out.lever += rho * fn / (o_.R * F);
+      }
+    return out;
+  }
+
   /// The peak memory estimated before packing (scenes/memory_estimate.hpp).
   const memory_estimate& memory() const { return mem_; }
 

@@ -8,7 +8,12 @@
 //   K1 = -sigma_xx*(0, a), the mean of (0, +-a) (the loads lie along x);
 //   the closed forms: Hondros with the loaded arc alpha of the test (no hole), the ring
 //   with point loads (with a hole), each also seen through the same halo or the same fit,
-//   which gives the estimator's own bias apart from the DEM's.
+//   which gives the estimator's own bias apart from the DEM's;
+//   the trace check (no hole): each centre reading's s*_xx + s*_yy against the trace its
+//   own load implies, T*_load = sum_k (f_k . n_k) / F over the platens' particles
+//   (diametral_compression::load_trace: T is harmonic in the plane, so T(0) is its mean,
+//   which the average-stress theorem gives from the rim forces alone), beside the uniform
+//   arc's -2 alpha / sin(alpha) (docs/diametral-compression.md, "The trace check").
 //
 // The halo and the fit are evaluated at the reference positions of the particles, where
 // the body is defined (small strain: Lagrangian), with the Zhou tensors of the solved
@@ -25,6 +30,7 @@
 #include <beamdem/stress/zhou.hpp>
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -37,6 +43,26 @@ struct reading_options {
   double halo_height = 0.8;  ///< 3D: halo height h_h / h
   double fit_outer = 0;      ///< Michell fit region r_out / R; 0: the fit's default, a + 0.6 (R - a)
   int fit_modes = 8;         ///< Michell modes n = 2, 4, ..., 2 fit_modes
+};
+
+/// The accuracy one run's centre reading claims (relative), which the trace check holds it
+/// to (docs/diametral-compression.md, "The trace check"; the figures are the same page's):
+/// 2D, the halo's 7 % is the top of its one-run scatter, "2 to 7 % (sd of one run)", and the
+/// fit's 2 % the acceptance it meets "on every run from 100,000 discs on" ("The 2D
+/// defaults"); 3D, the halo's 10 % is the error of 10,000 to 30,000 spheres against the halo
+/// theory (7.4 to 10.2 %, docs/accuracy-vs-cost.md, "3D tablet") and the fit's 5 % the 3D
+/// acceptance ("The 3D reference tablet", where it reads -1.4 / -0.1 %).
+struct claimed_accuracy {
+  double halo, fit;
+};
+template <int D>
+inline constexpr claimed_accuracy claimed_centre_accuracy = D == 2 ? claimed_accuracy{0.07, 0.02} : claimed_accuracy{0.10, 0.05};
+
+/// One centre reading's trace against the load's: (s*_xx + s*_yy) - T*_load.
+struct trace_error {
+  double absolute = 0;   ///< s*_xx + s*_yy - T*_load
+  double relative = 0;   ///< absolute / |T*_load|
+  bool flagged = false;  ///< |relative| above the reading's claimed_centre_accuracy
 };
 
 /// The centre of a solid tablet through one halo, and the Hondros field through the same halo.
@@ -54,6 +80,9 @@ struct centre_reading {
   analytic::plane_stress<double> fit;         ///< the DEM's Michell fit, read at the centre
   analytic::plane_stress<double> fit_theory;  ///< Hondros (arc) through the same fit
   michell_field fit_field;                    ///< the DEM's fit and its diagnostics
+  diametral_load_trace load;  ///< the trace the platens' load implies (load.load: T*_load)
+  double trace_arc = 0;       ///< -2 alpha / sin(alpha): the uniform pressure on the arc
+  trace_error trace_halo, trace_fit;  ///< each reading's trace against load.load
 };
 
 /// K0, K1 through one halo (the mean and the boundary-corrected local linear estimate),
@@ -92,8 +121,9 @@ public:
         halo_ratio_(ro.halo > 0 ? ro.halo : (o_.lambda > 0 ? 0.1 : 0.08)),
         shape_{halo_ratio_ * (o_.lambda > 0 ? hole_ : o_.R), ro.halo_height * o_.h}, M_(test.zhou()),
         p_ref_(test.reference_particles()), halo_(body_, shape_, p_ref_, M_, o_.h),
-        disc_arc_(o_.R, o_.h, F, test.alpha()), disc_point_(o_.R, o_.h, F) {
+        disc_arc_(o_.R, o_.h, F, test.alpha()), disc_point_(o_.R, o_.h, F), alpha_(test.alpha()) {
     if (with_hole()) ring_.emplace(o_.R, o_.h, F, o_.lambda);
+    else load_ = test.load_trace(F);
   }
 
   bool with_hole() const { return o_.lambda > 0; }
@@ -106,6 +136,10 @@ public:
   const analytic::brazilian_disc<double>& disc_arc() const { return disc_arc_; }
   const analytic::brazilian_disc<double>& disc_point() const { return disc_point_; }
   const analytic::ring<double>& ring() const { return *ring_; }  ///< with a hole only
+  /// The centre trace the platens' load implies (solid tablets; zero with a hole).
+  const diametral_load_trace& load_trace() const { return load_; }
+  /// -2 alpha / sin(alpha): the centre trace under a uniform pressure on the arc alpha.
+  double trace_arc() const { return -2 * alpha_ / std::sin(alpha_); }
 
   /// A halo over the same state with another shape (the sweeps).
   halo_estimator<Sp> halo_with(halo_shape s) const { return {body_, s, p_ref_, M_, o_.h}; }
@@ -144,6 +178,11 @@ public:
     const auto fit_th = fit_michell_field(disc_arc_, o_.R, 0.0, fo);
     r.fit = (1 / pu_) * r.fit_field.stress(0, 0);
     r.fit_theory = (1 / pu_) * fit_th.stress(0, 0);
+    r.load = load_;
+    r.trace_arc = trace_arc();
+    constexpr claimed_accuracy claim = claimed_centre_accuracy<D>;
+    r.trace_halo = trace_of(r.halo.dem, claim.halo);
+    r.trace_fit = trace_of(r.fit, claim.fit);
     return r;
   }
 
@@ -179,6 +218,13 @@ public:
   }
 
 private:
+  trace_error trace_of(const analytic::plane_stress<double>& s, double claim) const {
+    trace_error e;
+    e.absolute = s.xx + s.yy - load_.load;
+    e.relative = e.absolute / std::abs(load_.load);
+    e.flagged = !(std::abs(e.relative) <= claim);  // a NaN reading is flagged too
+    return e;
+  }
   michell_fit_options fit_options() const {
     michell_fit_options fo;
     fo.outer_radius = ro_.fit_outer * o_.R, fo.modes = ro_.fit_modes, fo.height = shape_.height, fo.thickness = o_.h;
@@ -201,6 +247,8 @@ private:
   particles<Sp> p_ref_;
   halo_estimator<Sp> halo_;
   analytic::brazilian_disc<double> disc_arc_, disc_point_;
+  double alpha_;
+  diametral_load_trace load_;
   std::optional<analytic::ring<double>> ring_;
 };
 
