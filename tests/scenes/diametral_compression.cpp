@@ -2,7 +2,8 @@
 // normalised field in the platen displacement, centre stresses and stress concentration
 // factors near the closed forms (loose bounds: a few thousand discs are noisy; the
 // example diametral_compression and docs/diametral-compression.md measure the accuracy),
-// and errors for bad input and an unreachable equilibrium; the same test on parallel
+// and errors for bad input and an unreachable equilibrium; the trace check (the centre
+// trace the platens' load implies, scenes/readings.hpp); the same test on parallel
 // bonds (laws/parallel_bond.hpp): the scene is templated on the bond law.
 #include "test_support.hpp"
 
@@ -10,6 +11,7 @@
 #include <beamdem/analytic/ring.hpp>
 #include <beamdem/laws/parallel_bond.hpp>
 #include <beamdem/scenes/diametral_compression.hpp>
+#include <beamdem/scenes/readings.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -67,6 +69,52 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
   INFO("mean sigma_xx* " << sxx / V / p << ", d/R " << bias);
   CHECK(sxx / V / p <= -2 * (1 - 1.5 * bias));
   CHECK(sxx / V / p >= -2 * (1 + 0.01));
+  // the trace check: the load's lever form sum_k x_k . f_k / (R F) is the whole disc's
+  // mean trace, which the Zhou tensors give independently (conservation, not the formula
+  // against itself); T*_load moves the same forces out to the rim, which deepens it by
+  // the driven centres' depth, under 1.5 d / R
+  double trace = 0;
+  for (const auto& m : M) trace += m(0, 0) + m(1, 1);
+  const auto lt = t.load_trace(r.F);
+  INFO("T*_load " << lt.load << ", lever form " << lt.lever << ", Zhou mean trace " << trace / V / p);
+  CHECK(lt.lever == Approx(trace / V / p).epsilon(1e-3));
+  CHECK(lt.lever / lt.load < 1);
+  CHECK(lt.lever / lt.load > 1 - 1.5 * bias);
+  // the fit's centre trace against T*_load: seeds 1 to 8 of this disc (4,300 discs, the
+  // fit over r <= 0.6 R) read it within 11.5 % (seed 3; 1.2 % at seed 1, the default),
+  // the sanitizer preset's 2,300 discs within 6.0 % (2026-12-25); the halo scatters to
+  // 39 % on the same runs
+  const diametral_reader<Sp> rd(t, r.F, reading_options{});
+  const auto cr = rd.centre();
+  INFO("fit trace " << cr.fit.xx + cr.fit.yy << ", error " << cr.trace_fit.relative << "; halo trace error "
+                    << cr.trace_halo.relative);
+  CHECK(cr.load.load == lt.load);
+  CHECK(cr.trace_fit.absolute == Approx(cr.fit.xx + cr.fit.yy - lt.load).margin(1e-12));
+  CHECK(cr.trace_fit.relative == Approx(cr.trace_fit.absolute / std::abs(lt.load)).margin(1e-12));
+  CHECK(std::abs(cr.trace_fit.relative) < 0.18);
+  CHECK(cr.trace_arc == Approx(-2 * t.alpha() / std::sin(t.alpha())));
+}
+
+TEST_CASE("diametral_compression: sprung platens' load implies the uniform arc's centre trace to O(alpha^2)",
+          "[scenes][diametral]") {
+  // the springs spread a force along x over the zone, uniform per particle width, so
+  // T*_load = -2 <cos theta> = -2 sin(alpha) / alpha to the zone's discreteness, 2 alpha^2
+  // / 3 above the radial pressure's -2 alpha / sin(alpha) (seeds 1 to 6: within 7e-4, 0.11
+  // alpha^2, of -2 sin(alpha) / alpha at alpha 0.079, 2026-12-25); stuck zones read 1 to 3 % lower
+  auto o = small(4000);
+  o.platens = diametral_compression_options::platen_kind::sprung;
+  diametral_compression<Sp> t(o);
+  const auto r = t.solve();
+  const double a = t.alpha(), arc = -2 * a / std::sin(a);
+  const auto lt = t.load_trace(r.F);
+  INFO("alpha " << a << ", T*_load " << lt.load << ", arc " << arc << ", -2 sin(alpha) / alpha " << -2 * std::sin(a) / a);
+  CHECK(std::abs(lt.load - arc) < a * a);
+  CHECK(lt.load > arc);
+  CHECK(lt.load == Approx(-2 * std::sin(a) / a).margin(0.25 * a * a));
+  const auto M = t.zhou();
+  double trace = 0;
+  for (const auto& m : M) trace += m(0, 0) + m(1, 1);
+  CHECK(lt.lever == Approx(trace / (o.R * r.F)).epsilon(1e-3));  // the springs' share is taken out
 }
 
 TEST_CASE("diametral_compression: a loose residual tolerance still ends with balanced reactions", "[scenes][diametral]") {
@@ -106,6 +154,7 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   const double K0h = ring.halo(a, 0, Rh, 1e-7).stress.yy / p, K1h = -ring.halo(0, a, Rh, 1e-7).stress.xx / p;
   INFO("K0 " << K0 << " (halo theory " << K0h << "), K1 " << K1 << " (halo theory " << K1h << ")");
   CHECK(r.balance < 0.01);
+  CHECK_THROWS_WITH(t.load_trace(r.F), Catch::Contains("solid tablet, not lambda = 0.4"));
   // seeds 1 to 6 of this disc (6,300 particles): K0 within 5.8 %, K1 within 7.4 % of the
   // ring averaged over the same 0.3 a halo (2026-12-22); the sanitizer preset's half-size
   // disc (3,300) scatters more (K0 19 % off at seed 1), so it keeps 25 %
