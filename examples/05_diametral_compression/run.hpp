@@ -123,6 +123,16 @@ bd::michell_field report_centre(const args& a, const bd::diametral_reader<Sp>& r
   std::printf("  reading      sigma_xx* = %.4f, sigma_yy* = %.4f (%s) against -3, +1: %+.2f %%, %+.2f %%\n", rxx, ryy,
               reading_label(by_fit), 100 * (rxx + 3) / 3, 100 * (ryy - 1));
   js.set("sigma_xx_center_fit_theory", sft.xx).set("sigma_yy_center_fit_theory", sft.yy);
+  // the trace check: each reading's s*_xx + s*_yy against the trace the platens' load
+  // implies (docs/diametral-compression.md, "The trace check")
+  const double T_load = c.load.load, T_arc = c.trace_arc;
+  const auto &trf = c.trace_fit, &trh = c.trace_halo;
+  std::printf("  trace        s*_xx + s*_yy %.4f (fit), %.4f (halo) against the load's %.4f (uniform arc %.4f): %+.2f %%, %+.2f %%%s\n",
+              sf.xx + sf.yy, s.xx + s.yy, T_load, T_arc, 100 * trf.relative, 100 * trh.relative,
+              trf.flagged || trh.flagged ? " (beyond the claimed accuracy)" : "");
+  js.set("trace_load", T_load).set("trace_arc", T_arc);
+  js.set("trace_error_fit", trf.relative).set("trace_error_halo", trh.relative);
+  js.set("trace_flagged_fit", trf.flagged).set("trace_flagged_halo", trh.flagged);
   js.set("fit_outer_radius", fit.outer_radius()).set("fit_modes", fit.modes()).set("fit_misfit", fit.misfit);
   js.set("fit_particles", static_cast<long long>(fit.particles));
   if (!by_fit && c.halo.particles == 0)  // an empty halo reads zero: not a headline
