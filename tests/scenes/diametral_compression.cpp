@@ -75,7 +75,7 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
   // the driven centres' depth, under 1.5 d / R
   double trace = 0;
   for (const auto& m : M) trace += m(0, 0) + m(1, 1);
-  const auto lt = t.load_trace(r.F);
+  const auto lt = load_trace(t, r.F);
   INFO("T*_load " << lt.load << ", lever form " << lt.lever << ", Zhou mean trace " << trace / V / p);
   CHECK(lt.lever == Approx(trace / V / p).epsilon(1e-3));
   CHECK(lt.lever / lt.load < 1);
@@ -106,7 +106,7 @@ TEST_CASE("diametral_compression: sprung platens' load implies the uniform arc's
   diametral_compression<Sp> t(o);
   const auto r = t.solve();
   const double a = t.alpha(), arc = -2 * a / std::sin(a);
-  const auto lt = t.load_trace(r.F);
+  const auto lt = load_trace(t, r.F);
   INFO("alpha " << a << ", T*_load " << lt.load << ", arc " << arc << ", -2 sin(alpha) / alpha " << -2 * std::sin(a) / a);
   CHECK(std::abs(lt.load - arc) < a * a);
   CHECK(lt.load > arc);
@@ -154,7 +154,7 @@ TEST_CASE("diametral_compression: K0 and K1 of a 2D disc with a hole", "[scenes]
   const double K0h = ring.halo(a, 0, Rh, 1e-7).stress.yy / p, K1h = -ring.halo(0, a, Rh, 1e-7).stress.xx / p;
   INFO("K0 " << K0 << " (halo theory " << K0h << "), K1 " << K1 << " (halo theory " << K1h << ")");
   CHECK(r.balance < 0.01);
-  CHECK_THROWS_WITH(t.load_trace(r.F), Catch::Contains("solid tablet, not lambda = 0.4"));
+  CHECK_THROWS_WITH(load_trace(t, r.F), Catch::Contains("solid tablet, not lambda = 0.4"));
   // seeds 1 to 6 of this disc (6,300 particles): K0 within 5.8 %, K1 within 7.4 % of the
   // ring averaged over the same 0.3 a halo (2026-12-22); the sanitizer preset's half-size
   // disc (3,300) scatters more (K0 19 % off at seed 1), so it keeps 25 %

@@ -7,9 +7,9 @@
 // particles within the half-angle alpha of the x axis form the platen groups (ids 1 at
 // x = -R, 2 at x = +R), driven along x: rigid and stuck (no slip, no rotation), or with
 // options.platens = sprung pulled through springs that spread their force as a uniform
-// traction (driven_groups::add_sprung), the closed form's load. Rigid zones read the
-// centre low by an amount that grows with alpha and the zone's width in particles
-// (docs/studies/2026-12-18-one-run-centre-and-sprung-platens.md). F is the reaction of the body on the driven particles or of the springs.
+// traction (driven_groups::add_sprung), the closed form's load (rigid zones read the
+// centre low: docs/studies/2026-12-18-one-run-centre-and-sprung-platens.md). F is the
+// reaction of the body on the driven particles or of the springs.
 //
 // The quasi-static path ("The quasi-static path"): the normalised field does not depend on
 // the displacement magnitude, so the scene moves both groups by delta = strain R (1e-5:
@@ -189,11 +189,10 @@ private:
     x0_ = s_->p.x;
   }
   /// The law's surface correction (packing/surface_correction.hpp): the beam has it.
-  static constexpr bool restores_cut =
-      requires(typename Law::state& st, const vector& n) {
-        Law::uniaxial_energy(st, n, n);
-        Law::scale_stiffness(st, S(1));
-      };
+  static constexpr bool restores_cut = requires(typename Law::state& st, const vector& n) {
+    Law::uniaxial_energy(st, n, n);
+    Law::scale_stiffness(st, S(1));
+  };
   /// The beam of the options (after the checks above) or the given law.
   static law make_law(const diametral_compression_options& o, const Law* given) {
     if constexpr (beam)
@@ -436,44 +435,15 @@ public:
   /// Per-particle Zhou tensors at the current state.
   std::vector<stress_tensor<D>> zhou() const { return zhou_tensors(s_->p, s_->template get<bond_forces<law>>().b); }
 
-  /// Halo estimator of the current Zhou tensors (R_h, h_h in m; h_h ignored in 2D),
-  /// binned at the reference positions, where the body it clips to is defined (small
-  /// strain). Evaluate it at reference positions too: under load a particle carved at
-  /// the hole's edge moves into the hole, outside the body.
+  /// Halo estimator of the current Zhou tensors (R_h, h_h in m; h_h ignored in 2D) at the
+  /// reference positions, where the body is defined: evaluate it there too (a particle
+  /// carved at the hole's edge moves into the hole under load).
   halo_estimator<Sp> halo(halo_shape shape) const {
     return halo_estimator<Sp>(body_, shape, reference_particles(), zhou(), o_.h);
   }
 
-  /// The centre trace T* = s*_xx + s*_yy that the platens' load implies, for a solid tablet
-  /// (lambda = 0; refused with a hole, where the identity does not hold), read from the
-  /// forces the last solve() left computed (F: its load, N). Why (docs/diametral-compression.md,
-  /// "The trace check"): T is harmonic in a plane disc loaded on its rim, so T(0) is its
-  /// mean, and the average-stress theorem gives integral(T dA) h = sum_k x_k . f_k; with
-  /// x_k = R n_k on the rim, T*(0) = sum_k (f_k . n_k) / F. 3D: exact on the axis for a
-  /// load uniform in z (docs/fe-reference.md, "The axis identity"), approximate otherwise.
-  /// f_k is the external force on driven particle k, minus the bond force it carries (the
-  /// spring's share is taken out of a sprung particle's force), n_k its in-plane outward
-  /// normal at the reference position.
-  diametral_load_trace load_trace(double F) const {
-    if (o_.lambda > 0)
-      detail::fail("diametral_compression: the load's centre trace needs a solid tablet, not lambda = ", o_.lambda,
-                   ": the hole's free face breaks the identity");
-    require_positive("diametral_compression: load_trace F (N)", F);
-    const auto& p = s_->p;
-    const auto& dg = s_->template get<driven_groups<Sp>>();
-    diametral_load_trace out;
-    for (const auto& g : dg.groups)
-      for (std::size_t k = 0; k < g.members.size(); ++k) {
-        const index_t i = g.members[k];
-        vector f = -p.f.col(i);
-        if (g.spring > S(0)) f -= g.weight[k] * g.reaction;  // p.f holds the spring's share -w_k reaction too
-        const double x = double(x0_(0, i)), y = double(x0_(1, i)), rho = std::hypot(x, y);
-        const double fn = (x * double(f(0)) + y * double(f(1))) / rho;
-        out.load += fn / F;
-        out.lever += rho * fn / (o_.R * F);
-      }
-    return out;
-  }
+  /// The positions of the stress-free state the bonds were made in (m), by particle.
+  const typename particles<Sp>::template columns<D>& reference_positions() const { return x0_; }
 
   /// The peak memory estimated before packing (scenes/memory_estimate.hpp).
   const memory_estimate& memory() const { return mem_; }

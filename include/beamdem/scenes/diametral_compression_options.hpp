@@ -99,14 +99,6 @@ struct diametral_compression_result {
   double seconds = 0;      ///< relaxation wall time (s)
 };
 
-/// The centre trace a solved solid tablet's load implies (diametral_compression::load_trace),
-/// normalised as the stresses (s* = s pi R h / F).
-struct diametral_load_trace {
-  double load = 0;   ///< T*_load = sum_k (f_k . n_k) / F: the forces moved out to the rim
-  double lever = 0;  ///< sum_k (x_k . f_k) / (R F): the whole body's mean trace at equilibrium
-                     ///< (average-stress theorem), below load by the driven centres' depth
-};
-
 /// Progress report of the relaxation: steps so far, current relative residual, estimated
 /// fraction done (log residual between start and tolerance) and seconds elapsed.
 struct relax_progress {

@@ -11,7 +11,7 @@
 //   which gives the estimator's own bias apart from the DEM's;
 //   the trace check (no hole): each centre reading's s*_xx + s*_yy against the trace its
 //   own load implies, T*_load = sum_k (f_k . n_k) / F over the platens' particles
-//   (diametral_compression::load_trace: T is harmonic in the plane, so T(0) is its mean,
+//   (load_trace: T is harmonic in the plane, so T(0) is its mean,
 //   which the average-stress theorem gives from the rim forces alone), beside the uniform
 //   arc's -2 alpha / sin(alpha) (docs/diametral-compression.md, "The trace check").
 //
@@ -36,6 +36,14 @@
 #include <vector>
 
 namespace beamdem {
+
+/// The centre trace a solved solid tablet's load implies (load_trace),
+/// normalised as the stresses (s* = s pi R h / F).
+struct diametral_load_trace {
+  double load = 0;   ///< T*_load = sum_k (f_k . n_k) / F: the forces moved out to the rim
+  double lever = 0;  ///< sum_k (x_k . f_k) / (R F): the whole body's mean trace at equilibrium
+                     ///< (average-stress theorem), below load by the driven centres' depth
+};
 
 /// How the field is read. Zeros pick the documented defaults.
 struct reading_options {
@@ -105,6 +113,42 @@ struct hole_reading {
   michell_field fit_field;
 };
 
+/// The centre trace T* = s*_xx + s*_yy that the platens' load implies, for a solid tablet
+/// (lambda = 0; refused with a hole, where the identity does not hold), read from the
+/// forces the last solve() left computed (F: its load, N). Why (docs/diametral-compression.md,
+/// "The trace check"): T is harmonic in a plane disc loaded on its rim, so T(0) is its
+/// mean, and the average-stress theorem gives integral(T dA) h = sum_k x_k . f_k; with
+/// x_k = R n_k on the rim, T*(0) = sum_k (f_k . n_k) / F. 3D: exact on the axis for a
+/// load uniform in z (docs/fe-reference.md, "The axis identity"), approximate otherwise.
+/// f_k is the external force on driven particle k, minus the bond force it carries (the
+/// spring's share is taken out of a sprung particle's force), n_k its in-plane outward
+/// normal at the reference position.
+template <Space Sp, class Law>
+diametral_load_trace load_trace(const diametral_compression<Sp, Law>& test, double F) {
+  using S = typename Sp::scalar;
+  using vector = typename Sp::vector;
+  const auto& o = test.options();
+  const auto& x0 = test.reference_positions();
+  if (o.lambda > 0)
+    detail::fail("diametral_compression: the load's centre trace needs a solid tablet, not lambda = ", o.lambda,
+                 ": the hole's free face breaks the identity");
+  require_positive("diametral_compression: load_trace F (N)", F);
+  const auto& p = test.get_scene().p;
+  const auto& dg = test.get_scene().template get<driven_groups<Sp>>();
+  diametral_load_trace out;
+  for (const auto& g : dg.groups)
+    for (std::size_t k = 0; k < g.members.size(); ++k) {
+      const index_t i = g.members[k];
+      vector f = -p.f.col(i);
+      if (g.spring > S(0)) f -= g.weight[k] * g.reaction;  // p.f holds the spring's share -w_k reaction too
+      const double x = double(x0(0, i)), y = double(x0(1, i)), rho = std::hypot(x, y);
+      const double fn = (x * double(f(0)) + y * double(f(1))) / rho;
+      out.load += fn / F;
+      out.lever += rho * fn / (o.R * F);
+    }
+  return out;
+}
+
 /// Reads a solved test: the Zhou tensors, the default halo and the closed forms, built
 /// once and shared by every reading (the halo sweeps read other halos of the same state).
 template <Space Sp>
@@ -123,7 +167,7 @@ public:
         p_ref_(test.reference_particles()), halo_(body_, shape_, p_ref_, M_, o_.h),
         disc_arc_(o_.R, o_.h, F, test.alpha()), disc_point_(o_.R, o_.h, F), alpha_(test.alpha()) {
     if (with_hole()) ring_.emplace(o_.R, o_.h, F, o_.lambda);
-    else load_ = test.load_trace(F);
+    else load_ = beamdem::load_trace(test, F);
   }
 
   bool with_hole() const { return o_.lambda > 0; }
