@@ -31,7 +31,7 @@ namespace job {
 namespace bd = beamdem;
 
 /// --law bpm: the parallel bond's parameters, given (--E_c, --kn_over_ks, --bond-lambda) or
-/// calibrated on a sample of the run's packing for E_M, nu_M (bpm.cpp: calibrate_bpm).
+/// calibrated on a sample of the run's packing for E_M, nu_M (bpm.hpp, bpm_2.cpp: calibrate_bpm).
 struct bpm_choice {
   double E_c = 0, lambda = 1, kn_over_ks = 0;
   bool calibrated = false;
@@ -305,8 +305,8 @@ using beam_test = bd::diametral_compression<bd::space<D, T>>;
 template <int D>
 using bpm_test = bd::diametral_compression<bd::space<D, double>, bd::parallel_bond<bd::space<D, double>>>;
 
-/// Calibrates a.bpm on a sample of a.plan's packing (bpm.cpp), unless E_c and k_n / k_s
-/// are given; prints what it did. Throws beamdem::error when nu_M is out of reach.
+/// Calibrates a.bpm on a sample of a.plan's packing (bpm.hpp, bpm_2.cpp), unless E_c and
+/// k_n / k_s are given; prints what it did. Throws beamdem::error when nu_M is out of reach.
 void calibrate_bpm(args& a);
 
 /// Packs and bonds the test (presets::build) and prints what it built (scene.hpp).

@@ -1,8 +1,11 @@
-// examples/05_diametral_compression: --law bpm, the parallel bond's parameters for the
-// material (E_M, nu_M) by the elastic virtual test on a sample of the run's own packing
-// (calibration/parallel_bond.hpp, docs/laws.md "Calibrating the parallel bond"): about
-// 1,500 discs in 2D (seconds) or 3,000 spheres in 3D (about a minute). Its own
-// translation unit: the only one that instantiates the virtual test.
+// examples/05_diametral_compression/bpm.hpp: --law bpm, the parallel bond's parameters for
+// the material (E_M, nu_M) by the elastic virtual test on a sample of the run's own packing
+// (calibration/parallel_bond.hpp, docs/laws.md "Calibrating the parallel bond"): 1,500
+// discs in 2D, 3,000 spheres in 3D (seconds). Instantiated once per dimension in
+// bpm_<D>.cpp, the only units that instantiate the virtual test (both in one unit took
+// 1,490 MiB to compile).
+#pragma once
+
 #include "job.hpp"
 
 #include <beamdem/calibration/parallel_bond.hpp>
@@ -10,10 +13,12 @@
 #include <chrono>
 #include <cstdio>
 
-namespace {
+namespace job {
 
+/// calibrate_bpm (job.hpp) in dimension D: prints what it did; throws beamdem::error when
+/// nu_M is out of reach.
 template <int D>
-void calibrate_in(job::args& a) {
+void calibrate_bpm_in(args& a) {
   namespace cal = beamdem::calibration;
   const auto t0 = std::chrono::steady_clock::now();
   const long long n = D == 2 ? 1500 : 3000;
@@ -35,10 +40,7 @@ void calibrate_in(job::args& a) {
               b.E_c, b.kn_over_ks, b.lambda, b.E_M_check, b.nu_M_check, b.tests, b.seconds);
 }
 
-}  // namespace
+}  // namespace job
 
-void job::calibrate_bpm(args& a) {
-  if (a.bpm.E_c > 0 && a.bpm.kn_over_ks > 0) return;  // given
-  if (a.plan.p.dim == 2) calibrate_in<2>(a);
-  else calibrate_in<3>(a);
-}
+extern template void job::calibrate_bpm_in<2>(job::args&);
+extern template void job::calibrate_bpm_in<3>(job::args&);
