@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 using namespace beamdem;
 using Sp = space<2, double>;
@@ -31,12 +32,13 @@ diametral_compression_options small(long n, double lambda = 0) {
   o.tolerance = 1e-5;
   return o;
 }
-}  // namespace
 
-TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near Hondros", "[scenes][diametral]") {
-  diametral_compression<Sp> t(small(4000));
-  CHECK(t.driven(t.left_group) > 0);
-  CHECK(t.driven(t.right_group) > 0);
+/// The checks every solved solid disc passes, whatever its bond law: a balanced, converged
+/// equilibrium, Clapeyron (U = F delta: linear), the centre near Hondros through a 0.2 R
+/// halo, and the average-stress theorem. Returns the solve and the sum of the Zhou
+/// tensors' xx components.
+template <class Test>
+std::pair<diametral_compression_result, double> check_solved_disc(Test& t) {
   const auto r = t.solve();
   INFO("F " << r.F << " balance " << r.balance << " residual " << r.residual << " steps " << r.steps);
   CHECK(r.balance < 0.01);
@@ -62,6 +64,17 @@ TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near H
   for (const auto& m : M) sxx += m(0, 0);
   for (beamdem::index_t i = 0; i < q.size(); ++i) virial -= q.x(0, i) * q.f(0, i);
   CHECK(sxx == Approx(virial).epsilon(1e-3));
+  return {r, sxx};
+}
+}  // namespace
+
+TEST_CASE("diametral_compression: a 2D disc reaches a checked equilibrium near Hondros", "[scenes][diametral]") {
+  diametral_compression<Sp> t(small(4000));
+  CHECK(t.driven(t.left_group) > 0);
+  CHECK(t.driven(t.right_group) > 0);
+  const auto [r, sxx] = check_solved_disc(t);
+  const double p = t.stress_unit(r.F);
+  const auto M = t.zhou();
   // and with point forces -+F on the rim at x = -+R the mean would be sigma_xx* = -2
   // exactly; the driven centres sit about one mean radius inside the rim, which lowers
   // the lever arm 2R by about a diameter
@@ -262,25 +275,7 @@ TEST_CASE("diametral_compression: on parallel bonds, a checked equilibrium near 
   // E_c and k_n / k_s near the calibration of 2D lactose (docs/laws.md); the normalised
   // field does not depend on E_c, and the closed form not on the Poisson ratio (2D)
   diametral_compression<Sp, bpm> t(small(4000), bpm(2e10, 1.0, 2.5));
-  const auto r = t.solve();
-  INFO("F " << r.F << " balance " << r.balance << " residual " << r.residual << " steps " << r.steps);
-  CHECK(r.balance < 0.01);
-  CHECK(r.residual <= 1e-5);
-  CHECK(r.elastic_energy / r.work == Approx(1).epsilon(2e-3));  // linear: U = F delta (Clapeyron)
-  const double p = t.stress_unit(r.F);
-  const auto c = t.halo({0.2 * t.options().R, 0}).at(Sp::vector::Zero());
-  const auto th = analytic::brazilian_disc<double>(t.options().R, t.options().h, r.F, t.alpha()).halo(0, 0, 0.2 * t.options().R);
-  INFO("centre sigma* " << c.stress(0, 0) / p << ", " << c.stress(1, 1) / p << " vs halo theory " << th.stress.xx / p << ", "
-                        << th.stress.yy / p << " (" << c.count << " particles)");
-  // the beam's bounds above: the scatter of a 0.2 R halo over packings
-  CHECK(c.stress(0, 0) / p == Approx(th.stress.xx / p).epsilon(0.1));
-  CHECK(c.stress(1, 1) / p == Approx(th.stress.yy / p).epsilon(0.15));
-  const auto M = t.zhou();
-  const auto& q = t.get_scene().p;
-  double sxx = 0, virial = 0;
-  for (const auto& m : M) sxx += m(0, 0);
-  for (beamdem::index_t i = 0; i < q.size(); ++i) virial -= q.x(0, i) * q.f(0, i);
-  CHECK(sxx == Approx(virial).epsilon(1e-3));
+  check_solved_disc(t);  // the beam's checks, on the same disc
   // the law has no surface correction: asking for it is refused, not ignored
   auto o = small(500, 0.3);
   o.surface_correction = true;

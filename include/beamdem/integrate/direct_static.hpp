@@ -209,7 +209,7 @@ direct_static_result direct_static(Scene& s, const bonds<typename Scene::space_t
   using Sp = typename Scene::space_type;
   using S = typename Sp::scalar;
   constexpr int D = Sp::dim, A = Sp::angular_dim, B = D + A;
-  if (!(o.force_scale >= S(0)) || !std::isfinite(o.force_scale))
+  if (!std::isfinite(o.force_scale) || o.force_scale < S(0))  // isfinite first: NaN >= 0 raises FE_INVALID
     detail::refuse("direct_static: force_scale (N) = ", o.force_scale,
                    " must be finite and >= 0 (0: relative to the residual of the starting state)");
   require_positive("direct_static: tolerance", o.tolerance);

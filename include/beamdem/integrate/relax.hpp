@@ -71,7 +71,7 @@ typename Scene::S residual_force(const Scene& s) {
 template <class Scene>
 relax_result<typename Scene::S> relax(Scene& s, const relax_options<typename Scene::S>& o = {}) {
   using S = typename Scene::S;
-  if (!(o.force_scale >= S(0)) || !std::isfinite(o.force_scale))
+  if (!std::isfinite(o.force_scale) || o.force_scale < S(0))  // isfinite first: NaN >= 0 raises FE_INVALID
     detail::refuse("relax: force_scale (N) = ", o.force_scale,
                    " must be finite and >= 0 (0: relative to the residual of the starting state)");
   require_positive("relax: tolerance", o.tolerance);
