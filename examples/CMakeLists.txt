@@ -42,10 +42,9 @@ set_source_files_properties(${dc_dir}/provenance.cpp PROPERTIES INCLUDE_DIRECTOR
 if(TARGET beamdem::petsc)
   add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/on.cpp)
   target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev beamdem::petsc)
-  # the libraries only, as for CHOLMOD: MPI::MPI_CXX's include path and defines on the
-  # other units would rebuild all of them when the component is found ($<LINK_ONLY:> does
-  # not keep them out of a PRIVATE link in CMake 3.25)
-  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_PETSC_LINK_LIBRARIES} ${MPI_CXX_LIBRARIES})
+  # link only, as for CHOLMOD: MPI::MPI_CXX's include path and flags on the other units
+  # would rebuild all of them when the component is found
+  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_PETSC_LINK_LIBRARIES} $<LINK_ONLY:MPI::MPI_CXX>)
 else()
   add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/off.cpp)
   target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev)
