@@ -42,9 +42,7 @@ set_source_files_properties(${dc_dir}/provenance.cpp PROPERTIES INCLUDE_DIRECTOR
 if(TARGET beamdem::petsc)
   add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/on.cpp)
   target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev beamdem::petsc)
-  # link only, as for CHOLMOD: MPI::MPI_CXX's include path and flags on the other units
-  # would rebuild all of them when the component is found
-  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_PETSC_LINK_LIBRARIES} $<LINK_ONLY:MPI::MPI_CXX>)
+  target_link_libraries(diametral_compression PRIVATE ${BEAMDEM_PETSC_LINK_LIBRARIES} MPI::MPI_CXX)
 else()
   add_library(diametral_compression_petsc OBJECT ${dc_dir}/petsc/off.cpp)
   target_link_libraries(diametral_compression_petsc PRIVATE beamdem_dev)
